@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.20)
+project(spherofiber LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# Portable x86-64 code and no FMA contraction: the same options and seed give the
+# same numbers on every machine that builds this tree.
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -ffp-contract=off")
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET petsc)
+find_package(MPI REQUIRED COMPONENTS C CXX)
+set(HDF5_PREFER_PARALLEL TRUE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
+find_library(METIS_LIBRARY metis REQUIRED)
+
+file(GLOB_RECURSE SPHEROFIBER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lib/*.cpp)
+add_library(spherofiber STATIC ${SPHEROFIBER_SOURCES})
+target_include_directories(spherofiber PUBLIC ${CMAKE_SOURCE_DIR}/lib ${METIS_INCLUDE_DIR}
+                                              ${MPI_CXX_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+target_compile_options(spherofiber PRIVATE -Wall -Wextra)
+target_link_libraries(spherofiber PUBLIC PkgConfig::PETSC MPI::MPI_CXX MPI::MPI_C
+                                         ${HDF5_C_LIBRARIES} ${METIS_LIBRARY})
+
+add_subdirectory(app)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

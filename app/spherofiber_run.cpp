@@ -1,0 +1,102 @@
+// spherofiber-run: runs the realisations of one scene described by PETSc options
+// (usually -options_file options/<scene>.opts). Realisations are spread over MPI ranks
+// (rank r takes indices r, r + size, ...), each solved on PETSC_COMM_SELF.
+#include <petscsys.h>
+
+#include <exception>
+#include <string>
+
+#include "core/error.hpp"
+#include "protocol/shear_run.hpp"
+#include "solve/fire.hpp"
+#include "solve/relaxer.hpp"
+
+static const char help[] =
+  "spherofiber-run: quasi-static shear of fiber-network scenes (intact, voided).\n"
+  "Usage: mpiexec -n N spherofiber-run -options_file options/intact.opts [-option value ...]\n"
+  "Solver: -tao_type fire (default) | nls | ntr | bnls | bqnls | lmvm | bncg, with -tao_* options.\n"
+  "Every option not used by the run is an error.\n\n";
+
+// Options that are read only when a sparse factorisation is set up, which a run may never
+// reach (a converged start needs no Newton step): they are reported, not fatal.
+static bool deferred_option(const std::string &name)
+{
+  for (const char *prefix : {"mat_mumps_", "mat_superlu", "mat_cholmod_", "mat_umfpack_", "hessian_mat_mumps_"})
+    if (name.rfind(prefix, 0) == 0) return true;
+  return false;
+}
+
+// Fails with the names of options nobody read (misspelled keys, options of another scene).
+static PetscErrorCode check_unused_options(bool fatal)
+{
+  PetscInt n;
+  char **names, **values;
+  PetscFunctionBeginUser;
+  PetscCall(PetscOptionsLeftGet(nullptr, &n, &names, &values));
+  std::string unused, deferred;
+  for (PetscInt i = 0; i < n; ++i) {
+    std::string &list = deferred_option(names[i]) ? deferred : unused;
+    list += std::string(" -") + names[i];
+  }
+  PetscCall(PetscOptionsLeftRestore(nullptr, &n, &names, &values));
+  if (!deferred.empty() && !fatal) PetscCall(PetscPrintf(PETSC_COMM_SELF, "warning: solver options never used:%s\n", deferred.c_str()));
+  if (!unused.empty()) throw sf::InputError("unknown or unused option(s):" + unused + " (see -help)");
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode run(int *status)
+{
+  PetscMPIInt rank, size;
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
+  PetscCallMPI(MPI_Comm_size(PETSC_COMM_WORLD, &size));
+  PetscCall(sf::RegisterFireTao());
+  sf::SceneSpec spec;
+  PetscCall(sf::parse_scene_spec(PETSC_COMM_WORLD, &spec));
+  PetscBool help_requested;
+  PetscCall(PetscOptionsHasHelp(nullptr, &help_requested));
+  if (help_requested) {
+    Tao tao; // lists the -tao_* options of the selected solver
+    PetscCall(TaoCreate(PETSC_COMM_WORLD, &tao));
+    PetscCall(TaoSetType(tao, "fire"));
+    PetscCall(TaoSetFromOptions(tao));
+    PetscCall(TaoDestroy(&tao));
+    PetscFunctionReturn(0);
+  }
+  sf::validate_scene_spec(spec);
+
+  int failed = 0;
+  bool checked = false;
+  for (int index = spec.first_realization + rank; index < spec.first_realization + spec.realizations; index += size) {
+    sf::RealizationOutcome outcome;
+    auto check_once = [&]() -> PetscErrorCode {
+      PetscFunctionBeginUser;
+      if (!checked) PetscCall(check_unused_options(false));
+      checked = true;
+      PetscFunctionReturn(0);
+    };
+    PetscCall(sf::run_shear_realization(spec, index, check_once, &outcome));
+    if (outcome.skipped) PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%s] already complete, skipped\n", outcome.path.c_str()));
+    else if (outcome.unconverged)
+      PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%s] finished; %d step(s) stopped without converging (see /steps/reason)\n",
+                            outcome.path.c_str(), outcome.unconverged));
+    failed += outcome.unconverged > 0;
+  }
+  (void)failed;
+  *status = 0;
+  PetscFunctionReturn(0);
+}
+
+int main(int argc, char **argv)
+{
+  PetscCall(PetscInitialize(&argc, &argv, nullptr, help));
+  int status = 0;
+  try {
+    PetscCall(run(&status));
+  } catch (const std::exception &e) {
+    PetscCall(PetscFPrintf(PETSC_COMM_SELF, stderr, "spherofiber-run: error: %s\n", e.what()));
+    status = 1;
+  }
+  PetscCall(PetscFinalize());
+  return status;
+}

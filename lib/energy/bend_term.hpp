@@ -1,0 +1,24 @@
+#pragma once
+// Fiber angular term (kb/2) [1 + cos(theta_ijk)]^2 over consecutive bonds of one fiber;
+// theta = pi for a straight fiber, so the term is quartic, not harmonic, near straightness.
+#include "energy/term.hpp"
+
+namespace sf {
+
+class BendTerm final : public Term {
+public:
+  BendTerm(std::vector<std::array<int, 3>> triplets, double stiffness);
+  std::string_view name() const override { return "FiberBend"; }
+  TermGroup group() const override { return TermGroup::Fiber; }
+  double energy(const Box &box, const double *x) const override;
+  double energy_gradient(const Box &box, const double *x, double *g) const override;
+  void coupled_nodes(std::vector<std::array<int, 2>> &pairs) const override;
+  PetscErrorCode add_hessian(const Box &box, const double *x, const int *dof, Mat H) const override;
+  const std::vector<std::array<int, 3>> &triplets() const { return triplets_; }
+
+private:
+  std::vector<std::array<int, 3>> triplets_;
+  double k_;
+};
+
+} // namespace sf

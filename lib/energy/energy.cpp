@@ -1,0 +1,177 @@
+#include "energy/energy.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sf {
+
+Energy::Energy(Box box, std::vector<std::unique_ptr<Term>> terms, DofLayout layout, std::vector<double> positions)
+  : box_(box), terms_(std::move(terms)), layout_(std::move(layout)), x_(std::move(positions)), g_(x_.size(), 0.0)
+{
+}
+
+PetscErrorCode Energy::create_vector(Vec *X) const
+{
+  PetscFunctionBeginUser;
+  PetscCall(VecCreateSeq(PETSC_COMM_SELF, layout_.num_dofs(), X));
+  PetscCall(VecSetBlockSize(*X, 3));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Energy::scatter(Vec X)
+{
+  const PetscScalar *a;
+  PetscFunctionBeginUser;
+  PetscCall(VecGetArrayRead(X, &a));
+  const int n = layout_.num_blocks();
+  for (int d = 0; d < n; ++d) {
+    double *xi = &x_[3 * layout_.node_of_dof[d]];
+    xi[0] = a[3 * d];
+    xi[1] = a[3 * d + 1];
+    xi[2] = a[3 * d + 2];
+  }
+  PetscCall(VecRestoreArrayRead(X, &a));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Energy::gather(Vec X) const
+{
+  PetscScalar *a;
+  PetscFunctionBeginUser;
+  PetscCall(VecGetArrayWrite(X, &a));
+  const int n = layout_.num_blocks();
+  for (int d = 0; d < n; ++d)
+    for (int c = 0; c < 3; ++c) a[3 * d + c] = x_[3 * layout_.node_of_dof[d] + c];
+  PetscCall(VecRestoreArrayWrite(X, &a));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Energy::objective(Vec X, PetscReal *f)
+{
+  PetscFunctionBeginUser;
+  PetscCall(scatter(X));
+  double e = 0;
+  for (const auto &t : terms_) e += t->energy(box_, x_.data());
+  ++evaluations_;
+  PetscCall(check_finite(e, nullptr));
+  *f = e;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Energy::objective_gradient(Vec X, PetscReal *f, Vec G)
+{
+  PetscScalar *ga;
+  PetscFunctionBeginUser;
+  PetscCall(scatter(X));
+  std::fill(g_.begin(), g_.end(), 0.0);
+  double e = 0;
+  for (const auto &t : terms_) e += t->energy_gradient(box_, x_.data(), g_.data());
+  ++evaluations_;
+  PetscCall(VecGetArrayWrite(G, &ga));
+  const int n = layout_.num_blocks();
+  for (int d = 0; d < n; ++d)
+    for (int c = 0; c < 3; ++c) ga[3 * d + c] = g_[3 * layout_.node_of_dof[d] + c];
+  PetscCall(VecRestoreArrayWrite(G, &ga));
+  PetscCall(check_finite(e, g_.data()));
+  *f = e;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Energy::check_finite(double total, const double *g)
+{
+  PetscFunctionBeginUser;
+  bool finite = std::isfinite(total);
+  if (finite && g) {
+    double s = 0;
+    for (double v : g_) s += v;
+    finite = std::isfinite(s);
+  }
+  if (finite) PetscFunctionReturn(0);
+  // Locate the first term whose energy or gradient is not finite.
+  std::vector<double> gt(x_.size());
+  for (const auto &t : terms_) {
+    std::fill(gt.begin(), gt.end(), 0.0);
+    const double e = t->energy_gradient(box_, x_.data(), gt.data());
+    const bool bad_g = std::any_of(gt.begin(), gt.end(), [](double v) { return !std::isfinite(v); });
+    if (!std::isfinite(e) || bad_g)
+      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FP, "non-finite %s (energy %g) in term %s during %s, energy evaluation %ld",
+              bad_g ? "gradient" : "energy", e, std::string(t->name()).c_str(), context_.c_str(), evaluations_);
+  }
+  SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FP, "non-finite energy %g during %s, energy evaluation %ld", total, context_.c_str(),
+          evaluations_);
+}
+
+PetscErrorCode Energy::hessian(Vec X, Mat H)
+{
+  PetscFunctionBeginUser;
+  PetscCall(scatter(X));
+  PetscCall(MatZeroEntries(H));
+  for (const auto &t : terms_) PetscCall(t->add_hessian(box_, x_.data(), layout_.dof_of_node.data(), H));
+  PetscCall(MatAssemblyBegin(H, MAT_FINAL_ASSEMBLY));
+  PetscCall(MatAssemblyEnd(H, MAT_FINAL_ASSEMBLY));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Energy::create_hessian(Mat *H) const
+{
+  PetscFunctionBeginUser;
+  const int n = layout_.num_blocks();
+  std::vector<std::array<int, 2>> pairs;
+  for (const auto &t : terms_) t->coupled_nodes(pairs);
+  // Block pattern: the diagonal plus both orientations of every coupled DOF pair.
+  std::vector<std::array<int, 2>> blocks;
+  blocks.reserve(2 * pairs.size() + n);
+  for (int d = 0; d < n; ++d) blocks.push_back({d, d});
+  for (const auto &p : pairs) {
+    const int a = layout_.dof_of_node[p[0]], b = layout_.dof_of_node[p[1]];
+    if (a < 0 || b < 0 || a == b) continue;
+    blocks.push_back({a, b});
+    blocks.push_back({b, a});
+  }
+  std::sort(blocks.begin(), blocks.end());
+  blocks.erase(std::unique(blocks.begin(), blocks.end()), blocks.end());
+  std::vector<PetscInt> nnz(n, 0), nnz_upper(n, 0), zero(n, 0);
+  for (const auto &b : blocks) {
+    ++nnz[b[0]];
+    if (b[1] >= b[0]) ++nnz_upper[b[0]];
+  }
+  PetscCall(MatCreate(PETSC_COMM_SELF, H));
+  PetscCall(MatSetSizes(*H, 3 * n, 3 * n, 3 * n, 3 * n));
+  PetscCall(MatSetBlockSize(*H, 3));
+  PetscCall(MatSetType(*H, MATAIJ));
+  PetscCall(MatSetOptionsPrefix(*H, "hessian_"));
+  PetscCall(MatSetFromOptions(*H));
+  PetscCall(MatXAIJSetPreallocation(*H, 3, nnz.data(), zero.data(), nnz_upper.data(), zero.data()));
+  PetscCall(MatSetOption(*H, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
+  PetscCall(MatSetOption(*H, MAT_SYMMETRIC, PETSC_TRUE));
+  PetscCall(MatSetOption(*H, MAT_SYMMETRY_ETERNAL, PETSC_TRUE));
+  PetscBool sbaij;
+  PetscCall(PetscObjectTypeCompareAny((PetscObject)*H, &sbaij, MATSEQSBAIJ, MATSBAIJ, ""));
+  if (sbaij) PetscCall(MatSetOption(*H, MAT_IGNORE_LOWER_TRIANGULAR, PETSC_TRUE));
+  PetscFunctionReturn(0);
+}
+
+double Energy::group_energy(TermGroup group) const
+{
+  double e = 0;
+  for (const auto &t : terms_)
+    if (t->group() == group) e += t->energy(box_, x_.data());
+  return e;
+}
+
+double Energy::term_energy(std::string_view name) const
+{
+  double e = 0;
+  for (const auto &t : terms_)
+    if (t->name() == name) e += t->energy(box_, x_.data());
+  return e;
+}
+
+PetscErrorCode TaoEnergyObjective(Tao, Vec X, PetscReal *f, void *ctx) { return static_cast<Energy *>(ctx)->objective(X, f); }
+PetscErrorCode TaoEnergyObjectiveGradient(Tao, Vec X, PetscReal *f, Vec G, void *ctx)
+{
+  return static_cast<Energy *>(ctx)->objective_gradient(X, f, G);
+}
+PetscErrorCode TaoEnergyHessian(Tao, Vec X, Mat H, Mat, void *ctx) { return static_cast<Energy *>(ctx)->hessian(X, H); }
+
+} // namespace sf

@@ -1,0 +1,83 @@
+#include "energy/spring_term.hpp"
+
+#include "core/error.hpp"
+
+namespace sf {
+
+SpringTerm::SpringTerm(std::string name, TermGroup group, std::vector<std::array<int, 2>> pairs, double stiffness,
+                       std::vector<double> rest_lengths)
+  : name_(std::move(name)), group_(group), pairs_(std::move(pairs)), k_(stiffness), rest_(std::move(rest_lengths))
+{
+  if (!(stiffness >= 0)) throw InputError(name_ + ": spring stiffness " + std::to_string(stiffness) + " is negative");
+  if (rest_.size() != pairs_.size()) throw InputError(name_ + ": one rest length per spring is required");
+}
+
+double SpringTerm::energy(const Box &box, const double *x) const
+{
+  double e = 0;
+  for (std::size_t b = 0; b < pairs_.size(); ++b) {
+    const double s = norm(box.delta(load(x, pairs_[b][0]), load(x, pairs_[b][1]))) - rest_[b];
+    e += s * s;
+  }
+  return 0.5 * k_ * e;
+}
+
+double SpringTerm::energy_gradient(const Box &box, const double *x, double *g) const
+{
+  double e = 0;
+  for (std::size_t b = 0; b < pairs_.size(); ++b) {
+    const int i = pairs_[b][0], j = pairs_[b][1];
+    const Vec3 d = box.delta(load(x, i), load(x, j));
+    const double l = norm(d);
+    const double s = l - rest_[b];
+    e += s * s;
+    const Vec3 f = (k_ * s / l) * d; // dE/dx_j
+    add_to(g, j, f);
+    add_to(g, i, -f);
+  }
+  return 0.5 * k_ * e;
+}
+
+void SpringTerm::coupled_nodes(std::vector<std::array<int, 2>> &pairs) const
+{
+  pairs.insert(pairs.end(), pairs_.begin(), pairs_.end());
+}
+
+PetscErrorCode SpringTerm::add_hessian(const Box &box, const double *x, const int *dof, Mat H) const
+{
+  PetscFunctionBeginUser;
+  double block[36];
+  for (std::size_t b = 0; b < pairs_.size(); ++b) {
+    const int i = pairs_[b][0], j = pairs_[b][1];
+    const PetscInt rows[2] = {dof[i], dof[j]};
+    if (rows[0] < 0 && rows[1] < 0) continue;
+    const Vec3 d = box.delta(load(x, i), load(x, j));
+    const double l = norm(d);
+    const Vec3 u = (1.0 / l) * d;
+    // K = k [u u^T + (1 - l0/l)(I - u u^T)]; blocks +K on the diagonal, -K off it.
+    const double t = 1.0 - rest_[b] / l;
+    for (int p = 0; p < 3; ++p)
+      for (int q = 0; q < 3; ++q) {
+        const double kpq = k_ * ((1.0 - t) * u[p] * u[q] + (p == q ? t : 0.0));
+        block[p * 6 + q] = block[(p + 3) * 6 + q + 3] = kpq;
+        block[p * 6 + q + 3] = block[(p + 3) * 6 + q] = -kpq;
+      }
+    PetscCall(MatSetValuesBlocked(H, 2, rows, 2, rows, block, ADD_VALUES));
+  }
+  PetscFunctionReturn(0);
+}
+
+void SpringTerm::tension_sums(const Box &box, const double *x, double *sum_t, double *sum_tl) const
+{
+  double st = 0, stl = 0;
+  for (std::size_t b = 0; b < pairs_.size(); ++b) {
+    const double l = norm(box.delta(load(x, pairs_[b][0]), load(x, pairs_[b][1])));
+    const double t = k_ * (l - rest_[b]);
+    st += t;
+    stl += t * l;
+  }
+  *sum_t = st;
+  *sum_tl = stl;
+}
+
+} // namespace sf

@@ -1,0 +1,34 @@
+#pragma once
+// Harmonic springs (k/2)(l - l0)^2 between node pairs: fiber stretching, inclusion bonds.
+#include <string>
+
+#include "energy/term.hpp"
+
+namespace sf {
+
+class SpringTerm final : public Term {
+public:
+  SpringTerm(std::string name, TermGroup group, std::vector<std::array<int, 2>> pairs, double stiffness,
+             std::vector<double> rest_lengths);
+  std::string_view name() const override { return name_; }
+  TermGroup group() const override { return group_; }
+  double energy(const Box &box, const double *x) const override;
+  double energy_gradient(const Box &box, const double *x, double *g) const override;
+  void coupled_nodes(std::vector<std::array<int, 2>> &pairs) const override;
+  PetscErrorCode add_hessian(const Box &box, const double *x, const int *dof, Mat H) const override;
+
+  // Sums over springs of the signed axial force T = k (l - l0) and of T l (virial trace).
+  void tension_sums(const Box &box, const double *x, double *sum_t, double *sum_tl) const;
+  const std::vector<std::array<int, 2>> &pairs() const { return pairs_; }
+  const std::vector<double> &rest_lengths() const { return rest_; }
+  double stiffness() const { return k_; }
+
+private:
+  std::string name_;
+  TermGroup group_;
+  std::vector<std::array<int, 2>> pairs_;
+  double k_;
+  std::vector<double> rest_;
+};
+
+} // namespace sf

@@ -1,0 +1,32 @@
+#pragma once
+// One additive contribution to the composite energy. Terms work on node-indexed, flat
+// coordinate arrays (fixed nodes included); the assembler maps free nodes to DOFs.
+#include <petscmat.h>
+
+#include <array>
+#include <string_view>
+#include <vector>
+
+#include "core/box.hpp"
+
+namespace sf {
+
+// Which observable sum a term belongs to (E_FB counts only the fiber network).
+enum class TermGroup { Fiber, Other };
+
+class Term {
+public:
+  virtual ~Term() = default;
+  virtual std::string_view name() const = 0;
+  virtual TermGroup group() const = 0;
+  virtual double energy(const Box &box, const double *x) const = 0;
+  // Returns the energy and adds its gradient to g (node-indexed, same layout as x).
+  virtual double energy_gradient(const Box &box, const double *x, double *g) const = 0;
+  // Node pairs whose Hessian block can be non-zero (each unordered pair once, i != j).
+  virtual void coupled_nodes(std::vector<std::array<int, 2>> &pairs) const = 0;
+  // Adds the Hessian; dof[node] is the node's block row, or -1 for a node that is not a
+  // degree of freedom (PETSc ignores negative indices).
+  virtual PetscErrorCode add_hessian(const Box &box, const double *x, const int *dof, Mat H) const = 0;
+};
+
+} // namespace sf

@@ -1,0 +1,54 @@
+#include "network/cavities.hpp"
+
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/rng.hpp"
+
+namespace sf {
+
+double distance_to_centre(const Box &box, Vec3 r, const Cavity &c) { return norm(box.delta(c.centre, r)); }
+
+std::vector<Cavity> place_cavities(const Box &box, int count, double radius, std::uint64_t seed)
+{
+  std::ostringstream why;
+  if (count < 0) why << "cavity count " << count << " is negative";
+  else if (count > 0 && !(radius > 0)) why << "cavity radius " << radius << " must be positive";
+  else if (count > 0 && 2.0 * radius > 0.5 * box.H)
+    why << "cavity radius " << radius << " does not fit the box: a centre must lie at least 2R = " << 2 * radius
+        << " from the fixed layers at z = +-" << 0.5 * box.H << ", so R <= " << 0.25 * box.H;
+  if (!why.str().empty()) throw InputError(why.str());
+
+  std::vector<Cavity> cavities;
+  if (count == 0) return cavities;
+  if (count == 1) return {Cavity{{0, 0, 0}, radius}};
+
+  Rng rng = make_rng(seed, Stream::Cavities);
+  const double zmax = 0.5 * box.H - 2.0 * radius;
+  constexpr int kAttempts = 100000;
+  for (int attempt = 0; attempt < kAttempts && static_cast<int>(cavities.size()) < count; ++attempt) {
+    const Vec3 c{rng.uniform(-0.5 * box.L, 0.5 * box.L), rng.uniform(-0.5 * box.L, 0.5 * box.L), rng.uniform(-zmax, zmax)};
+    bool clear = true;
+    for (const auto &other : cavities) clear = clear && distance_to_centre(box, c, other) > 2.0 * radius;
+    if (clear) cavities.push_back({c, radius});
+  }
+  if (static_cast<int>(cavities.size()) < count) {
+    std::ostringstream msg;
+    msg << "could not place " << count << " cavities of radius " << radius << " (placed " << cavities.size() << " in "
+        << kAttempts << " attempts): reduce the count or the radius";
+    throw InputError(msg.str());
+  }
+  return cavities;
+}
+
+void carve_cavities(FiberNetwork &net, const std::vector<Cavity> &cavities)
+{
+  if (cavities.empty()) return;
+  std::vector<std::uint8_t> remove(net.num_nodes(), 0);
+  for (int i = 0; i < net.num_nodes(); ++i)
+    for (const auto &c : cavities)
+      if (distance_to_centre(net.box, net.position[i], c) < c.radius) remove[i] = 1;
+  net.remove_nodes(remove);
+}
+
+} // namespace sf

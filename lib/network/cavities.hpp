@@ -1,0 +1,26 @@
+#pragma once
+// Spherical cavities in the fiber network: placement by the paper's rules and carving.
+#include <cstdint>
+#include <vector>
+
+#include "network/fiber_network.hpp"
+
+namespace sf {
+
+struct Cavity {
+  Vec3 centre;
+  double radius = 0;
+};
+
+// One cavity is centred in the box; several are placed at random with minimum-image centre
+// distances > 2R and every centre at least 2R from the fixed layers. Throws InputError when
+// the radius cannot fit or no placement is found within the attempt budget.
+std::vector<Cavity> place_cavities(const Box &box, int count, double radius, std::uint64_t seed);
+
+// Removes the fiber nodes strictly inside any cavity and all their bonds and triplets.
+void carve_cavities(FiberNetwork &net, const std::vector<Cavity> &cavities);
+
+// Minimum-image distance from a point to a cavity centre.
+double distance_to_centre(const Box &box, Vec3 r, const Cavity &c);
+
+} // namespace sf

@@ -1,0 +1,43 @@
+#pragma once
+// Minimal HDF5 helpers (serial access, one file per realisation): RAII handles, datasets of
+// doubles/integers with explicit shapes, scalar and string attributes. Failures throw
+// std::runtime_error naming the file and the object.
+#include <hdf5.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace sf::h5 {
+
+class File {
+public:
+  static File create(const std::string &path); // truncates
+  static File open_read(const std::string &path);
+  File(File &&o) noexcept : id_(o.id_), path_(std::move(o.path_)) { o.id_ = -1; }
+  ~File();
+  hid_t id() const { return id_; }
+  const std::string &path() const { return path_; }
+
+  void group(const std::string &name);
+  void write(const std::string &name, const std::vector<double> &v, std::vector<hsize_t> shape = {});
+  void write(const std::string &name, const std::vector<std::int64_t> &v, std::vector<hsize_t> shape = {});
+  void attribute(const std::string &object, const std::string &name, double v);
+  void attribute(const std::string &object, const std::string &name, std::int64_t v);
+  void attribute(const std::string &object, const std::string &name, const std::string &v);
+
+  bool exists(const std::string &name) const;
+  std::vector<double> read_doubles(const std::string &name) const;
+  std::vector<std::int64_t> read_ints(const std::string &name) const;
+  double read_attribute_double(const std::string &object, const std::string &name) const;
+  std::int64_t read_attribute_int(const std::string &object, const std::string &name) const;
+  std::string read_attribute_string(const std::string &object, const std::string &name) const;
+
+private:
+  File(hid_t id, std::string path) : id_(id), path_(std::move(path)) {}
+  [[noreturn]] void fail(const std::string &what) const;
+  hid_t id_;
+  std::string path_;
+};
+
+} // namespace sf::h5

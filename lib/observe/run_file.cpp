@@ -1,0 +1,141 @@
+#include "observe/run_file.hpp"
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "observe/h5.hpp"
+#include "observe/modulus.hpp"
+
+namespace sf {
+
+namespace {
+// The per-step table, column by column; one list serves writing and reading.
+struct RealColumn {
+  const char *name;
+  double StepRow::*member;
+};
+struct FiberColumn {
+  const char *name;
+  double FiberObservables::*member;
+};
+struct IntColumn {
+  const char *name;
+  std::int64_t StepRow::*member;
+};
+constexpr RealColumn kRealColumns[] = {{"gamma", &StepRow::gamma},   {"E_total", &StepRow::e_total},
+                                       {"gnorm", &StepRow::gnorm},   {"wall_seconds", &StepRow::seconds}};
+constexpr FiberColumn kFiberColumns[] = {{"E_FB", &FiberObservables::e_fb},         {"E_stretch", &FiberObservables::e_stretch},
+                                         {"E_bend", &FiberObservables::e_bend},     {"sigma", &FiberObservables::sigma},
+                                         {"T_FB", &FiberObservables::tension},      {"U_NA", &FiberObservables::nonaffinity}};
+constexpr IntColumn kIntColumns[] = {{"iterations", &StepRow::iterations},
+                                     {"evaluations", &StepRow::evaluations},
+                                     {"reason", &StepRow::reason}};
+
+std::vector<double> flatten(const std::vector<Vec3> &v)
+{
+  std::vector<double> out;
+  out.reserve(3 * v.size());
+  for (const auto &p : v) out.insert(out.end(), {p.x, p.y, p.z});
+  return out;
+}
+
+template <std::size_t N> std::vector<std::int64_t> flatten(const std::vector<std::array<int, N>> &v)
+{
+  std::vector<std::int64_t> out;
+  out.reserve(N * v.size());
+  for (const auto &a : v) out.insert(out.end(), a.begin(), a.end());
+  return out;
+}
+} // namespace
+
+void write_run_file(const std::string &path, const RunRecord &run, const FiberScene &scene)
+{
+  const std::string tmp = path + ".tmp";
+  {
+    h5::File f = h5::File::create(tmp);
+    f.attribute("/", "program", std::string("spherofiber"));
+    f.attribute("/", "scene_name", run.scene_name);
+    f.attribute("/", "options", run.options);
+    f.attribute("/", "solver", run.solver);
+    f.attribute("/", "seed", static_cast<std::int64_t>(run.seed));
+    f.attribute("/", "realization", run.realization);
+    f.attribute("/", "complete", static_cast<std::int64_t>(run.complete));
+
+    const FiberNetwork &net = scene.network;
+    const auto n = static_cast<hsize_t>(net.num_nodes());
+    f.group("/network");
+    f.attribute("/network", "N_n", static_cast<std::int64_t>(net.num_nodes()));
+    f.attribute("/network", "N_b", static_cast<std::int64_t>(net.num_bonds()));
+    f.attribute("/network", "N_triplets", static_cast<std::int64_t>(net.triplets.size()));
+    f.attribute("/network", "N_free", static_cast<std::int64_t>(scene.energy->layout().num_blocks()));
+    f.attribute("/network", "z", net.coordination());
+    f.attribute("/network", "L", net.box.L);
+    f.attribute("/network", "H", net.box.H);
+    f.attribute("/network", "V_norm", net.box.norm_volume());
+    f.write("/network/positions", flatten(net.position), {n, 3});
+    f.write("/network/bonds", flatten(net.bonds), {static_cast<hsize_t>(net.bonds.size()), 2});
+    f.write("/network/triplets", flatten(net.triplets), {static_cast<hsize_t>(net.triplets.size()), 3});
+    f.write("/network/fixed", std::vector<std::int64_t>(net.fixed.begin(), net.fixed.end()));
+    std::vector<double> cav;
+    for (const auto &c : scene.cavities) cav.insert(cav.end(), {c.centre.x, c.centre.y, c.centre.z, c.radius});
+    f.write("/network/cavities", cav, {static_cast<hsize_t>(scene.cavities.size()), 4});
+
+    f.group("/steps");
+    std::vector<double> column(run.steps.size());
+    for (const auto &c : kRealColumns) {
+      for (std::size_t i = 0; i < run.steps.size(); ++i) column[i] = run.steps[i].*c.member;
+      f.write(std::string("/steps/") + c.name, column);
+    }
+    for (const auto &c : kFiberColumns) {
+      for (std::size_t i = 0; i < run.steps.size(); ++i) column[i] = run.steps[i].fiber.*c.member;
+      f.write(std::string("/steps/") + c.name, column);
+    }
+    std::vector<std::int64_t> icolumn(run.steps.size());
+    for (const auto &c : kIntColumns) {
+      for (std::size_t i = 0; i < run.steps.size(); ++i) icolumn[i] = run.steps[i].*c.member;
+      f.write(std::string("/steps/") + c.name, icolumn);
+    }
+    std::vector<double> gamma, efb;
+    for (const auto &s : run.steps) {
+      gamma.push_back(s.gamma);
+      efb.push_back(s.fiber.e_fb);
+    }
+    f.write("/steps/G", apparent_modulus(gamma, efb, net.box.norm_volume()));
+
+    f.group("/configuration");
+    f.write("/configuration/reference", run.reference, {run.reference.size() / 3, 3});
+    f.write("/configuration/latest", run.configuration, {run.configuration.size() / 3, 3});
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp + " to " + path);
+}
+
+RunRecord read_run_file(const std::string &path)
+{
+  h5::File f = h5::File::open_read(path);
+  RunRecord run;
+  run.scene_name = f.read_attribute_string("/", "scene_name");
+  run.options = f.read_attribute_string("/", "options");
+  run.solver = f.read_attribute_string("/", "solver");
+  run.seed = static_cast<std::uint64_t>(f.read_attribute_int("/", "seed"));
+  run.realization = f.read_attribute_int("/", "realization");
+  run.complete = f.read_attribute_int("/", "complete") != 0;
+  const std::size_t n = f.read_doubles("/steps/gamma").size();
+  run.steps.resize(n);
+  for (const auto &c : kRealColumns) {
+    const auto v = f.read_doubles(std::string("/steps/") + c.name);
+    for (std::size_t i = 0; i < n; ++i) run.steps[i].*c.member = v.at(i);
+  }
+  for (const auto &c : kFiberColumns) {
+    const auto v = f.read_doubles(std::string("/steps/") + c.name);
+    for (std::size_t i = 0; i < n; ++i) run.steps[i].fiber.*c.member = v.at(i);
+  }
+  for (const auto &c : kIntColumns) {
+    const auto v = f.read_ints(std::string("/steps/") + c.name);
+    for (std::size_t i = 0; i < n; ++i) run.steps[i].*c.member = v.at(i);
+  }
+  run.reference = f.read_doubles("/configuration/reference");
+  run.configuration = f.read_doubles("/configuration/latest");
+  return run;
+}
+
+} // namespace sf

@@ -1,0 +1,40 @@
+#pragma once
+// One HDF5 file per realisation: what was run (options, seed, network statistics), the
+// per-step table, the network, the reference and latest relaxed configurations. It is
+// rewritten after every step to a temporary file that is then renamed, so a killed run
+// always leaves a consistent file to resume from.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "observe/fiber_observables.hpp"
+
+namespace sf {
+
+struct StepRow {
+  double gamma = 0;
+  FiberObservables fiber;
+  double e_total = 0;
+  double gnorm = 0;
+  double seconds = 0;
+  std::int64_t iterations = 0;
+  std::int64_t evaluations = 0;
+  std::int64_t reason = 0; // TaoConvergedReason (> 0 converged)
+};
+
+struct RunRecord {
+  std::string scene_name, options, solver;
+  std::uint64_t seed = 0;
+  std::int64_t realization = 0;
+  std::vector<StepRow> steps;
+  std::vector<double> reference;     // node-indexed relaxed gamma = 0 state
+  std::vector<double> configuration; // node-indexed latest relaxed state
+  bool complete = false;
+};
+
+// Writes path atomically (path.tmp, then rename); G(gamma) is recomputed from the steps.
+void write_run_file(const std::string &path, const RunRecord &run, const FiberScene &scene);
+// Reads a file written by write_run_file (for resuming); throws std::runtime_error.
+RunRecord read_run_file(const std::string &path);
+
+} // namespace sf

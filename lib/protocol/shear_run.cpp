@@ -1,0 +1,118 @@
+#include "protocol/shear_run.hpp"
+
+#include <petsctao.h>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/rng.hpp"
+#include "observe/run_file.hpp"
+#include "scene/fiber_scene.hpp"
+#include "solve/relaxer.hpp"
+
+namespace sf {
+
+std::vector<double> shear_strains(const ShearSpec &shear)
+{
+  std::vector<double> g;
+  const int n = static_cast<int>(std::floor(shear.gamma_max / shear.dgamma + 1e-9));
+  for (int k = 0; k <= n; ++k) g.push_back(k * shear.dgamma);
+  return g;
+}
+
+namespace {
+std::string all_options()
+{
+  char *text = nullptr;
+  if (PetscOptionsGetAll(nullptr, &text)) return "";
+  std::string s = text ? text : "";
+  PetscFree(text);
+  return s;
+}
+
+// An unfinished file must belong to the same run: same seed and the same network.
+void check_resumable(const RunRecord &run, const FiberScene &scene, std::uint64_t seed, const std::string &path)
+{
+  if (run.seed != seed || run.configuration.size() != 3 * static_cast<std::size_t>(scene.network.num_nodes()))
+    throw std::runtime_error("output file " + path +
+                             " belongs to a different run (seed or network differ): remove it or pass -resume false");
+}
+} // namespace
+
+PetscErrorCode run_shear_realization(const SceneSpec &spec, int index, const std::function<PetscErrorCode()> &before_first_write,
+                                     RealizationOutcome *outcome)
+{
+  PetscFunctionBeginUser;
+  outcome->path = realization_output(spec, index);
+  const std::uint64_t seed = realisation_seed(spec.seed, static_cast<std::uint64_t>(index));
+  RunRecord run;
+  if (spec.resume && std::filesystem::exists(outcome->path)) {
+    run = read_run_file(outcome->path);
+    if (run.complete) {
+      outcome->skipped = true;
+      PetscFunctionReturn(0);
+    }
+  }
+
+  FiberScene scene = build_fiber_scene(spec, seed);
+  Energy &energy = *scene.energy;
+  if (!run.steps.empty()) {
+    check_resumable(run, scene, seed, outcome->path);
+    energy.positions() = run.configuration;
+    outcome->resumed_steps = static_cast<int>(run.steps.size());
+  } else {
+    run = RunRecord{};
+  }
+  run.scene_name = spec.name;
+  run.options = all_options();
+  run.seed = seed;
+  run.realization = index;
+
+  Relaxer relaxer(energy, spec.relax);
+  PetscCall(relaxer.setup());
+  TaoType type;
+  PetscCall(TaoGetType(relaxer.tao(), &type));
+  run.solver = type;
+
+  const std::vector<double> strains = shear_strains(spec.shear);
+  bool first = true;
+  for (std::size_t k = run.steps.size(); k < strains.size(); ++k) {
+    const double gamma = strains[k];
+    std::ostringstream context;
+    context << "shear step " << k << " (gamma = " << gamma << ") of " << outcome->path;
+    energy.set_context(context.str());
+    apply_boundary_shear(scene.network, gamma, energy.positions());
+
+    RelaxStats stats;
+    PetscCall(relaxer.relax(&stats));
+    if (k == 0) run.reference = energy.positions();
+    StepRow row;
+    row.gamma = gamma;
+    row.fiber = measure_fiber(scene, energy.positions(), run.reference, gamma);
+    row.e_total = stats.energy;
+    row.gnorm = stats.gnorm;
+    row.seconds = stats.seconds;
+    row.iterations = stats.iterations;
+    row.evaluations = stats.evaluations;
+    row.reason = stats.reason;
+    run.steps.push_back(row);
+    run.configuration = energy.positions();
+    run.complete = k + 1 == strains.size();
+    if (!stats.converged()) ++outcome->unconverged;
+
+    if (first && before_first_write) PetscCall(before_first_write());
+    first = false;
+    write_run_file(outcome->path, run, scene);
+    if (spec.progress)
+      PetscCall(PetscPrintf(PETSC_COMM_SELF,
+                            "[%s] step %3zu/%zu  gamma %.4f  E_FB %.10e  sigma %+.4e  its %7" PetscInt_FMT
+                            "  |g| %.2e  %-20s %.2fs\n",
+                            outcome->path.c_str(), k, strains.size() - 1, gamma, row.fiber.e_fb, row.fiber.sigma,
+                            stats.iterations, stats.gnorm, stats.reason_name().c_str(), stats.seconds));
+  }
+  PetscFunctionReturn(0);
+}
+
+} // namespace sf

@@ -1,0 +1,27 @@
+#pragma once
+// Quasi-static yz shear of a fiber scene: relax at gamma = 0, then move the fixed layers by
+// +-dgamma H/2 per increment and relax after each, recording observables and solver
+// statistics, rewriting the realisation's HDF5 file after every step (resumable).
+#include <functional>
+#include <string>
+
+#include "scene/scene_spec.hpp"
+
+namespace sf {
+
+struct RealizationOutcome {
+  std::string path;
+  bool skipped = false;    // the file was already complete
+  int resumed_steps = 0;   // steps taken over from an unfinished file
+  int unconverged = 0;     // steps whose solve stopped without converging
+};
+
+// Runs realisation `index` of the scene. `before_first_write` runs once, after the first
+// solve and before any file is written (the caller checks the options database there).
+PetscErrorCode run_shear_realization(const SceneSpec &spec, int index, const std::function<PetscErrorCode()> &before_first_write,
+                                     RealizationOutcome *outcome);
+
+// Strains of the protocol: 0, dgamma, ..., up to gamma_max (inclusive within 1e-9).
+std::vector<double> shear_strains(const ShearSpec &shear);
+
+} // namespace sf

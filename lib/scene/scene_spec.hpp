@@ -1,0 +1,60 @@
+#pragma once
+// Everything a run is made of, parsed from the PETSc options database and validated
+// before anything is built or written.
+#include <petscsys.h>
+
+#include <cstdint>
+#include <string>
+
+namespace sf {
+
+enum class Criterion { Energy, Gradient };
+
+struct NetworkSpec {
+  double L = 32.0;
+  double p = 0.91;
+  double ks = 10.0;
+  double kb = 0.001;
+  std::string ordering = "nd";
+  std::string read_lammps;  // read the network from this LAMMPS data file instead of building it
+  std::string write_lammps; // write the built network (reference state) to this file
+};
+
+struct CavitySpec {
+  int count = 0;
+  double radius = 4.77;
+};
+
+struct ShearSpec {
+  double dgamma = 0.005;
+  double gamma_max = 0.5;
+};
+
+struct RelaxSpec {
+  Criterion criterion = Criterion::Energy;
+  int check_interval = 1000;  // paper: E_FB criterion assessed every 1000 iterations
+  double energy_atol = 1e-5;  // |dE_FB| < atol
+  double energy_rtol = 1e-3;  // or |dE_FB| / |E_FB_prev| < rtol
+};
+
+struct SceneSpec {
+  std::string name = "intact";
+  std::uint64_t seed = 1;
+  int realizations = 1;
+  int first_realization = 0;
+  std::string output = "spherofiber.h5";
+  bool resume = true;
+  bool progress = true;
+  NetworkSpec network;
+  CavitySpec cavities;
+  ShearSpec shear;
+  RelaxSpec relax;
+};
+
+// Reads the options (with -help texts). Throws InputError for invalid values, naming the option.
+PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *spec);
+void validate_scene_spec(const SceneSpec &spec);
+// Output file of realisation `index` ("out.h5" -> "out-r0003.h5" when there are several).
+std::string realization_output(const SceneSpec &spec, int index);
+
+} // namespace sf

@@ -1,0 +1,299 @@
+// FIRE 2.0 (Guénolé et al., Comput. Mater. Sci. 175, 109584, 2020) as TAO type "fire":
+// damped molecular dynamics with unit masses, force F = -grad f, semi-implicit Euler.
+// The solve loop follows PETSc's own unconstrained solvers (history, monitor, convergence
+// test and update hook once per iteration); the private TAO struct pins PETSc 3.18.
+#include "solve/fire.hpp"
+
+#include <petsc/private/taoimpl.h>
+
+namespace sf {
+namespace {
+
+constexpr const char *kFireType = "fire";
+
+struct TaoFire {
+  PetscReal dt_max, dt_start, dt_min;     // time-step bounds and initial step
+  PetscReal f_inc, f_dec;                 // time-step growth / shrink factors
+  PetscReal alpha_start, f_alpha;         // velocity-mixing coefficient and its decay
+  PetscReal max_step;                     // largest displacement of one node per iteration
+  PetscInt n_delay, n_neg_max;            // steps before dt may grow; uphill steps allowed
+  PetscBool initial_delay;                // no dt decrease during the first n_delay steps
+  PetscBool dt_start_set, dt_min_set;     // given explicitly; else derived from dt_max
+  Vec v;                                  // velocity
+  FireStats stats;                        // of the last solve
+};
+
+// Entries per node for the displacement limit: 3 if every rank owns whole triples, else 1.
+PetscErrorCode NodeBlock(Vec x, PetscInt *block)
+{
+  PetscInt n;
+  PetscBool triples;
+
+  PetscFunctionBegin;
+  PetscCall(VecGetLocalSize(x, &n));
+  triples = (PetscBool)(n % 3 == 0);
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &triples, 1, MPIU_BOOL, MPI_LAND, PetscObjectComm((PetscObject)x)));
+  *block = triples ? 3 : 1;
+  PetscFunctionReturn(0);
+}
+
+// Largest Euclidean norm over the nodes (groups of `block` entries) of dx.
+PetscErrorCode MaxNodeNorm(Vec dx, PetscInt block, PetscReal *max)
+{
+  const PetscScalar *a;
+  PetscInt n;
+  PetscReal local = 0.0;
+
+  PetscFunctionBegin;
+  PetscCall(VecGetLocalSize(dx, &n));
+  PetscCall(VecGetArrayRead(dx, &a));
+  for (PetscInt i = 0; i < n; i += block) {
+    PetscReal s = 0.0;
+    for (PetscInt j = 0; j < block; ++j) s += PetscRealPart(a[i + j] * PetscConj(a[i + j]));
+    local = PetscMax(local, s);
+  }
+  PetscCall(VecRestoreArrayRead(dx, &a));
+  local = PetscSqrtReal(local);
+  PetscCallMPI(MPI_Allreduce(&local, max, 1, MPIU_REAL, MPIU_MAX, PetscObjectComm((PetscObject)dx)));
+  PetscFunctionReturn(0);
+}
+
+// f and |grad f| at the current solution; an Inf/NaN in either stops with TAO_DIVERGED_NAN.
+PetscErrorCode Evaluate(Tao tao, PetscReal *f, PetscReal *gnorm)
+{
+  PetscFunctionBegin;
+  PetscCall(TaoComputeObjectiveAndGradient(tao, tao->solution, f, tao->gradient));
+  PetscCall(VecNorm(tao->gradient, NORM_2, gnorm));
+  if (PetscIsInfOrNanReal(*f) || PetscIsInfOrNanReal(*gnorm)) {
+    PetscCall(PetscInfo(tao, "FIRE: objective or gradient is Inf or NaN\n"));
+    tao->reason = TAO_DIVERGED_NAN;
+  }
+  PetscFunctionReturn(0);
+}
+
+// Records an iterate: convergence history, monitors, then the convergence test.
+PetscErrorCode Report(Tao tao, PetscReal f, PetscReal gnorm, PetscReal step)
+{
+  PetscFunctionBegin;
+  PetscCall(TaoLogConvergenceHistory(tao, f, gnorm, 0.0, tao->ksp_its));
+  PetscCall(TaoMonitor(tao, tao->niter, f, gnorm, 0.0, step));
+  PetscUseTypeMethod(tao, convergencetest, tao->cnvP);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode TaoSolve_FIRE(Tao tao)
+{
+  TaoFire *fire = static_cast<TaoFire *>(tao->data);
+  Vec x = tao->solution, g = tao->gradient, dx = tao->stepdirection, v = fire->v;
+  PetscReal f, gnorm, dt = fire->dt_start, alpha = fire->alpha_start;
+  PetscInt npos = 0, nneg = 0, block;
+
+  PetscFunctionBegin;
+  if (tao->XL || tao->XU || tao->ops->computebounds) PetscCall(PetscInfo(tao, "WARNING: variable bounds are ignored by FIRE\n"));
+  fire->stats = FireStats{0, 0, dt};
+  PetscCall(NodeBlock(x, &block));
+  PetscCall(VecZeroEntries(v));
+
+  tao->reason = TAO_CONTINUE_ITERATING;
+  PetscCall(Evaluate(tao, &f, &gnorm));
+  if (tao->reason == TAO_CONTINUE_ITERATING) PetscCall(Report(tao, f, gnorm, 0.0));
+
+  while (tao->reason == TAO_CONTINUE_ITERATING) {
+    // The hook may change the objective (or stop the solve): re-evaluate so F matches it.
+    if (tao->ops->update) {
+      PetscCall((*tao->ops->update)(tao, tao->niter, tao->user_update));
+      PetscCall(Evaluate(tao, &f, &gnorm));
+      if (tao->reason != TAO_CONTINUE_ITERATING) break;
+    }
+
+    // Power test; skipped on the first iteration, where v = 0 and there is nothing to test.
+    PetscCall(VecZeroEntries(dx));
+    if (tao->niter > 0) {
+      PetscScalar gv;
+      PetscCall(VecDot(g, v, &gv));
+      if (-PetscRealPart(gv) > 0.0) { // P = F.v > 0: downhill, accelerate after n_delay steps
+        ++npos;
+        nneg = 0;
+        if (npos > fire->n_delay) {
+          dt = PetscMin(dt * fire->f_inc, fire->dt_max);
+          alpha *= fire->f_alpha;
+        }
+      } else { // uphill: slow down, undo half of the last step, stop
+        npos = 0;
+        if (++nneg > fire->n_neg_max) {
+          PetscCall(PetscInfo(tao, "FIRE: more than %" PetscInt_FMT " consecutive uphill steps\n", fire->n_neg_max));
+          tao->reason = TAO_DIVERGED_USER;
+          break;
+        }
+        ++fire->stats.backoffs;
+        if (!(fire->initial_delay && tao->niter < fire->n_delay)) {
+          if (dt * fire->f_dec >= fire->dt_min) dt *= fire->f_dec;
+          alpha = fire->alpha_start;
+        }
+        PetscCall(VecAXPY(dx, -0.5 * dt, v));
+        PetscCall(VecZeroEntries(v));
+      }
+    }
+
+    // Semi-implicit Euler: v += dt F, then mix v towards F: v = (1-alpha) v + alpha |v| F/|F|.
+    PetscCall(VecAXPY(v, -dt, g));
+    if (gnorm > 0.0) {
+      PetscReal vnorm;
+      PetscCall(VecNorm(v, NORM_2, &vnorm));
+      PetscCall(VecAXPBY(v, -alpha * vnorm / gnorm, 1.0 - alpha, g));
+    }
+    PetscCall(VecAXPY(dx, dt, v));
+
+    // Safeguard: no node moves more than max_step in one iteration (backtrack included).
+    PetscReal step;
+    PetscCall(MaxNodeNorm(dx, block, &step));
+    if (step > fire->max_step) {
+      const PetscReal s = fire->max_step / step;
+      PetscCall(VecScale(dx, s));
+      PetscCall(VecScale(v, s));
+      step = fire->max_step;
+      ++fire->stats.displacement_limited_steps;
+    }
+    PetscCall(VecAXPY(x, 1.0, dx));
+
+    PetscCall(Evaluate(tao, &f, &gnorm));
+    ++tao->niter;
+    if (tao->reason == TAO_CONTINUE_ITERATING) PetscCall(Report(tao, f, gnorm, step));
+  }
+  fire->stats.final_dt = dt;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode TaoSetUp_FIRE(Tao tao)
+{
+  TaoFire *fire = static_cast<TaoFire *>(tao->data);
+
+  PetscFunctionBegin;
+  if (!tao->gradient) PetscCall(VecDuplicate(tao->solution, &tao->gradient));
+  if (!tao->stepdirection) PetscCall(VecDuplicate(tao->solution, &tao->stepdirection));
+  if (!fire->v) PetscCall(VecDuplicate(tao->solution, &fire->v));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode TaoDestroy_FIRE(Tao tao)
+{
+  TaoFire *fire = static_cast<TaoFire *>(tao->data);
+
+  PetscFunctionBegin;
+  PetscCall(VecDestroy(&fire->v));
+  PetscCall(PetscFree(tao->data));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode TaoSetFromOptions_FIRE(Tao tao, PetscOptionItems *PetscOptionsObject)
+{
+  TaoFire *fire = static_cast<TaoFire *>(tao->data);
+  MPI_Comm comm = PetscObjectComm((PetscObject)tao);
+  PetscBool set;
+
+  PetscFunctionBegin;
+  PetscOptionsHeadBegin(PetscOptionsObject, "FIRE 2.0 method for unconstrained optimization");
+  PetscCall(PetscOptionsReal("-tao_fire_dt_max", "Largest time step", "", fire->dt_max, &fire->dt_max, nullptr));
+  if (!fire->dt_start_set) fire->dt_start = fire->dt_max / 3.0;
+  if (!fire->dt_min_set) fire->dt_min = 0.02 * fire->dt_max;
+  PetscCall(PetscOptionsReal("-tao_fire_dt_start", "Initial time step (default dt_max/3)", "", fire->dt_start, &fire->dt_start, &set));
+  if (set) fire->dt_start_set = PETSC_TRUE;
+  PetscCall(PetscOptionsReal("-tao_fire_dt_min", "Smallest time step (default 0.02 dt_max)", "", fire->dt_min, &fire->dt_min, &set));
+  if (set) fire->dt_min_set = PETSC_TRUE;
+  PetscCall(PetscOptionsInt("-tao_fire_n_delay", "Downhill steps before dt may grow", "", fire->n_delay, &fire->n_delay, nullptr));
+  PetscCall(PetscOptionsReal("-tao_fire_f_inc", "Time-step growth factor", "", fire->f_inc, &fire->f_inc, nullptr));
+  PetscCall(PetscOptionsReal("-tao_fire_f_dec", "Time-step shrink factor after an uphill step", "", fire->f_dec, &fire->f_dec, nullptr));
+  PetscCall(PetscOptionsReal("-tao_fire_alpha_start", "Initial velocity-mixing coefficient", "", fire->alpha_start, &fire->alpha_start, nullptr));
+  PetscCall(PetscOptionsReal("-tao_fire_f_alpha", "Decay factor of the mixing coefficient", "", fire->f_alpha, &fire->f_alpha, nullptr));
+  PetscCall(PetscOptionsInt("-tao_fire_n_neg_max", "Consecutive uphill steps before giving up", "", fire->n_neg_max, &fire->n_neg_max, nullptr));
+  PetscCall(PetscOptionsBool("-tao_fire_initial_delay", "Keep dt during the first n_delay steps", "", fire->initial_delay, &fire->initial_delay, nullptr));
+  PetscCall(PetscOptionsReal("-tao_fire_max_step", "Largest displacement of a node (3 entries) per step", "", fire->max_step, &fire->max_step, nullptr));
+  PetscOptionsHeadEnd();
+
+  PetscCheck(fire->dt_max > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-tao_fire_dt_max must be > 0, got %g", (double)fire->dt_max);
+  PetscCheck(fire->dt_start > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-tao_fire_dt_start must be > 0, got %g", (double)fire->dt_start);
+  PetscCheck(fire->dt_min > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-tao_fire_dt_min must be > 0, got %g", (double)fire->dt_min);
+  PetscCheck(fire->dt_min <= fire->dt_start && fire->dt_start <= fire->dt_max, comm, PETSC_ERR_ARG_OUTOFRANGE, "-tao_fire_dt_start must lie in [-tao_fire_dt_min, -tao_fire_dt_max], got %g not in [%g, %g]", (double)fire->dt_start, (double)fire->dt_min, (double)fire->dt_max);
+  PetscCheck(fire->n_delay >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-tao_fire_n_delay must be >= 0, got %" PetscInt_FMT, fire->n_delay);
+  PetscCheck(fire->f_inc > 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-tao_fire_f_inc must be > 1, got %g", (double)fire->f_inc);
+  PetscCheck(fire->f_dec > 0 && fire->f_dec < 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-tao_fire_f_dec must be in (0, 1), got %g", (double)fire->f_dec);
+  PetscCheck(fire->alpha_start > 0 && fire->alpha_start < 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-tao_fire_alpha_start must be in (0, 1), got %g", (double)fire->alpha_start);
+  PetscCheck(fire->f_alpha > 0 && fire->f_alpha <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "-tao_fire_f_alpha must be in (0, 1], got %g", (double)fire->f_alpha);
+  PetscCheck(fire->n_neg_max >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-tao_fire_n_neg_max must be >= 0, got %" PetscInt_FMT, fire->n_neg_max);
+  PetscCheck(fire->max_step > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-tao_fire_max_step must be > 0, got %g", (double)fire->max_step);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode TaoView_FIRE(Tao tao, PetscViewer viewer)
+{
+  const TaoFire *fire = static_cast<TaoFire *>(tao->data);
+  PetscBool isascii;
+
+  PetscFunctionBegin;
+  PetscCall(PetscObjectTypeCompare((PetscObject)viewer, PETSCVIEWERASCII, &isascii));
+  if (!isascii) PetscFunctionReturn(0);
+  PetscCall(PetscViewerASCIIPushTab(viewer));
+  PetscCall(PetscViewerASCIIPrintf(viewer, "FIRE 2.0: dt_start %g, dt_min %g, dt_max %g, f_inc %g, f_dec %g\n", (double)fire->dt_start, (double)fire->dt_min, (double)fire->dt_max, (double)fire->f_inc, (double)fire->f_dec));
+  PetscCall(PetscViewerASCIIPrintf(viewer, "  alpha_start %g, f_alpha %g, n_delay %" PetscInt_FMT ", n_neg_max %" PetscInt_FMT ", initial_delay %s, max_step %g\n", (double)fire->alpha_start, (double)fire->f_alpha, fire->n_delay, fire->n_neg_max, PetscBools[fire->initial_delay], (double)fire->max_step));
+  PetscCall(PetscViewerASCIIPrintf(viewer, "Last solve: %" PetscInt_FMT " backoffs, %" PetscInt_FMT " displacement-limited steps, final dt %g\n", fire->stats.backoffs, fire->stats.displacement_limited_steps, (double)fire->stats.final_dt));
+  PetscCall(PetscViewerASCIIPopTab(viewer));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode TaoCreate_FIRE(Tao tao)
+{
+  TaoFire *fire;
+
+  PetscFunctionBegin;
+  PetscCall(PetscNew(&fire));
+  fire->dt_max        = 0.015;
+  fire->dt_start      = fire->dt_max / 3.0;
+  fire->dt_min        = 0.02 * fire->dt_max;
+  fire->f_inc         = 1.1;
+  fire->f_dec         = 0.5;
+  fire->alpha_start   = 0.25;
+  fire->f_alpha       = 0.99;
+  fire->max_step      = 0.1;
+  fire->n_delay       = 20;
+  fire->n_neg_max     = 2000;
+  fire->initial_delay = PETSC_TRUE;
+  fire->stats         = FireStats{0, 0, fire->dt_start};
+  tao->data           = fire;
+
+  tao->ops->setup          = TaoSetUp_FIRE;
+  tao->ops->solve          = TaoSolve_FIRE;
+  tao->ops->setfromoptions = TaoSetFromOptions_FIRE;
+  tao->ops->view           = TaoView_FIRE;
+  tao->ops->destroy        = TaoDestroy_FIRE;
+
+  // FIRE takes many cheap iterations and is meant to stop on gatol: override TAO's
+  // defaults unless the user already chose values.
+  if (!tao->max_it_changed) tao->max_it = 1000000;
+  if (!tao->max_funcs_changed) tao->max_funcs = -1;
+  if (!tao->gatol_changed) tao->gatol = 1e-8;
+  if (!tao->grtol_changed) tao->grtol = 0.0;
+  if (!tao->gttol_changed) tao->gttol = 0.0;
+  PetscFunctionReturn(0);
+}
+
+} // namespace
+
+PetscErrorCode RegisterFireTao()
+{
+  PetscFunctionBegin;
+  PetscCall(TaoRegister(kFireType, TaoCreate_FIRE)); // re-registering replaces the entry
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode TaoFireGetStats(Tao tao, FireStats *stats)
+{
+  PetscBool isfire;
+
+  PetscFunctionBegin;
+  PetscCall(PetscObjectTypeCompare((PetscObject)tao, kFireType, &isfire));
+  PetscCheck(isfire, PetscObjectComm((PetscObject)tao), PETSC_ERR_ARG_WRONG, "TaoFireGetStats() needs a Tao of type fire, not %s", ((PetscObject)tao)->type_name ? ((PetscObject)tao)->type_name : "(type not set)");
+  *stats = static_cast<const TaoFire *>(tao->data)->stats;
+  PetscFunctionReturn(0);
+}
+
+} // namespace sf

@@ -1,0 +1,22 @@
+#pragma once
+// FIRE 2.0 minimiser (Guénolé et al., Comput. Mater. Sci. 175, 109584, 2020) as a TAO type:
+// after RegisterFireTao(), select it with TaoSetType(tao, "fire") or -tao_type fire.
+// Options are -tao_fire_*; see docs/fire.md.
+#include <petsctao.h>
+
+namespace sf {
+
+// Registers TAO type "fire" (TaoRegister). Idempotent; call after PetscInitialize.
+PetscErrorCode RegisterFireTao();
+
+// Statistics of the last FIRE solve (for reports).
+struct FireStats {
+  PetscInt backoffs;                   // uphill moves (P <= 0): velocity zeroed, half step undone
+  PetscInt displacement_limited_steps; // steps scaled down to -tao_fire_max_step
+  PetscReal final_dt;                  // time step at the end of the solve
+};
+
+// Statistics of the last TaoSolve; errors if the Tao is not of type "fire".
+PetscErrorCode TaoFireGetStats(Tao tao, FireStats *stats);
+
+} // namespace sf

@@ -1,0 +1,96 @@
+#include "solve/relaxer.hpp"
+
+#include <cmath>
+
+#include "solve/fire.hpp"
+
+namespace sf {
+
+std::string RelaxStats::reason_name() const { return TaoConvergedReasons[reason]; }
+
+Relaxer::~Relaxer()
+{
+  // Destructors cannot propagate PETSc errors; destruction of valid objects does not fail.
+  (void)TaoDestroy(&tao_);
+  (void)MatDestroy(&hessian_);
+  (void)VecDestroy(&x_);
+  (void)VecDestroy(&g_);
+}
+
+PetscErrorCode Relaxer::setup()
+{
+  PetscFunctionBeginUser;
+  PetscCall(RegisterFireTao());
+  PetscCall(energy_.create_vector(&x_));
+  PetscCall(VecDuplicate(x_, &g_));
+  PetscCall(TaoCreate(PETSC_COMM_SELF, &tao_));
+  PetscCall(TaoSetType(tao_, "fire"));
+  PetscCall(TaoSetSolution(tao_, x_));
+  PetscCall(TaoSetObjective(tao_, TaoEnergyObjective, &energy_));
+  PetscCall(TaoSetObjectiveAndGradient(tao_, nullptr, TaoEnergyObjectiveGradient, &energy_));
+  // Defaults before options: the energy criterion imposes no gradient tolerance (as in the
+  // paper); the gradient criterion uses an absolute one only (TAO's relative grtol would
+  // stop early on a badly scaled start). Iteration caps end hopeless solves with a reason.
+  if (spec_.criterion == Criterion::Energy) PetscCall(TaoSetTolerances(tao_, 0.0, 0.0, 0.0));
+  else PetscCall(TaoSetTolerances(tao_, 1e-8, 0.0, 0.0));
+  PetscCall(TaoSetMaximumIterations(tao_, 1000000));
+  PetscCall(TaoSetMaximumFunctionEvaluations(tao_, -1));
+  PetscCall(TaoSetConvergenceTest(tao_, convergence_test, this));
+  PetscCall(TaoSetFromOptions(tao_));
+  PetscBool second_order;
+  PetscCall(PetscObjectTypeCompareAny((PetscObject)tao_, &second_order, TAONLS, TAONTR, TAONTL, TAOBNLS, TAOBNTR, TAOBNTL,
+                                      TAOTRON, ""));
+  if (second_order) {
+    PetscCall(energy_.create_hessian(&hessian_));
+    PetscCall(TaoSetHessian(tao_, hessian_, hessian_, TaoEnergyHessian, &energy_));
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Relaxer::convergence_test(Tao tao, void *ctx)
+{
+  auto *self = static_cast<Relaxer *>(ctx);
+  TaoConvergedReason reason;
+  PetscInt its;
+  PetscFunctionBeginUser;
+  PetscCall(TaoDefaultConvergenceTest(tao, nullptr));
+  PetscCall(TaoGetConvergedReason(tao, &reason));
+  PetscCall(TaoGetIterationNumber(tao, &its));
+  if (reason != TAO_CONTINUE_ITERATING || self->spec_.criterion != Criterion::Energy) PetscFunctionReturn(0);
+  if (its == 0 || its % self->spec_.check_interval != 0) PetscFunctionReturn(0);
+  // Paper's criterion: every check_interval iterations, |dE_FB| < atol or |dE_FB|/|E_FB_prev| < rtol.
+  Vec x;
+  PetscCall(TaoGetSolution(tao, &x));
+  PetscCall(self->energy_.scatter(x));
+  const double e = self->energy_.group_energy(TermGroup::Fiber);
+  const double change = std::fabs(e - self->previous_fiber_energy_);
+  const double prev = std::fabs(self->previous_fiber_energy_);
+  self->previous_fiber_energy_ = e;
+  if (change < self->spec_.energy_atol || (prev > 0 && change / prev < self->spec_.energy_rtol))
+    PetscCall(TaoSetConvergedReason(tao, TAO_CONVERGED_USER));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Relaxer::relax(RelaxStats *stats)
+{
+  PetscLogDouble t0, t1;
+  PetscFunctionBeginUser;
+  PetscCall(PetscTime(&t0));
+  const long evals0 = energy_.evaluations();
+  previous_fiber_energy_ = energy_.group_energy(TermGroup::Fiber);
+  PetscCall(energy_.gather(x_));
+  PetscCall(TaoSolve(tao_));
+  PetscCall(energy_.scatter(x_)); // the last evaluation may have been a rejected trial point
+  PetscCall(PetscTime(&t1));
+  PetscCall(TaoGetConvergedReason(tao_, &stats->reason));
+  PetscCall(TaoGetIterationNumber(tao_, &stats->iterations));
+  PetscReal f;
+  PetscCall(energy_.objective_gradient(x_, &f, g_));
+  PetscCall(VecNorm(g_, NORM_2, &stats->gnorm));
+  stats->energy = f;
+  stats->evaluations = energy_.evaluations() - evals0;
+  stats->seconds = t1 - t0;
+  PetscFunctionReturn(0);
+}
+
+} // namespace sf

@@ -1,0 +1,49 @@
+#pragma once
+// Relaxes an Energy with a TAO solver chosen at run time (-tao_type fire | nls | ntr | bnls
+// | bqnls | lmvm | bncg ...), stopping by the paper's E_FB criterion or by gradient norms.
+#include <petsctao.h>
+
+#include <string>
+
+#include "energy/energy.hpp"
+#include "scene/scene_spec.hpp"
+
+namespace sf {
+
+struct RelaxStats {
+  PetscInt iterations = 0;
+  long evaluations = 0;       // energy evaluations in this solve (objective or gradient)
+  double energy = 0;          // total objective at the solution
+  double gnorm = 0;           // ||grad E|| at the solution
+  TaoConvergedReason reason = TAO_CONTINUE_ITERATING;
+  double seconds = 0;
+  bool converged() const { return reason > 0; }
+  std::string reason_name() const;
+};
+
+class Relaxer {
+public:
+  Relaxer(Energy &energy, const RelaxSpec &spec) : energy_(energy), spec_(spec) {}
+  Relaxer(const Relaxer &) = delete;
+  Relaxer &operator=(const Relaxer &) = delete;
+  ~Relaxer();
+  // Creates the Tao (default type fire) and reads -tao_* options; creates the Hessian only
+  // for solvers that use one.
+  PetscErrorCode setup();
+  // Minimises from the current positions of the energy; leaves the minimiser there.
+  PetscErrorCode relax(RelaxStats *stats);
+  Tao tao() const { return tao_; }
+  bool uses_hessian() const { return hessian_ != nullptr; }
+
+private:
+  static PetscErrorCode convergence_test(Tao tao, void *ctx);
+
+  Energy &energy_;
+  RelaxSpec spec_;
+  Tao tao_ = nullptr;
+  Vec x_ = nullptr, g_ = nullptr;
+  Mat hessian_ = nullptr;
+  double previous_fiber_energy_ = 0;
+};
+
+} // namespace sf

@@ -1,0 +1,7 @@
+find_package(GTest REQUIRED)
+file(GLOB SPHEROFIBER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(spherofiber-tests ${SPHEROFIBER_TEST_SOURCES} gtest_petsc_main.cpp)
+target_link_libraries(spherofiber-tests PRIVATE spherofiber GTest::gtest)
+target_compile_definitions(spherofiber-tests PRIVATE SPHEROFIBER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+include(GoogleTest)
+gtest_discover_tests(spherofiber-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
