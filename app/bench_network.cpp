@@ -1,1 +1,132 @@
-int main() { return 0; }
+// Benchmark of the fiber-network hot paths on the full 32^3 intact network (prints figures;
+// never a test). Options: -bench_evaluations N, -bench_fire_iterations N,
+// -bench_gamma_max G (strain range of the per-step comparison), -bench_steps 0|1,
+// plus the scene options (-network_p, -seed, -network_ordering, ...).
+#include <petsctao.h>
+#include <sys/resource.h>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "core/rng.hpp"
+#include "network/ordering.hpp"
+#include "protocol/shear_run.hpp"
+#include "scene/fiber_scene.hpp"
+#include "solve/fire.hpp"
+#include "solve/relaxer.hpp"
+
+namespace {
+
+double now()
+{
+  PetscLogDouble t;
+  PetscTime(&t);
+  return t;
+}
+
+// Small seeded perturbation so that no kernel sees the special straight-lattice values.
+void perturb(sf::Energy &energy, double amplitude)
+{
+  sf::Rng rng(12345, 99);
+  for (int node : energy.layout().node_of_dof)
+    for (int c = 0; c < 3; ++c) energy.positions()[3 * node + c] += rng.uniform(-amplitude, amplitude);
+}
+
+PetscErrorCode time_kernels(const sf::SceneSpec &spec, PetscInt evaluations)
+{
+  PetscFunctionBeginUser;
+  sf::FiberScene scene = sf::build_fiber_scene(spec, sf::realisation_seed(spec.seed, 0));
+  sf::Energy &energy = *scene.energy;
+  perturb(energy, 0.05);
+  Vec x, g;
+  PetscCall(energy.create_vector(&x));
+  PetscCall(VecDuplicate(x, &g));
+  PetscCall(energy.gather(x));
+  PetscReal f;
+  PetscCall(energy.objective_gradient(x, &f, g)); // warm-up
+  double t0 = now();
+  for (PetscInt i = 0; i < evaluations; ++i) PetscCall(energy.objective_gradient(x, &f, g));
+  const double eval = (now() - t0) / evaluations;
+
+  Mat H;
+  t0 = now();
+  PetscCall(energy.create_hessian(&H));
+  const double pattern = now() - t0;
+  PetscCall(energy.hessian(x, H)); // first assembly fixes the structure
+  const int reps = 20;
+  t0 = now();
+  for (int i = 0; i < reps; ++i) PetscCall(energy.hessian(x, H));
+  const double assembly = (now() - t0) / reps;
+  MatInfo info;
+  PetscCall(MatGetInfo(H, MAT_LOCAL, &info));
+
+  // Incomplete Cholesky of the shifted Hessian: the factorisation the Newton presets use,
+  // whose fill and cost depend on the DOF ordering.
+  PC pc;
+  PetscCall(PCCreate(PETSC_COMM_SELF, &pc));
+  PetscCall(PCSetType(pc, PCICC));
+  PetscCall(PCFactorSetShiftType(pc, MAT_SHIFT_POSITIVE_DEFINITE));
+  PetscCall(PCSetOperators(pc, H, H));
+  t0 = now();
+  PetscCall(PCSetUp(pc));
+  const double icc = now() - t0;
+  PetscCall(PCDestroy(&pc));
+
+  PetscCall(PetscPrintf(PETSC_COMM_SELF,
+                        "ordering %-8s  nodes %d  bonds %d  triplets %zu  dofs %d\n"
+                        "  energy+gradient        %8.4f ms  (%.0f evaluations/s)\n"
+                        "  Hessian pattern+prealloc %6.2f ms, values re-assembled in place %6.2f ms, nnz %.0f\n"
+                        "  ICC(0) factorisation   %8.2f ms\n",
+                        sf::node_ordering_name(sf::parse_node_ordering(spec.network.ordering)), scene.network.num_nodes(),
+                        scene.network.num_bonds(), scene.network.triplets.size(), energy.layout().num_dofs(), 1e3 * eval,
+                        1.0 / eval, 1e3 * pattern, 1e3 * assembly, info.nz_used, 1e3 * icc));
+  PetscCall(MatDestroy(&H));
+  PetscCall(VecDestroy(&x));
+  PetscCall(VecDestroy(&g));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode time_fire_iterations(const sf::SceneSpec &spec, PetscInt iterations)
+{
+  PetscFunctionBeginUser;
+  sf::FiberScene scene = sf::build_fiber_scene(spec, sf::realisation_seed(spec.seed, 0));
+  sf::apply_boundary_shear(scene.network, 0.01, scene.energy->positions());
+  sf::RelaxSpec relax;
+  relax.criterion = sf::Criterion::Gradient;
+  sf::Relaxer relaxer(*scene.energy, relax);
+  PetscCall(relaxer.setup());
+  PetscCall(TaoSetType(relaxer.tao(), "fire"));
+  PetscCall(TaoSetMaximumIterations(relaxer.tao(), iterations));
+  PetscCall(TaoSetTolerances(relaxer.tao(), 0, 0, 0));
+  sf::RelaxStats stats;
+  PetscCall(relaxer.relax(&stats));
+  PetscCall(PetscPrintf(PETSC_COMM_SELF, "  FIRE iteration          %8.4f ms  (%.0f iterations/s over %" PetscInt_FMT ")\n",
+                        1e3 * stats.seconds / stats.iterations, stats.iterations / stats.seconds, stats.iterations));
+  PetscFunctionReturn(0);
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+  PetscCall(PetscInitialize(&argc, &argv, nullptr, "spherofiber network benchmark\n"));
+  PetscCall(sf::RegisterFireTao());
+  PetscInt evaluations = 2000, fire_iterations = 5000;
+  PetscCall(PetscOptionsGetInt(nullptr, nullptr, "-bench_evaluations", &evaluations, nullptr));
+  PetscCall(PetscOptionsGetInt(nullptr, nullptr, "-bench_fire_iterations", &fire_iterations, nullptr));
+  sf::SceneSpec spec;
+  PetscCall(sf::parse_scene_spec(PETSC_COMM_SELF, &spec));
+  sf::validate_scene_spec(spec);
+  PetscCall(PetscPrintf(PETSC_COMM_SELF, "spherofiber benchmark: intact network L = %g, p = %g\n", spec.network.L, spec.network.p));
+  for (const char *ordering : {"natural", "nd", "random"}) {
+    spec.network.ordering = ordering;
+    PetscCall(time_kernels(spec, evaluations));
+    PetscCall(time_fire_iterations(spec, fire_iterations));
+  }
+  rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  PetscCall(PetscPrintf(PETSC_COMM_SELF, "peak memory (max RSS) %.1f MB\n", usage.ru_maxrss / 1024.0));
+  PetscCall(PetscFinalize());
+  return 0;
+}

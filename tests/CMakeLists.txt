@@ -5,3 +5,10 @@ target_link_libraries(spherofiber-tests PRIVATE spherofiber GTest::gtest)
 target_compile_definitions(spherofiber-tests PRIVATE SPHEROFIBER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 include(GoogleTest)
 gtest_discover_tests(spherofiber-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# Command-line behaviour of the main executable: bad input, resume after a kill, ranks.
+foreach(script bad_input resume ranks)
+  add_test(NAME cli.${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}.sh)
+  set_tests_properties(cli.${script} PROPERTIES TIMEOUT 900
+                       ENVIRONMENT "SPHEROFIBER_RUN=$<TARGET_FILE:spherofiber-run>")
+endforeach()

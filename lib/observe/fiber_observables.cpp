@@ -17,7 +17,9 @@ FiberObservables measure_fiber(const FiberScene &scene, const std::vector<double
   const DofLayout &layout = scene.energy->layout();
   double u = 0;
   for (int node : layout.node_of_dof) {
-    Vec3 d = box.delta(load(reference.data(), node), load(x.data(), node));
+    // Positions are never wrapped, so the raw difference is the displacement (a minimum
+    // image would fold displacements beyond L/2 at large strain).
+    Vec3 d = load(x.data(), node) - load(reference.data(), node);
     d.y -= gamma * reference[3 * node + 2];
     u += norm(d);
   }

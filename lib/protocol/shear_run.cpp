@@ -3,6 +3,7 @@
 #include <petsctao.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
@@ -77,7 +78,7 @@ PetscErrorCode run_shear_realization(const SceneSpec &spec, int index, const std
   run.solver = type;
 
   const std::vector<double> strains = shear_strains(spec.shear);
-  bool first = true;
+  bool options_checked = false;
   for (std::size_t k = run.steps.size(); k < strains.size(); ++k) {
     const double gamma = strains[k];
     std::ostringstream context;
@@ -102,15 +103,20 @@ PetscErrorCode run_shear_realization(const SceneSpec &spec, int index, const std
     run.complete = k + 1 == strains.size();
     if (!stats.converged()) ++outcome->unconverged;
 
-    if (first && before_first_write) PetscCall(before_first_write());
-    first = false;
-    write_run_file(outcome->path, run, scene);
     if (spec.progress)
       PetscCall(PetscPrintf(PETSC_COMM_SELF,
                             "[%s] step %3zu/%zu  gamma %.4f  E_FB %.10e  sigma %+.4e  its %7" PetscInt_FMT
                             "  |g| %.2e  %-20s %.2fs\n",
                             outcome->path.c_str(), k, strains.size() - 1, gamma, row.fiber.e_fb, row.fiber.sigma,
                             stats.iterations, stats.gnorm, stats.reason_name().c_str(), stats.seconds));
+    // Nothing is written before a solve that did real work has read the solver options
+    // (a start that is already converged, such as the unstrained lattice, reads few), so a
+    // misspelled option leaves no file behind.
+    if (!options_checked && stats.iterations == 0 && !run.complete) continue;
+    if (!options_checked && before_first_write) PetscCall(before_first_write());
+    options_checked = true;
+    write_run_file(outcome->path, run, scene);
+    if (static_cast<int>(k) == spec.abort_after_step) std::_Exit(137);
   }
   PetscFunctionReturn(0);
 }

@@ -1,5 +1,6 @@
 #include "scene/scene_spec.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -30,6 +31,7 @@ template <class T> void require(bool ok, const char *option, T value, const char
 PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
 {
   PetscInt seed = static_cast<PetscInt>(s->seed), check = s->relax.check_interval;
+  PetscInt abort_step = s->abort_after_step;
   PetscInt count = s->cavities.count, nreal = s->realizations, first = s->first_realization;
   PetscBool resume = s->resume ? PETSC_TRUE : PETSC_FALSE, progress = s->progress ? PETSC_TRUE : PETSC_FALSE;
   const char *criteria[] = {"energy", "gradient"};
@@ -43,6 +45,7 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscCall(get_string(PetscOptionsObject, "-output", "HDF5 output file (one per realisation: -rNNNN is appended when there are several)", &s->output));
   PetscCall(PetscOptionsBool("-resume", "Resume an unfinished output file and skip a finished one (false: start afresh)", "", resume, &resume, nullptr));
   PetscCall(PetscOptionsBool("-progress", "Print one line per strain step", "", progress, &progress, nullptr));
+  PetscCall(PetscOptionsInt("-abort_after_step", "Testing aid: end the process abruptly right after writing this step, as a kill would", "", abort_step, &abort_step, nullptr));
 
   PetscCall(PetscOptionsReal("-box_side", "Box side L (multiple of 4); fixed layers at z = +-(L/2 - 1)", "", s->network.L, &s->network.L, nullptr));
   PetscCall(PetscOptionsReal("-network_p", "Bond retention probability p in (0, 1]", "", s->network.p, &s->network.p, nullptr));
@@ -70,6 +73,7 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   s->first_realization = static_cast<int>(first);
   s->resume = resume;
   s->progress = progress;
+  s->abort_after_step = static_cast<int>(abort_step);
   s->cavities.count = static_cast<int>(count);
   s->relax.check_interval = static_cast<int>(check);
   s->relax.criterion = static_cast<Criterion>(criterion);
@@ -84,7 +88,8 @@ void validate_scene_spec(const SceneSpec &s)
   require(s.network.p > 0 && s.network.p <= 1, "-network_p", s.network.p, "must lie in (0, 1]");
   require(s.network.ks >= 0, "-network_ks", s.network.ks, "a stiffness cannot be negative");
   require(s.network.kb >= 0, "-network_kb", s.network.kb, "a stiffness cannot be negative");
-  require(s.network.L >= 8, "-box_side", s.network.L, "must be at least 8");
+  require(s.network.L >= 8 && std::fmod(s.network.L, 4.0) == 0.0, "-box_side", s.network.L,
+          "must be a multiple of 4 (FCC sites at odd coordinates wrap with period L) and at least 8");
   require(s.cavities.count >= 0, "-cavity_count", s.cavities.count, "cannot be negative");
   if (s.cavities.count > 0) {
     require(s.cavities.radius > 0, "-cavity_radius", s.cavities.radius, "must be positive");

@@ -45,6 +45,7 @@ struct SceneSpec {
   std::string output = "spherofiber.h5";
   bool resume = true;
   bool progress = true;
+  int abort_after_step = -1; // testing aid: terminate abruptly after writing this step
   NetworkSpec network;
   CavitySpec cavities;
   ShearSpec shear;

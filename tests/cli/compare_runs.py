@@ -1,0 +1,19 @@
+"""Exit 0 when two spherofiber run files hold bit-identical steps and configurations."""
+import sys
+
+import h5py
+import numpy as np
+
+a, b = (h5py.File(p, "r") for p in sys.argv[1:3])
+skip = {"wall_seconds"}  # timing differs from run to run
+for name in sorted(a["steps"]):
+    if name in skip:
+        continue
+    x, y = a["steps"][name][()], b["steps"][name][()]
+    if x.shape != y.shape or not np.array_equal(x, y, equal_nan=True):
+        print(f"steps/{name} differs: {x} vs {y}")
+        sys.exit(1)
+for name in ("configuration/latest", "configuration/reference", "network/bonds"):
+    if not np.array_equal(a[name][()], b[name][()]):
+        print(f"{name} differs")
+        sys.exit(1)

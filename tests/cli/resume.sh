@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# A run killed after a step resumes from its own output and gives exactly the numbers of an
+# uninterrupted run; a finished file is skipped; the same seed reproduces the same numbers.
+. "$(dirname "$0")/common.sh"
+COMPARE="/usr/bin/python3 $(dirname "$0")/compare_runs.py"
+
+"$RUN" $SMALL -output "$WORK/full.h5" -seed 5 || fail "uninterrupted run failed"
+"$RUN" $SMALL -output "$WORK/again.h5" -seed 5 || fail "repeated run failed"
+$COMPARE "$WORK/full.h5" "$WORK/again.h5" || fail "same seed, different numbers"
+
+"$RUN" $SMALL -output "$WORK/killed.h5" -seed 5 -abort_after_step 2
+[ $? -ne 0 ] || fail "the simulated kill did not end the process with an error status"
+/usr/bin/python3 -c "import h5py,sys; f=h5py.File(sys.argv[1]); assert f.attrs['complete']==0 and len(f['steps/gamma'])==3" "$WORK/killed.h5" \
+  || fail "killed run did not leave 3 finished steps in an unfinished file"
+"$RUN" $SMALL -output "$WORK/killed.h5" -seed 5 >"$WORK/resume.log" 2>&1 || fail "resumed run failed"
+$COMPARE "$WORK/full.h5" "$WORK/killed.h5" || fail "resumed run differs from the uninterrupted one"
+
+"$RUN" $SMALL -output "$WORK/full.h5" -seed 5 >"$WORK/skip.log" 2>&1 || fail "rerun of a finished file failed"
+grep -q "already complete" "$WORK/skip.log" || fail "a finished file was not skipped"
+
+"$RUN" $SMALL -output "$WORK/other.h5" -seed 6 || fail "run with another seed failed"
+$COMPARE "$WORK/full.h5" "$WORK/other.h5" >/dev/null 2>&1 && fail "another seed gave identical numbers"
+finish
