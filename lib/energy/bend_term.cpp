@@ -1,5 +1,7 @@
 #include "energy/bend_term.hpp"
 
+#include <cmath>
+
 #include "core/error.hpp"
 
 namespace sf {
@@ -42,14 +44,17 @@ double BendTerm::energy_gradient(const Box &box, const double *x, double *g) con
 {
   double e = 0;
   for (const auto &t : triplets_) {
-    const Arms r = arms(box, x, t);
-    const double s = 1.0 + r.c;
+    const Vec3 xj = load(x, t[1]);
+    const Vec3 a = box.delta(xj, load(x, t[0])), b = box.delta(xj, load(x, t[2]));
+    const double aa = dot(a, a), bb = dot(b, b), ab = dot(a, b);
+    // One square root and one division per triplet: inv = 1/(|a||b|), 1/|a|^2 = |b|^2 inv^2.
+    const double inv = 1.0 / std::sqrt(aa * bb);
+    const double s = 1.0 + ab * inv;
     e += s * s;
-    // dc/da = (b/lb - c a/la) / la, dc/db = (a/la - c b/lb) / lb
-    const double ia = 1.0 / r.la, ib = 1.0 / r.lb;
-    const Vec3 ua = ia * r.a, ub = ib * r.b;
-    const Vec3 ga = (k_ * s * ia) * (ub - r.c * ua);
-    const Vec3 gb = (k_ * s * ib) * (ua - r.c * ub);
+    // dc/da = inv b - (ab/aa) inv a, dc/db = inv a - (ab/bb) inv b
+    const double q = k_ * s * inv, inv2 = inv * inv;
+    const Vec3 ga = q * (b - (ab * bb * inv2) * a);
+    const Vec3 gb = q * (a - (ab * aa * inv2) * b);
     add_to(g, t[0], ga);
     add_to(g, t[2], gb);
     add_to(g, t[1], -(ga + gb));
@@ -66,13 +71,10 @@ void BendTerm::coupled_nodes(std::vector<std::array<int, 2>> &pairs) const
   }
 }
 
-PetscErrorCode BendTerm::add_hessian(const Box &box, const double *x, const int *dof, Mat H) const
+void BendTerm::add_hessian(const Box &box, const double *x, HessianSink &sink) const
 {
-  PetscFunctionBeginUser;
-  double block[81];
+  double block[3][3][9]; // block[m][n]: nodes (i, j, k)[m] and [n]
   for (const auto &t : triplets_) {
-    const PetscInt rows[3] = {dof[t[0]], dof[t[1]], dof[t[2]]};
-    if (rows[0] < 0 && rows[1] < 0 && rows[2] < 0) continue;
     const Arms r = arms(box, x, t);
     const double ia = 1.0 / r.la, ib = 1.0 / r.lb, c = r.c, s = 1.0 + c;
     const Vec3 ua = ia * r.a, ub = ib * r.b;
@@ -80,34 +82,30 @@ PetscErrorCode BendTerm::add_hessian(const Box &box, const double *x, const int 
     // Second derivatives of c with respect to the arms (derived in docs/energy.md):
     //   Caa = -(ua ga^T + ga ua^T)/la - c (I - ua ua^T)/la^2
     //   Cab = (I - ub ub^T)/(la lb) - ua gb^T / la
-    double haa[3][3], hab[3][3], hbb[3][3];
     for (int p = 0; p < 3; ++p)
       for (int q = 0; q < 3; ++q) {
         const double id = p == q ? 1.0 : 0.0;
         const double caa = -(ua[p] * ga[q] + ga[p] * ua[q]) * ia - c * (id - ua[p] * ua[q]) * ia * ia;
         const double cbb = -(ub[p] * gb[q] + gb[p] * ub[q]) * ib - c * (id - ub[p] * ub[q]) * ib * ib;
         const double cab = (id - ub[p] * ub[q]) * ia * ib - ua[p] * gb[q] * ia;
-        haa[p][q] = k_ * (ga[p] * ga[q] + s * caa);
-        hbb[p][q] = k_ * (gb[p] * gb[q] + s * cbb);
-        hab[p][q] = k_ * (ga[p] * gb[q] + s * cab);
+        const double cba = (id - ua[p] * ua[q]) * ia * ib - ub[p] * ga[q] * ib;
+        const double aa = k_ * (ga[p] * ga[q] + s * caa), bb = k_ * (gb[p] * gb[q] + s * cbb);
+        const double ab = k_ * (ga[p] * gb[q] + s * cab), ba = k_ * (gb[p] * ga[q] + s * cba);
+        // x_i = x_j + a, x_k = x_j + b: da/dx = (1, -1, 0), db/dx = (0, -1, 1).
+        const int e = 3 * p + q;
+        block[0][0][e] = aa;
+        block[0][2][e] = ab;
+        block[2][0][e] = ba;
+        block[2][2][e] = bb;
+        block[0][1][e] = -(aa + ab);
+        block[1][0][e] = -(aa + ba);
+        block[2][1][e] = -(ba + bb);
+        block[1][2][e] = -(ab + bb);
+        block[1][1][e] = aa + ab + ba + bb;
       }
-    // Nodes (i, j, k) with x_i = x_j + a, x_k = x_j + b: chain rule da/dx = (1, -1, 0), db/dx = (0, -1, 1).
-    for (int p = 0; p < 3; ++p)
-      for (int q = 0; q < 3; ++q) {
-        const double aa = haa[p][q], bb = hbb[p][q], ab = hab[p][q], ba = hab[q][p];
-        block[(0 + p) * 9 + 0 + q] = aa;
-        block[(0 + p) * 9 + 6 + q] = ab;
-        block[(6 + p) * 9 + 0 + q] = ba;
-        block[(6 + p) * 9 + 6 + q] = bb;
-        block[(0 + p) * 9 + 3 + q] = -(aa + ab);
-        block[(3 + p) * 9 + 0 + q] = -(aa + ba);
-        block[(6 + p) * 9 + 3 + q] = -(ba + bb);
-        block[(3 + p) * 9 + 6 + q] = -(ab + bb);
-        block[(3 + p) * 9 + 3 + q] = aa + ab + ba + bb;
-      }
-    PetscCall(MatSetValuesBlocked(H, 3, rows, 3, rows, block, ADD_VALUES));
+    for (int m = 0; m < 3; ++m)
+      for (int n = 0; n < 3; ++n) sink.add(t[m], t[n], block[m][n]);
   }
-  PetscFunctionReturn(0);
 }
 
 } // namespace sf

@@ -13,7 +13,7 @@ public:
   double energy(const Box &box, const double *x) const override;
   double energy_gradient(const Box &box, const double *x, double *g) const override;
   void coupled_nodes(std::vector<std::array<int, 2>> &pairs) const override;
-  PetscErrorCode add_hessian(const Box &box, const double *x, const int *dof, Mat H) const override;
+  void add_hessian(const Box &box, const double *x, HessianSink &sink) const override;
   const std::vector<std::array<int, 3>> &triplets() const { return triplets_; }
 
 private:

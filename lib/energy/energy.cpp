@@ -105,10 +105,9 @@ PetscErrorCode Energy::hessian(Vec X, Mat H)
 {
   PetscFunctionBeginUser;
   PetscCall(scatter(X));
-  PetscCall(MatZeroEntries(H));
-  for (const auto &t : terms_) PetscCall(t->add_hessian(box_, x_.data(), layout_.dof_of_node.data(), H));
-  PetscCall(MatAssemblyBegin(H, MAT_FINAL_ASSEMBLY));
-  PetscCall(MatAssemblyEnd(H, MAT_FINAL_ASSEMBLY));
+  PetscCall(sink_.assemble(H, layout_.dof_of_node.data(), [&](HessianSink &sink) {
+    for (const auto &t : terms_) t->add_hessian(box_, x_.data(), sink);
+  }));
   PetscFunctionReturn(0);
 }
 

@@ -49,6 +49,7 @@ private:
   std::vector<std::unique_ptr<Term>> terms_;
   DofLayout layout_;
   std::vector<double> x_, g_;
+  HessianSink sink_;
   std::string context_ = "set-up";
   long evaluations_ = 0;
 };

@@ -43,28 +43,26 @@ void SpringTerm::coupled_nodes(std::vector<std::array<int, 2>> &pairs) const
   pairs.insert(pairs.end(), pairs_.begin(), pairs_.end());
 }
 
-PetscErrorCode SpringTerm::add_hessian(const Box &box, const double *x, const int *dof, Mat H) const
+void SpringTerm::add_hessian(const Box &box, const double *x, HessianSink &sink) const
 {
-  PetscFunctionBeginUser;
-  double block[36];
+  double kb[9], minus[9];
   for (std::size_t b = 0; b < pairs_.size(); ++b) {
     const int i = pairs_[b][0], j = pairs_[b][1];
-    const PetscInt rows[2] = {dof[i], dof[j]};
-    if (rows[0] < 0 && rows[1] < 0) continue;
     const Vec3 d = box.delta(load(x, i), load(x, j));
     const double l = norm(d);
     const Vec3 u = (1.0 / l) * d;
-    // K = k [u u^T + (1 - l0/l)(I - u u^T)]; blocks +K on the diagonal, -K off it.
+    // K = k [u u^T + (1 - l0/l)(I - u u^T)]; +K on the diagonal blocks, -K off them.
     const double t = 1.0 - rest_[b] / l;
     for (int p = 0; p < 3; ++p)
       for (int q = 0; q < 3; ++q) {
-        const double kpq = k_ * ((1.0 - t) * u[p] * u[q] + (p == q ? t : 0.0));
-        block[p * 6 + q] = block[(p + 3) * 6 + q + 3] = kpq;
-        block[p * 6 + q + 3] = block[(p + 3) * 6 + q] = -kpq;
+        kb[3 * p + q] = k_ * ((1.0 - t) * u[p] * u[q] + (p == q ? t : 0.0));
+        minus[3 * p + q] = -kb[3 * p + q];
       }
-    PetscCall(MatSetValuesBlocked(H, 2, rows, 2, rows, block, ADD_VALUES));
+    sink.add(i, i, kb);
+    sink.add(j, j, kb);
+    sink.add(i, j, minus);
+    sink.add(j, i, minus);
   }
-  PetscFunctionReturn(0);
 }
 
 void SpringTerm::tension_sums(const Box &box, const double *x, double *sum_t, double *sum_tl) const

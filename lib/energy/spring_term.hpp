@@ -15,7 +15,7 @@ public:
   double energy(const Box &box, const double *x) const override;
   double energy_gradient(const Box &box, const double *x, double *g) const override;
   void coupled_nodes(std::vector<std::array<int, 2>> &pairs) const override;
-  PetscErrorCode add_hessian(const Box &box, const double *x, const int *dof, Mat H) const override;
+  void add_hessian(const Box &box, const double *x, HessianSink &sink) const override;
 
   // Sums over springs of the signed axial force T = k (l - l0) and of T l (virial trace).
   void tension_sums(const Box &box, const double *x, double *sum_t, double *sum_tl) const;

@@ -1,13 +1,12 @@
 #pragma once
 // One additive contribution to the composite energy. Terms work on node-indexed, flat
 // coordinate arrays (fixed nodes included); the assembler maps free nodes to DOFs.
-#include <petscmat.h>
-
 #include <array>
 #include <string_view>
 #include <vector>
 
 #include "core/box.hpp"
+#include "energy/hessian_sink.hpp"
 
 namespace sf {
 
@@ -24,9 +23,8 @@ public:
   virtual double energy_gradient(const Box &box, const double *x, double *g) const = 0;
   // Node pairs whose Hessian block can be non-zero (each unordered pair once, i != j).
   virtual void coupled_nodes(std::vector<std::array<int, 2>> &pairs) const = 0;
-  // Adds the Hessian; dof[node] is the node's block row, or -1 for a node that is not a
-  // degree of freedom (PETSc ignores negative indices).
-  virtual PetscErrorCode add_hessian(const Box &box, const double *x, const int *dof, Mat H) const = 0;
+  // Emits the Hessian as 3x3 node blocks, in the same order on every call for one topology.
+  virtual void add_hessian(const Box &box, const double *x, HessianSink &sink) const = 0;
 };
 
 } // namespace sf

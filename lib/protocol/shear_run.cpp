@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "core/rng.hpp"
+#include "network/lammps_io.hpp"
 #include "observe/run_file.hpp"
 #include "scene/fiber_scene.hpp"
 #include "solve/relaxer.hpp"
@@ -113,7 +114,11 @@ PetscErrorCode run_shear_realization(const SceneSpec &spec, int index, const std
     // (a start that is already converged, such as the unstrained lattice, reads few), so a
     // misspelled option leaves no file behind.
     if (!options_checked && stats.iterations == 0 && !run.complete) continue;
-    if (!options_checked && before_first_write) PetscCall(before_first_write());
+    if (!options_checked) {
+      if (before_first_write) PetscCall(before_first_write());
+      if (!spec.network.write_lammps.empty())
+        write_lammps_data(scene.network, {spec.network.ks, spec.network.kb}, spec.network.write_lammps);
+    }
     options_checked = true;
     write_run_file(outcome->path, run, scene);
     if (static_cast<int>(k) == spec.abort_after_step) std::_Exit(137);
