@@ -40,8 +40,10 @@ double BendTerm::energy(const Box &box, const double *x) const
   return 0.5 * k_ * e;
 }
 
-double BendTerm::energy_gradient(const Box &box, const double *x, double *g) const
+double BendTerm::energy_gradient(const Box &box_ref, const double *__restrict x, double *__restrict g) const
 {
+  const Box box = box_ref; // local copies stay in registers (g aliases nothing)
+  const double k = k_;
   double e = 0;
   for (const auto &t : triplets_) {
     const Vec3 xj = load(x, t[1]);
@@ -52,14 +54,14 @@ double BendTerm::energy_gradient(const Box &box, const double *x, double *g) con
     const double s = 1.0 + ab * inv;
     e += s * s;
     // dc/da = inv b - (ab/aa) inv a, dc/db = inv a - (ab/bb) inv b
-    const double q = k_ * s * inv, inv2 = inv * inv;
+    const double q = k * s * inv, inv2 = inv * inv;
     const Vec3 ga = q * (b - (ab * bb * inv2) * a);
     const Vec3 gb = q * (a - (ab * aa * inv2) * b);
     add_to(g, t[0], ga);
     add_to(g, t[2], gb);
     add_to(g, t[1], -(ga + gb));
   }
-  return 0.5 * k_ * e;
+  return 0.5 * k * e;
 }
 
 void BendTerm::coupled_nodes(std::vector<std::array<int, 2>> &pairs) const

@@ -1,5 +1,7 @@
 #include "energy/spring_term.hpp"
 
+#include <cmath>
+
 #include "core/error.hpp"
 
 namespace sf {
@@ -22,20 +24,26 @@ double SpringTerm::energy(const Box &box, const double *x) const
   return 0.5 * k_ * e;
 }
 
-double SpringTerm::energy_gradient(const Box &box, const double *x, double *g) const
+double SpringTerm::energy_gradient(const Box &box_ref, const double *__restrict x, double *__restrict g) const
 {
+  // Local copies: g may alias nothing, so the loop keeps these in registers.
+  const Box box = box_ref;
+  const double k = k_;
+  const double *rest = rest_.data();
+  const std::array<int, 2> *pairs = pairs_.data();
+  const std::size_t n = pairs_.size();
   double e = 0;
-  for (std::size_t b = 0; b < pairs_.size(); ++b) {
-    const int i = pairs_[b][0], j = pairs_[b][1];
+  for (std::size_t b = 0; b < n; ++b) {
+    const int i = pairs[b][0], j = pairs[b][1];
     const Vec3 d = box.delta(load(x, i), load(x, j));
-    const double l = norm(d);
-    const double s = l - rest_[b];
+    const double l = std::sqrt(dot(d, d));
+    const double s = l - rest[b];
     e += s * s;
-    const Vec3 f = (k_ * s / l) * d; // dE/dx_j
+    const Vec3 f = (k * s / l) * d; // dE/dx_j
     add_to(g, j, f);
     add_to(g, i, -f);
   }
-  return 0.5 * k_ * e;
+  return 0.5 * k * e;
 }
 
 void SpringTerm::coupled_nodes(std::vector<std::array<int, 2>> &pairs) const
