@@ -108,6 +108,7 @@ PetscErrorCode Energy::hessian(Vec X, Mat H)
   PetscCall(sink_.assemble(H, layout_.dof_of_node.data(), [&](HessianSink &sink) {
     for (const auto &t : terms_) t->add_hessian(box_, x_.data(), sink);
   }));
+  if (hessian_shift_ != 0) PetscCall(MatShift(H, hessian_shift_));
   PetscFunctionReturn(0);
 }
 

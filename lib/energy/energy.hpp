@@ -40,6 +40,8 @@ public:
   double group_energy(TermGroup group) const;
   double term_energy(std::string_view name) const;
   void set_context(std::string context) { context_ = std::move(context); }
+  // Adds mu I to every assembled Hessian (regularises exact zero modes for factorisations).
+  void set_hessian_shift(double mu) { hessian_shift_ = mu; }
   long evaluations() const { return evaluations_; }
 
 private:
@@ -50,6 +52,7 @@ private:
   DofLayout layout_;
   std::vector<double> x_, g_;
   HessianSink sink_;
+  double hessian_shift_ = 0;
   std::string context_ = "set-up";
   long evaluations_ = 0;
 };

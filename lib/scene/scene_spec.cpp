@@ -65,6 +65,10 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscCall(PetscOptionsInt("-relax_check_interval", "Iterations between E_FB checks of the energy criterion", "", check, &check, nullptr));
   PetscCall(PetscOptionsReal("-relax_energy_atol", "Energy criterion: |Delta E_FB| below this (E_0 units)", "", s->relax.energy_atol, &s->relax.energy_atol, nullptr));
   PetscCall(PetscOptionsReal("-relax_energy_rtol", "Energy criterion: or |Delta E_FB|/|E_FB| below this", "", s->relax.energy_rtol, &s->relax.energy_rtol, nullptr));
+  PetscCall(PetscOptionsReal("-hessian_shift", "Add mu I to the Hessian of second-order solvers (regularises zero modes for direct factorisations)", "", s->relax.hessian_shift, &s->relax.hessian_shift, nullptr));
+  PetscBool polish = s->relax.polish ? PETSC_TRUE : PETSC_FALSE;
+  PetscCall(PetscOptionsBool("-relax_polish", "After the first solver, polish with a second one configured by -polish_tao_* (default nls, gatol 1e-8)", "", polish, &polish, nullptr));
+  s->relax.polish = polish;
   PetscOptionsEnd();
 
   require(seed >= 0, "-seed", seed, "must be non-negative");
@@ -103,6 +107,7 @@ void validate_scene_spec(const SceneSpec &s)
   require(s.shear.gamma_max >= 0, "-shear_gamma_max", s.shear.gamma_max, "cannot be negative");
   require(s.relax.check_interval >= 1, "-relax_check_interval", s.relax.check_interval, "must be at least 1");
   require(s.relax.energy_atol >= 0, "-relax_energy_atol", s.relax.energy_atol, "cannot be negative");
+  require(s.relax.hessian_shift >= 0, "-hessian_shift", s.relax.hessian_shift, "cannot be negative");
   require(s.relax.energy_rtol >= 0, "-relax_energy_rtol", s.relax.energy_rtol, "cannot be negative");
 }
 

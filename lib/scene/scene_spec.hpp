@@ -35,6 +35,8 @@ struct RelaxSpec {
   int check_interval = 1000;  // paper: E_FB criterion assessed every 1000 iterations
   double energy_atol = 1e-5;  // |dE_FB| < atol
   double energy_rtol = 1e-3;  // or |dE_FB| / |E_FB_prev| < rtol
+  double hessian_shift = 0;   // mu added to the Hessian diagonal (second-order solvers)
+  bool polish = false;        // run a second solver (-polish_tao_*) after the first
 };
 
 struct SceneSpec {

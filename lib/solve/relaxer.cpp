@@ -12,9 +12,39 @@ Relaxer::~Relaxer()
 {
   // Destructors cannot propagate PETSc errors; destruction of valid objects does not fail.
   (void)TaoDestroy(&tao_);
+  (void)TaoDestroy(&polish_);
   (void)MatDestroy(&hessian_);
   (void)VecDestroy(&x_);
   (void)VecDestroy(&g_);
+}
+
+PetscErrorCode Relaxer::create_tao(const char *prefix, const char *default_type, Tao *tao)
+{
+  PetscFunctionBeginUser;
+  PetscCall(TaoCreate(PETSC_COMM_SELF, tao));
+  PetscCall(TaoSetOptionsPrefix(*tao, prefix));
+  PetscCall(TaoSetType(*tao, default_type));
+  PetscCall(TaoSetSolution(*tao, x_));
+  PetscCall(TaoSetObjective(*tao, TaoEnergyObjective, &energy_));
+  PetscCall(TaoSetObjectiveAndGradient(*tao, nullptr, TaoEnergyObjectiveGradient, &energy_));
+  PetscCall(TaoSetMaximumIterations(*tao, 1000000));
+  PetscCall(TaoSetMaximumFunctionEvaluations(*tao, -1));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Relaxer::attach_hessian_if_used(Tao tao)
+{
+  PetscBool second_order;
+  PetscFunctionBeginUser;
+  PetscCall(PetscObjectTypeCompareAny((PetscObject)tao, &second_order, TAONLS, TAONTR, TAONTL, TAOBNLS, TAOBNTR, TAOBNTL,
+                                      TAOTRON, ""));
+  if (!second_order) PetscFunctionReturn(0);
+  if (!hessian_) {
+    energy_.set_hessian_shift(spec_.hessian_shift);
+    PetscCall(energy_.create_hessian(&hessian_));
+  }
+  PetscCall(TaoSetHessian(tao, hessian_, hessian_, TaoEnergyHessian, &energy_));
+  PetscFunctionReturn(0);
 }
 
 PetscErrorCode Relaxer::setup()
@@ -23,26 +53,23 @@ PetscErrorCode Relaxer::setup()
   PetscCall(RegisterFireTao());
   PetscCall(energy_.create_vector(&x_));
   PetscCall(VecDuplicate(x_, &g_));
-  PetscCall(TaoCreate(PETSC_COMM_SELF, &tao_));
-  PetscCall(TaoSetType(tao_, "fire"));
-  PetscCall(TaoSetSolution(tao_, x_));
-  PetscCall(TaoSetObjective(tao_, TaoEnergyObjective, &energy_));
-  PetscCall(TaoSetObjectiveAndGradient(tao_, nullptr, TaoEnergyObjectiveGradient, &energy_));
+  PetscCall(create_tao(nullptr, "fire", &tao_));
   // Defaults before options: the energy criterion imposes no gradient tolerance (as in the
   // paper); the gradient criterion uses an absolute one only (TAO's relative grtol would
   // stop early on a badly scaled start). Iteration caps end hopeless solves with a reason.
   if (spec_.criterion == Criterion::Energy) PetscCall(TaoSetTolerances(tao_, 0.0, 0.0, 0.0));
   else PetscCall(TaoSetTolerances(tao_, 1e-8, 0.0, 0.0));
-  PetscCall(TaoSetMaximumIterations(tao_, 1000000));
-  PetscCall(TaoSetMaximumFunctionEvaluations(tao_, -1));
   PetscCall(TaoSetConvergenceTest(tao_, convergence_test, this));
   PetscCall(TaoSetFromOptions(tao_));
-  PetscBool second_order;
-  PetscCall(PetscObjectTypeCompareAny((PetscObject)tao_, &second_order, TAONLS, TAONTR, TAONTL, TAOBNLS, TAOBNTR, TAOBNTL,
-                                      TAOTRON, ""));
-  if (second_order) {
-    PetscCall(energy_.create_hessian(&hessian_));
-    PetscCall(TaoSetHessian(tao_, hessian_, hessian_, TaoEnergyHessian, &energy_));
+  PetscCall(attach_hessian_if_used(tao_));
+  if (spec_.polish) {
+    // Second stage from the first stage's result, options prefixed -polish_ (e.g.
+    // -polish_tao_type nls): a Newton polish of a state that a first-order method brought
+    // near a minimum, where the Hessian is (nearly) positive semi-definite.
+    PetscCall(create_tao("polish_", TAONLS, &polish_));
+    PetscCall(TaoSetTolerances(polish_, 1e-8, 0.0, 0.0));
+    PetscCall(TaoSetFromOptions(polish_));
+    PetscCall(attach_hessian_if_used(polish_));
   }
   PetscFunctionReturn(0);
 }
@@ -80,10 +107,17 @@ PetscErrorCode Relaxer::relax(RelaxStats *stats)
   previous_fiber_energy_ = energy_.group_energy(TermGroup::Fiber);
   PetscCall(energy_.gather(x_));
   PetscCall(TaoSolve(tao_));
-  PetscCall(energy_.scatter(x_)); // the last evaluation may have been a rejected trial point
-  PetscCall(PetscTime(&t1));
   PetscCall(TaoGetConvergedReason(tao_, &stats->reason));
   PetscCall(TaoGetIterationNumber(tao_, &stats->iterations));
+  if (polish_) {
+    PetscInt its;
+    PetscCall(TaoSolve(polish_));
+    PetscCall(TaoGetConvergedReason(polish_, &stats->reason));
+    PetscCall(TaoGetIterationNumber(polish_, &its));
+    stats->polish_iterations = its;
+  }
+  PetscCall(energy_.scatter(x_)); // the last evaluation may have been a rejected trial point
+  PetscCall(PetscTime(&t1));
   PetscReal f;
   PetscCall(energy_.objective_gradient(x_, &f, g_));
   PetscCall(VecNorm(g_, NORM_2, &stats->gnorm));

@@ -11,7 +11,8 @@
 namespace sf {
 
 struct RelaxStats {
-  PetscInt iterations = 0;
+  PetscInt iterations = 0;        // first stage
+  PetscInt polish_iterations = 0; // second (polish) stage, if any
   long evaluations = 0;       // energy evaluations in this solve (objective or gradient)
   double energy = 0;          // total objective at the solution
   double gnorm = 0;           // ||grad E|| at the solution
@@ -37,10 +38,12 @@ public:
 
 private:
   static PetscErrorCode convergence_test(Tao tao, void *ctx);
+  PetscErrorCode create_tao(const char *prefix, const char *default_type, Tao *tao);
+  PetscErrorCode attach_hessian_if_used(Tao tao);
 
   Energy &energy_;
   RelaxSpec spec_;
-  Tao tao_ = nullptr;
+  Tao tao_ = nullptr, polish_ = nullptr;
   Vec x_ = nullptr, g_ = nullptr;
   Mat hessian_ = nullptr;
   double previous_fiber_energy_ = 0;
