@@ -44,7 +44,7 @@ static PetscErrorCode check_unused_options(bool fatal)
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode run(int *status)
+static PetscErrorCode run()
 {
   PetscMPIInt rank, size;
   PetscFunctionBeginUser;
@@ -65,7 +65,6 @@ static PetscErrorCode run(int *status)
   }
   sf::validate_scene_spec(spec);
 
-  int failed = 0;
   bool checked = false;
   for (int index = spec.first_realization + rank; index < spec.first_realization + spec.realizations; index += size) {
     sf::RealizationOutcome outcome;
@@ -80,10 +79,7 @@ static PetscErrorCode run(int *status)
     else if (outcome.unconverged)
       PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%s] finished; %d step(s) stopped without converging (see /steps/reason)\n",
                             outcome.path.c_str(), outcome.unconverged));
-    failed += outcome.unconverged > 0;
   }
-  (void)failed;
-  *status = 0;
   PetscFunctionReturn(0);
 }
 
@@ -92,7 +88,7 @@ int main(int argc, char **argv)
   PetscCall(PetscInitialize(&argc, &argv, nullptr, help));
   int status = 0;
   try {
-    PetscCall(run(&status));
+    PetscCall(run());
   } catch (const std::exception &e) {
     PetscCall(PetscFPrintf(PETSC_COMM_SELF, stderr, "spherofiber-run: error: %s\n", e.what()));
     status = 1;

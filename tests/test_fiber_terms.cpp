@@ -559,26 +559,6 @@ TEST(FiberTerms, BentTripletEnergy)
   }
 }
 
-// A hand-built scene from a network (same construction as build_fiber_scene, no renumbering).
-FiberScene scene_from(FiberNetwork net, double ks, double kb)
-{
-  FiberScene scene;
-  scene.network = std::move(net);
-  const FiberNetwork &n = scene.network;
-  std::vector<std::uint8_t> used(n.num_nodes(), 0);
-  for (const auto &b : n.bonds) used[b[0]] = used[b[1]] = 1;
-  auto stretch = std::make_unique<SpringTerm>("FiberStretch", TermGroup::Fiber, n.bonds, ks,
-                                              std::vector<double>(n.bonds.size(), n.rest_length));
-  auto bend = std::make_unique<BendTerm>(n.triplets, kb);
-  scene.stretch = stretch.get();
-  scene.bend = bend.get();
-  std::vector<std::unique_ptr<Term>> terms;
-  terms.push_back(std::move(stretch));
-  terms.push_back(std::move(bend));
-  scene.energy = std::make_unique<Energy>(n.box, std::move(terms), make_dof_layout(n.fixed, used),
-                                          scene.reference_positions());
-  return scene;
-}
 
 TEST(FiberTerms, AffineShearOfStraightFiber)
 {
@@ -598,7 +578,7 @@ TEST(FiberTerms, AffineShearOfStraightFiber)
     if (m > 0) net.bonds.push_back({m - 1, m});
     if (m > 0 && m < n) net.triplets.push_back({m - 1, m, m + 1});
   }
-  const FiberScene scene = scene_from(net, ks, kb);
+  const FiberScene scene = make_fiber_scene(net, ks, kb);
   const std::vector<double> ref = scene.reference_positions();
   EXPECT_EQ(scene.energy->layout().num_blocks(), n - 1);
   for (double gamma : {0.0, 0.05, 0.3, 0.5, -0.2}) {

@@ -82,26 +82,6 @@ TEST(Modulus, ApparentModulusOfQuadraticEnergy)
   EXPECT_NEAR(G[n], a * (0.05 + 0.045) / (V * 0.05), 1e-12 * last); // = 3.5185e-4 vs 2a/V = 3.7037e-4
 }
 
-// A hand-built scene around a network (same construction as build_fiber_scene, no renumbering).
-FiberScene scene_from(FiberNetwork net, double ks, double kb)
-{
-  FiberScene scene;
-  scene.network = std::move(net);
-  const FiberNetwork &n = scene.network;
-  std::vector<std::uint8_t> used(n.num_nodes(), 0);
-  for (const auto &b : n.bonds) used[b[0]] = used[b[1]] = 1;
-  auto stretch = std::make_unique<SpringTerm>("FiberStretch", TermGroup::Fiber, n.bonds, ks,
-                                              std::vector<double>(n.bonds.size(), n.rest_length));
-  auto bend = std::make_unique<BendTerm>(n.triplets, kb);
-  scene.stretch = stretch.get();
-  scene.bend = bend.get();
-  std::vector<std::unique_ptr<Term>> terms;
-  terms.push_back(std::move(stretch));
-  terms.push_back(std::move(bend));
-  scene.energy = std::make_unique<Energy>(n.box, std::move(terms), make_dof_layout(n.fixed, used),
-                                          scene.reference_positions());
-  return scene;
-}
 
 TEST(FiberObservables, SingleBondStress)
 {
@@ -123,7 +103,7 @@ TEST(FiberObservables, SingleBondStress)
       net.fixed = {0, 0};
       net.cavity_boundary = {0, 0};
       net.bonds = {{0, 1}};
-      const FiberScene scene = scene_from(net, ks, 0.001);
+      const FiberScene scene = make_fiber_scene(net, ks, 0.001);
       ASSERT_EQ(scene.network.box.norm_volume(), V);
       const std::vector<double> x = scene.reference_positions();
       const FiberObservables o = measure_fiber(scene, x, x, 0.0);

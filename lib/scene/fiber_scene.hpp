@@ -20,6 +20,9 @@ struct FiberScene {
   std::vector<double> reference_positions() const; // node-indexed, unsheared
 };
 
+// The scene of a given network (used as is: no cavities carved, no renumbering).
+FiberScene make_fiber_scene(FiberNetwork network, double ks, double kb);
+
 // Builds the scene of one realisation (seed = realisation seed): the same seed gives the
 // same network whether cavities are carved or not, so matched scenes share it.
 FiberScene build_fiber_scene(const SceneSpec &spec, std::uint64_t seed);
