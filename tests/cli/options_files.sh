@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Every scene options file, alone and combined with every solver preset, is accepted: no
+# unknown or unused option, a completed gamma = 0 step and a readable output file.
+. "$(dirname "$0")/common.sh"
+top=$(cd "$(dirname "$0")/../.." && pwd)
+cd "$top"
+for scene in options/intact.opts options/voided-1xR4.77.opts options/voided-8xR3.opts options/default.opts; do
+  for preset in "" options/solver-*.opts; do
+    name=$(basename "$scene" .opts)${preset:+-$(basename "$preset" .opts)}
+    "$RUN" -options_file "$scene" ${preset:+-options_file "$preset"} -shear_gamma_max 0 -progress 0 \
+      -output "$WORK/$name.h5" >"$WORK/$name.log" 2>&1 || { fail "$name rejected:"; tail -3 "$WORK/$name.log"; continue; }
+    /usr/bin/python3 -c "import h5py,sys; assert h5py.File(sys.argv[1]).attrs['complete'] == 1" "$WORK/$name.h5" \
+      || fail "$name: no complete output"
+  done
+done
+for wrapper in options/*-newton.opts; do
+  "$RUN" -options_file "$wrapper" -shear_gamma_max 0 -progress 0 -output "$WORK/w.h5" -resume 0 >"$WORK/w.log" 2>&1 \
+    || { fail "$wrapper rejected:"; tail -3 "$WORK/w.log"; }
+done
+finish
