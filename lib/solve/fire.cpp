@@ -37,37 +37,80 @@ PetscErrorCode NodeBlock(Vec x, PetscInt *block)
   PetscFunctionReturn(0);
 }
 
-// Largest Euclidean norm over the nodes (groups of `block` entries) of dx.
-PetscErrorCode MaxNodeNorm(Vec dx, PetscInt block, PetscReal *max)
+// f, |grad f| and grad f . v at the current solution (one pass over g for both); an Inf/NaN
+// in f or the gradient stops with TAO_DIVERGED_NAN.
+PetscErrorCode Evaluate(Tao tao, Vec v, PetscReal *f, PetscReal *gnorm, PetscReal *gv)
 {
-  const PetscScalar *a;
-  PetscInt n;
-  PetscReal local = 0.0;
+  PetscScalar dot;
+  PetscReal gg;
 
-  PetscFunctionBegin;
-  PetscCall(VecGetLocalSize(dx, &n));
-  PetscCall(VecGetArrayRead(dx, &a));
-  for (PetscInt i = 0; i < n; i += block) {
-    PetscReal s = 0.0;
-    for (PetscInt j = 0; j < block; ++j) s += PetscRealPart(a[i + j] * PetscConj(a[i + j]));
-    local = PetscMax(local, s);
-  }
-  PetscCall(VecRestoreArrayRead(dx, &a));
-  local = PetscSqrtReal(local);
-  PetscCallMPI(MPI_Allreduce(&local, max, 1, MPIU_REAL, MPIU_MAX, PetscObjectComm((PetscObject)dx)));
-  PetscFunctionReturn(0);
-}
-
-// f and |grad f| at the current solution; an Inf/NaN in either stops with TAO_DIVERGED_NAN.
-PetscErrorCode Evaluate(Tao tao, PetscReal *f, PetscReal *gnorm)
-{
   PetscFunctionBegin;
   PetscCall(TaoComputeObjectiveAndGradient(tao, tao->solution, f, tao->gradient));
-  PetscCall(VecNorm(tao->gradient, NORM_2, gnorm));
+  PetscCall(VecDotNorm2(v, tao->gradient, &dot, &gg));
+  *gnorm = PetscSqrtReal(gg);
+  *gv = PetscRealPart(dot);
   if (PetscIsInfOrNanReal(*f) || PetscIsInfOrNanReal(*gnorm)) {
     PetscCall(PetscInfo(tao, "FIRE: objective or gradient is Inf or NaN\n"));
     tao->reason = TAO_DIVERGED_NAN;
   }
+  PetscFunctionReturn(0);
+}
+
+// Semi-implicit Euler velocity update in one pass: on an uphill step the half-step undo
+// dx = -dt v / 2 is recorded and v restarts from 0; then v -= dt g. Returns |v|.
+PetscErrorCode VelocityPass(Vec g, Vec v, Vec dx, PetscReal dt, PetscBool uphill, PetscReal *vnorm)
+{
+  const PetscScalar *ga;
+  PetscScalar *va, *da;
+  PetscInt n;
+  PetscReal local = 0.0;
+
+  PetscFunctionBegin;
+  PetscCall(VecGetLocalSize(v, &n));
+  PetscCall(VecGetArrayRead(g, &ga));
+  PetscCall(VecGetArray(v, &va));
+  PetscCall(VecGetArrayWrite(dx, &da));
+  for (PetscInt i = 0; i < n; ++i) {
+    da[i] = uphill ? -0.5 * dt * va[i] : 0.0;
+    va[i] = (uphill ? 0.0 : va[i]) - dt * ga[i];
+    local += PetscRealPart(va[i] * PetscConj(va[i]));
+  }
+  PetscCall(VecRestoreArrayWrite(dx, &da));
+  PetscCall(VecRestoreArray(v, &va));
+  PetscCall(VecRestoreArrayRead(g, &ga));
+  PetscCallMPI(MPI_Allreduce(&local, vnorm, 1, MPIU_REAL, MPIU_SUM, PetscObjectComm((PetscObject)v)));
+  *vnorm = PetscSqrtReal(*vnorm);
+  PetscFunctionReturn(0);
+}
+
+// FIRE mixing v = (1 - alpha) v - mix g (mix = alpha |v|/|g|) and the step dx += dt v in one
+// pass; returns the largest per-node norm of dx (nodes = groups of `block` entries).
+PetscErrorCode MixingPass(Vec g, Vec v, Vec dx, PetscReal dt, PetscReal alpha, PetscReal mix, PetscInt block, PetscReal *max)
+{
+  const PetscScalar *ga;
+  PetscScalar *va, *da;
+  PetscInt n;
+  PetscReal local = 0.0;
+
+  PetscFunctionBegin;
+  PetscCall(VecGetLocalSize(v, &n));
+  PetscCall(VecGetArrayRead(g, &ga));
+  PetscCall(VecGetArray(v, &va));
+  PetscCall(VecGetArray(dx, &da));
+  for (PetscInt i = 0; i < n; i += block) {
+    PetscReal s = 0.0;
+    for (PetscInt j = i; j < i + block; ++j) {
+      va[j] = (1.0 - alpha) * va[j] - mix * ga[j];
+      da[j] += dt * va[j];
+      s += PetscRealPart(da[j] * PetscConj(da[j]));
+    }
+    local = PetscMax(local, s);
+  }
+  PetscCall(VecRestoreArray(dx, &da));
+  PetscCall(VecRestoreArray(v, &va));
+  PetscCall(VecRestoreArrayRead(g, &ga));
+  local = PetscSqrtReal(local);
+  PetscCallMPI(MPI_Allreduce(&local, max, 1, MPIU_REAL, MPIU_MAX, PetscObjectComm((PetscObject)v)));
   PetscFunctionReturn(0);
 }
 
@@ -85,7 +128,7 @@ PetscErrorCode TaoSolve_FIRE(Tao tao)
 {
   TaoFire *fire = static_cast<TaoFire *>(tao->data);
   Vec x = tao->solution, g = tao->gradient, dx = tao->stepdirection, v = fire->v;
-  PetscReal f, gnorm, dt = fire->dt_start, alpha = fire->alpha_start;
+  PetscReal f, gnorm, gv, dt = fire->dt_start, alpha = fire->alpha_start;
   PetscInt npos = 0, nneg = 0, block;
 
   PetscFunctionBegin;
@@ -95,23 +138,21 @@ PetscErrorCode TaoSolve_FIRE(Tao tao)
   PetscCall(VecZeroEntries(v));
 
   tao->reason = TAO_CONTINUE_ITERATING;
-  PetscCall(Evaluate(tao, &f, &gnorm));
+  PetscCall(Evaluate(tao, v, &f, &gnorm, &gv));
   if (tao->reason == TAO_CONTINUE_ITERATING) PetscCall(Report(tao, f, gnorm, 0.0));
 
   while (tao->reason == TAO_CONTINUE_ITERATING) {
     // The hook may change the objective (or stop the solve): re-evaluate so F matches it.
     if (tao->ops->update) {
       PetscCall((*tao->ops->update)(tao, tao->niter, tao->user_update));
-      PetscCall(Evaluate(tao, &f, &gnorm));
+      PetscCall(Evaluate(tao, v, &f, &gnorm, &gv));
       if (tao->reason != TAO_CONTINUE_ITERATING) break;
     }
 
-    // Power test; skipped on the first iteration, where v = 0 and there is nothing to test.
-    PetscCall(VecZeroEntries(dx));
+    // Power test P = F.v = -g.v; skipped on the first iteration, where v = 0.
+    PetscBool uphill = PETSC_FALSE;
     if (tao->niter > 0) {
-      PetscScalar gv;
-      PetscCall(VecDot(g, v, &gv));
-      if (-PetscRealPart(gv) > 0.0) { // P = F.v > 0: downhill, accelerate after n_delay steps
+      if (-gv > 0.0) { // downhill: accelerate after n_delay steps
         ++npos;
         nneg = 0;
         if (npos > fire->n_delay) {
@@ -130,23 +171,17 @@ PetscErrorCode TaoSolve_FIRE(Tao tao)
           if (dt * fire->f_dec >= fire->dt_min) dt *= fire->f_dec;
           alpha = fire->alpha_start;
         }
-        PetscCall(VecAXPY(dx, -0.5 * dt, v));
-        PetscCall(VecZeroEntries(v));
+        uphill = PETSC_TRUE;
       }
     }
 
     // Semi-implicit Euler: v += dt F, then mix v towards F: v = (1-alpha) v + alpha |v| F/|F|.
-    PetscCall(VecAXPY(v, -dt, g));
-    if (gnorm > 0.0) {
-      PetscReal vnorm;
-      PetscCall(VecNorm(v, NORM_2, &vnorm));
-      PetscCall(VecAXPBY(v, -alpha * vnorm / gnorm, 1.0 - alpha, g));
-    }
-    PetscCall(VecAXPY(dx, dt, v));
+    PetscReal vnorm, step;
+    PetscCall(VelocityPass(g, v, dx, dt, uphill, &vnorm));
+    const PetscReal mix = gnorm > 0.0 ? alpha * vnorm / gnorm : 0.0;
+    PetscCall(MixingPass(g, v, dx, dt, gnorm > 0.0 ? alpha : 0.0, mix, block, &step));
 
     // Safeguard: no node moves more than max_step in one iteration (backtrack included).
-    PetscReal step;
-    PetscCall(MaxNodeNorm(dx, block, &step));
     if (step > fire->max_step) {
       const PetscReal s = fire->max_step / step;
       PetscCall(VecScale(dx, s));
@@ -156,7 +191,7 @@ PetscErrorCode TaoSolve_FIRE(Tao tao)
     }
     PetscCall(VecAXPY(x, 1.0, dx));
 
-    PetscCall(Evaluate(tao, &f, &gnorm));
+    PetscCall(Evaluate(tao, v, &f, &gnorm, &gv));
     ++tao->niter;
     if (tao->reason == TAO_CONTINUE_ITERATING) PetscCall(Report(tao, f, gnorm, step));
   }
