@@ -17,4 +17,9 @@ for wrapper in options/*-newton.opts; do
   "$RUN" -options_file "$wrapper" -shear_gamma_max 0 -progress 0 -output "$WORK/w.h5" -resume 0 >"$WORK/w.log" 2>&1 \
     || { fail "$wrapper rejected:"; tail -3 "$WORK/w.log"; }
 done
+# The same options as YAML (PETSc's -options_file_yaml).
+printf 'box_side: 12\nnetwork_p: 0.8\nshear_gamma_max: 0.01\nprogress: false\n' >"$WORK/scene.yaml"
+"$RUN" -options_file_yaml "$WORK/scene.yaml" -output "$WORK/yaml.h5" >"$WORK/yaml.log" 2>&1 || fail "YAML options rejected"
+/usr/bin/python3 -c "import h5py,sys; f=h5py.File(sys.argv[1]); assert f['network'].attrs['N_n'] == 324 and len(f['steps/gamma']) == 3" \
+  "$WORK/yaml.h5" || fail "YAML options not applied (12^3 box: 324 nodes, 3 steps)"
 finish
