@@ -27,22 +27,10 @@ using namespace sf;
 
 const double kL0 = 2.0 * std::numbers::sqrt2; // fiber rest length 2 sqrt 2
 
-// Node-indexed flat reference positions.
-std::vector<double> flat_positions(const FiberNetwork &net)
-{
-  std::vector<double> x(3 * net.num_nodes());
-  for (int i = 0; i < net.num_nodes(); ++i) {
-    x[3 * i] = net.position[i].x;
-    x[3 * i + 1] = net.position[i].y;
-    x[3 * i + 2] = net.position[i].z;
-  }
-  return x;
-}
-
 // Every coordinate of every node (fixed ones included) displaced uniformly in [-amp, amp].
 std::vector<double> perturbed_positions(const FiberNetwork &net, double amp, std::uint64_t seed)
 {
-  std::vector<double> x = flat_positions(net);
+  std::vector<double> x = net.flat_positions();
   Rng rng(seed, 77);
   for (double &v : x) v += rng.uniform(-amp, amp);
   return x;
@@ -782,7 +770,7 @@ PetscErrorCode evaluate_coincident_bond(NanOutcome *out)
   net.fixed = {0, 0};
   net.cavity_boundary = {0, 0};
   net.bonds = {{0, 1}};
-  auto energy = make_energy(net, flat_positions(net), 10.0, 0.001);
+  auto energy = make_energy(net, net.flat_positions(), 10.0, 0.001);
   Vec X, G;
   PetscReal f;
   PetscFunctionBeginUser;

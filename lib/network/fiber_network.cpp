@@ -4,6 +4,14 @@
 
 namespace sf {
 
+std::vector<double> FiberNetwork::flat_positions() const
+{
+  std::vector<double> x;
+  x.reserve(3 * position.size());
+  for (const auto &p : position) x.insert(x.end(), {p.x, p.y, p.z});
+  return x;
+}
+
 std::vector<int> FiberNetwork::degrees() const
 {
   std::vector<int> deg(position.size(), 0);

@@ -21,6 +21,8 @@ struct FiberNetwork {
 
   int num_nodes() const { return static_cast<int>(position.size()); }
   int num_bonds() const { return static_cast<int>(bonds.size()); }
+  // Reference positions as a node-indexed flat array (x0, y0, z0, x1, ...).
+  std::vector<double> flat_positions() const;
   // Number of bonds per node.
   std::vector<int> degrees() const;
   // z = 2 N_b / N_n, the paper's mean coordination (all phantom nodes counted).

@@ -31,14 +31,6 @@ constexpr IntColumn kIntColumns[] = {{"iterations", &StepRow::iterations},
                                      {"evaluations", &StepRow::evaluations},
                                      {"reason", &StepRow::reason}};
 
-std::vector<double> flatten(const std::vector<Vec3> &v)
-{
-  std::vector<double> out;
-  out.reserve(3 * v.size());
-  for (const auto &p : v) out.insert(out.end(), {p.x, p.y, p.z});
-  return out;
-}
-
 template <std::size_t N> std::vector<std::int64_t> flatten(const std::vector<std::array<int, N>> &v)
 {
   std::vector<std::int64_t> out;
@@ -72,7 +64,7 @@ void write_run_file(const std::string &path, const RunRecord &run, const FiberSc
     f.attribute("/network", "L", net.box.L);
     f.attribute("/network", "H", net.box.H);
     f.attribute("/network", "V_norm", net.box.norm_volume());
-    f.write("/network/positions", flatten(net.position), {n, 3});
+    f.write("/network/positions", net.flat_positions(), {n, 3});
     f.write("/network/bonds", flatten(net.bonds), {static_cast<hsize_t>(net.bonds.size()), 2});
     f.write("/network/triplets", flatten(net.triplets), {static_cast<hsize_t>(net.triplets.size()), 3});
     f.write("/network/fixed", std::vector<std::int64_t>(net.fixed.begin(), net.fixed.end()));

@@ -6,17 +6,6 @@
 
 namespace sf {
 
-std::vector<double> FiberScene::reference_positions() const
-{
-  std::vector<double> x(3 * network.num_nodes());
-  for (int i = 0; i < network.num_nodes(); ++i) {
-    x[3 * i] = network.position[i].x;
-    x[3 * i + 1] = network.position[i].y;
-    x[3 * i + 2] = network.position[i].z;
-  }
-  return x;
-}
-
 FiberScene make_fiber_scene(FiberNetwork network, double ks, double kb)
 {
   FiberScene scene;
@@ -33,7 +22,7 @@ FiberScene make_fiber_scene(FiberNetwork network, double ks, double kb)
   terms.push_back(std::move(stretch));
   terms.push_back(std::move(bend));
   scene.energy = std::make_unique<Energy>(net.box, std::move(terms), make_dof_layout(net.fixed, used),
-                                          scene.reference_positions());
+                                          net.flat_positions());
   return scene;
 }
 

@@ -17,7 +17,7 @@ struct FiberScene {
   std::unique_ptr<Energy> energy;
   const SpringTerm *stretch = nullptr; // owned by energy
   const BendTerm *bend = nullptr;
-  std::vector<double> reference_positions() const; // node-indexed, unsheared
+  std::vector<double> reference_positions() const { return network.flat_positions(); } // unsheared
 };
 
 // The scene of a given network (used as is: no cavities carved, no renumbering).
