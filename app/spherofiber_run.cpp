@@ -21,8 +21,8 @@ static const char help[] =
 // reach (a converged start needs no Newton step): they are reported, not fatal.
 static bool deferred_option(const std::string &name)
 {
-  for (const char *prefix : {"mat_mumps_", "mat_superlu", "mat_cholmod_", "mat_umfpack_", "hessian_mat_mumps_"})
-    if (name.rfind(prefix, 0) == 0) return true;
+  for (const char *package : {"mat_mumps_", "mat_superlu", "mat_cholmod_", "mat_umfpack_"})
+    if (name.find(package) != std::string::npos) return true; // also under a solver's prefix
   return false;
 }
 
