@@ -2,7 +2,7 @@
 """Compare relaxations of the same shear path (same scene and seed) by different solvers.
 
 usage: analysis/solver_crosscheck.py REFERENCE.h5 SECOND.h5 [OTHER.h5 ...]
-REFERENCE and SECOND are two tightly converged (Newton-type) runs: their E_FB are compared
+REFERENCE and SECOND are two Newton-type runs (ideally tightly converged): their E_FB are compared
 step by step. Every file is then compared with REFERENCE: relative energy excess, errors in
 G(0.01) and sigma at the last step, iterations and wall time per strain step. Prints Markdown.
 """
@@ -34,7 +34,7 @@ def main():
     runs = [load(p) for p in sys.argv[1:]]
     ref, second = runs[0], runs[1]
     n = min(len(ref["gamma"]), len(second["gamma"]))
-    print(f"## Two tightly converged solvers: {ref['name']} ({ref['solver']}) vs {second['name']} ({second['solver']})\n")
+    print(f"## Two Newton-type runs: {ref['name']} ({ref['solver']}) vs {second['name']} ({second['solver']})\n")
     print("| γ | E_FB " + ref["name"] + " | E_FB " + second["name"] + " | relative difference | ‖∇E‖ " + ref["name"]
           + " | ‖∇E‖ " + second["name"] + " |")
     print("|---|---|---|---|---|---|")
