@@ -28,6 +28,7 @@ constexpr FiberColumn kFiberColumns[] = {{"E_FB", &FiberObservables::e_fb},     
                                          {"E_bend", &FiberObservables::e_bend},     {"sigma", &FiberObservables::sigma},
                                          {"T_FB", &FiberObservables::tension},      {"U_NA", &FiberObservables::nonaffinity}};
 constexpr IntColumn kIntColumns[] = {{"iterations", &StepRow::iterations},
+                                     {"polish_iterations", &StepRow::polish_iterations},
                                      {"evaluations", &StepRow::evaluations},
                                      {"reason", &StepRow::reason}};
 

@@ -17,7 +17,8 @@ struct StepRow {
   double e_total = 0;
   double gnorm = 0;
   double seconds = 0;
-  std::int64_t iterations = 0;
+  std::int64_t iterations = 0;        // first solver
+  std::int64_t polish_iterations = 0; // second solver (-relax_polish), else 0
   std::int64_t evaluations = 0;
   std::int64_t reason = 0; // TaoConvergedReason (> 0 converged)
 };

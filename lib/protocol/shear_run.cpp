@@ -97,6 +97,7 @@ PetscErrorCode run_shear_realization(const SceneSpec &spec, int index, const std
     row.gnorm = stats.gnorm;
     row.seconds = stats.seconds;
     row.iterations = stats.iterations;
+    row.polish_iterations = stats.polish_iterations;
     row.evaluations = stats.evaluations;
     row.reason = stats.reason;
     run.steps.push_back(row);
