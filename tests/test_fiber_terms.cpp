@@ -27,6 +27,29 @@ using namespace sf;
 
 const double kL0 = 2.0 * std::numbers::sqrt2; // fiber rest length 2 sqrt 2
 
+// Entries of a sequential Vec.
+PetscErrorCode copy_out(Vec v, std::vector<double> &out)
+{
+  const PetscScalar *a;
+  PetscInt n;
+  PetscFunctionBeginUser;
+  PetscCall(VecGetSize(v, &n));
+  PetscCall(VecGetArrayRead(v, &a));
+  out.assign(a, a + n);
+  PetscCall(VecRestoreArrayRead(v, &a));
+  PetscFunctionReturn(0);
+}
+
+// Sets one entry of X (a finite-difference displacement).
+PetscErrorCode set_entry(Vec X, PetscInt i, double value)
+{
+  PetscFunctionBeginUser;
+  PetscCall(VecSetValue(X, i, value, INSERT_VALUES));
+  PetscCall(VecAssemblyBegin(X));
+  PetscCall(VecAssemblyEnd(X));
+  PetscFunctionReturn(0);
+}
+
 // Every coordinate of every node (fixed ones included) displaced uniformly in [-amp, amp].
 std::vector<double> perturbed_positions(const FiberNetwork &net, double amp, std::uint64_t seed)
 {
@@ -102,30 +125,17 @@ PetscErrorCode energy_gradient_error(Energy &energy, const std::vector<double> &
   PetscCall(energy.objective_gradient(X, &f, G));
   PetscInt n;
   PetscCall(VecGetSize(X, &n));
-  std::vector<double> g(n), x0(n);
-  {
-    const PetscScalar *a;
-    PetscCall(VecGetArrayRead(G, &a));
-    std::copy(a, a + n, g.begin());
-    PetscCall(VecRestoreArrayRead(G, &a));
-    PetscCall(VecGetArrayRead(X, &a));
-    std::copy(a, a + n, x0.begin());
-    PetscCall(VecRestoreArrayRead(X, &a));
-  }
+  std::vector<double> g, x0;
+  PetscCall(copy_out(G, g));
+  PetscCall(copy_out(X, x0));
   double num = 0, den = 0;
   for (PetscInt i = 0; i < n; ++i) {
     const double xp = x0[i] + h, xm = x0[i] - h;
-    PetscCall(VecSetValue(X, i, xp, INSERT_VALUES));
-    PetscCall(VecAssemblyBegin(X));
-    PetscCall(VecAssemblyEnd(X));
+    PetscCall(set_entry(X, i, xp));
     PetscCall(energy.objective(X, &fp));
-    PetscCall(VecSetValue(X, i, xm, INSERT_VALUES));
-    PetscCall(VecAssemblyBegin(X));
-    PetscCall(VecAssemblyEnd(X));
+    PetscCall(set_entry(X, i, xm));
     PetscCall(energy.objective(X, &fm));
-    PetscCall(VecSetValue(X, i, x0[i], INSERT_VALUES));
-    PetscCall(VecAssemblyBegin(X));
-    PetscCall(VecAssemblyEnd(X));
+    PetscCall(set_entry(X, i, x0[i]));
     const double fd = (fp - fm) / (xp - xm);
     num += (fd - g[i]) * (fd - g[i]);
     den += g[i] * g[i];
@@ -194,27 +204,16 @@ PetscErrorCode check_hessian(Energy &energy, Mat H, const std::vector<double> &x
     }
   out->asym = asym / amax;
 
-  std::vector<double> x0(n);
-  {
-    const PetscScalar *a;
-    PetscCall(VecGetArrayRead(X, &a));
-    std::copy(a, a + n, x0.begin());
-    PetscCall(VecRestoreArrayRead(X, &a));
-  }
+  std::vector<double> x0;
+  PetscCall(copy_out(X, x0));
   double num = 0, den = 0;
   for (PetscInt j = 0; j < n; ++j) {
     const double xp = x0[j] + h, xm = x0[j] - h;
-    PetscCall(VecSetValue(X, j, xp, INSERT_VALUES));
-    PetscCall(VecAssemblyBegin(X));
-    PetscCall(VecAssemblyEnd(X));
+    PetscCall(set_entry(X, j, xp));
     PetscCall(energy.objective_gradient(X, &f, Gp));
-    PetscCall(VecSetValue(X, j, xm, INSERT_VALUES));
-    PetscCall(VecAssemblyBegin(X));
-    PetscCall(VecAssemblyEnd(X));
+    PetscCall(set_entry(X, j, xm));
     PetscCall(energy.objective_gradient(X, &f, Gm));
-    PetscCall(VecSetValue(X, j, x0[j], INSERT_VALUES));
-    PetscCall(VecAssemblyBegin(X));
-    PetscCall(VecAssemblyEnd(X));
+    PetscCall(set_entry(X, j, x0[j]));
     const PetscScalar *gp, *gm;
     PetscCall(VecGetArrayRead(Gp, &gp));
     PetscCall(VecGetArrayRead(Gm, &gm));
