@@ -1,7 +1,7 @@
 // Benchmark of the fiber-network hot paths on the full 32^3 intact network (prints figures;
-// never a test). Options: -bench_evaluations N, -bench_fire_iterations N,
-// -bench_gamma_max G (strain range of the per-step comparison), -bench_steps 0|1,
-// plus the scene options (-network_p, -seed, -network_ordering, ...).
+// never a test), for each node ordering. Options: -bench_evaluations N,
+// -bench_fire_iterations N, plus the scene options (-network_p, -seed, ...). The per-step
+// solver comparison is in jobs/bench-network and jobs/solver-crosscheck.sh.
 #include <petsctao.h>
 #include <sys/resource.h>
 

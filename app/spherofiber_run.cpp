@@ -27,7 +27,7 @@ static bool deferred_option(const std::string &name)
 }
 
 // Fails with the names of options nobody read (misspelled keys, options of another scene).
-static PetscErrorCode check_unused_options(bool fatal)
+static PetscErrorCode check_unused_options()
 {
   PetscInt n;
   char **names, **values;
@@ -39,7 +39,7 @@ static PetscErrorCode check_unused_options(bool fatal)
     list += std::string(" -") + names[i];
   }
   PetscCall(PetscOptionsLeftRestore(nullptr, &n, &names, &values));
-  if (!deferred.empty() && !fatal) PetscCall(PetscPrintf(PETSC_COMM_SELF, "warning: solver options never used:%s\n", deferred.c_str()));
+  if (!deferred.empty()) PetscCall(PetscPrintf(PETSC_COMM_SELF, "warning: solver options never used:%s\n", deferred.c_str()));
   if (!unused.empty()) throw sf::InputError("unknown or unused option(s):" + unused + " (see -help)");
   PetscFunctionReturn(0);
 }
@@ -70,7 +70,7 @@ static PetscErrorCode run()
     sf::RealizationOutcome outcome;
     auto check_once = [&]() -> PetscErrorCode {
       PetscFunctionBeginUser;
-      if (!checked) PetscCall(check_unused_options(false));
+      if (!checked) PetscCall(check_unused_options());
       checked = true;
       PetscFunctionReturn(0);
     };
