@@ -12,7 +12,8 @@
 #include "solve/relaxer.hpp"
 
 static const char help[] =
-  "spherofiber-run: quasi-static shear of fiber-network scenes (intact, voided).\n"
+  "spherofiber-run: quasi-static shear of fiber-network scenes (intact, voided, and the toy\n"
+  "control: a spring-network inclusion joined by permanent, optionally contracting linkers).\n"
   "Usage: mpiexec -n N spherofiber-run -options_file options/intact.opts [-option value ...]\n"
   "Solver: -tao_type fire (default) | nls | ntr | bnls | bqnls | lmvm | bncg, with -tao_* options.\n"
   "Every option not used by the run is an error.\n\n";

@@ -21,6 +21,11 @@ public:
   void tension_sums(const Box &box, const double *x, double *sum_t, double *sum_tl) const;
   const std::vector<std::array<int, 2>> &pairs() const { return pairs_; }
   const std::vector<double> &rest_lengths() const { return rest_; }
+  // Rest lengths change only between or inside solves of an active protocol (linkers).
+  std::vector<double> &rest_lengths() { return rest_; }
+  // Current spring lengths (minimum image) into out[0 .. size()).
+  void lengths(const Box &box, const double *x, double *out) const;
+  std::size_t size() const { return pairs_.size(); }
   double stiffness() const { return k_; }
 
 private:

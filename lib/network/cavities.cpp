@@ -41,14 +41,31 @@ std::vector<Cavity> place_cavities(const Box &box, int count, double radius, std
   return cavities;
 }
 
-void carve_cavities(FiberNetwork &net, const std::vector<Cavity> &cavities)
+Carving carve_cavities(FiberNetwork &net, const std::vector<Cavity> &cavities)
 {
-  if (cavities.empty()) return;
+  Carving carving;
+  if (cavities.empty()) return carving;
   std::vector<std::uint8_t> remove(net.num_nodes(), 0);
   for (int i = 0; i < net.num_nodes(); ++i)
     for (const auto &c : cavities)
       if (distance_to_centre(net.box, net.position[i], c) < c.radius) remove[i] = 1;
-  net.remove_nodes(remove);
+  // Several phantom nodes share a site; a cavity holds few sites, so a linear search is enough.
+  for (int i = 0; i < net.num_nodes(); ++i) {
+    if (!remove[i]) continue;
+    bool seen = false;
+    for (const Vec3 &s : carving.removed_sites) seen = seen || norm(net.position[i] - s) < 1e-9;
+    if (!seen) carving.removed_sites.push_back(net.position[i]);
+  }
+  std::vector<CutBond> cut; // survivor still in old numbering
+  for (const auto &b : net.bonds)
+    if (remove[b[0]] != remove[b[1]]) {
+      const int survivor = remove[b[0]] ? b[1] : b[0];
+      cut.push_back({survivor, net.position[survivor == b[0] ? b[1] : b[0]]});
+    }
+  const std::vector<int> new_index = net.remove_nodes(remove);
+  for (auto &c : cut) c.survivor = new_index[c.survivor];
+  carving.cut_bonds = std::move(cut);
+  return carving;
 }
 
 } // namespace sf

@@ -17,8 +17,20 @@ struct Cavity {
 // the radius cannot fit or no placement is found within the attempt budget.
 std::vector<Cavity> place_cavities(const Box &box, int count, double radius, std::uint64_t seed);
 
+// A bond cut by carving: the surviving node (index after carving) and the lattice site of
+// the removed end (where an inclusion node can take its place).
+struct CutBond {
+  int survivor = -1;
+  Vec3 removed_site;
+};
+
+struct Carving {
+  std::vector<Vec3> removed_sites; // distinct lattice sites of the removed nodes, in node order
+  std::vector<CutBond> cut_bonds;  // in bond order
+};
+
 // Removes the fiber nodes strictly inside any cavity and all their bonds and triplets.
-void carve_cavities(FiberNetwork &net, const std::vector<Cavity> &cavities);
+Carving carve_cavities(FiberNetwork &net, const std::vector<Cavity> &cavities);
 
 // Minimum-image distance from a point to a cavity centre.
 double distance_to_centre(const Box &box, Vec3 r, const Cavity &c);

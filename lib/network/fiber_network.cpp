@@ -49,7 +49,7 @@ void FiberNetwork::renumber(const std::vector<int> &new_index)
   });
 }
 
-void FiberNetwork::remove_nodes(const std::vector<std::uint8_t> &remove)
+std::vector<int> FiberNetwork::remove_nodes(const std::vector<std::uint8_t> &remove)
 {
   const int n = num_nodes();
   std::vector<int> new_index(n, -1);
@@ -84,6 +84,7 @@ void FiberNetwork::remove_nodes(const std::vector<std::uint8_t> &remove)
   cavity_boundary.swap(cav);
   bonds.swap(kept_bonds);
   triplets.swap(kept_triplets);
+  return new_index;
 }
 
 } // namespace sf

@@ -31,8 +31,9 @@ struct FiberNetwork {
   // sorted so that element traversal follows node order.
   void renumber(const std::vector<int> &new_index);
   // Removes the nodes with remove[i] != 0 and every bond and triplet touching them; the
-  // survivors that lose a bond are marked in cavity_boundary.
-  void remove_nodes(const std::vector<std::uint8_t> &remove);
+  // survivors that lose a bond are marked in cavity_boundary. Returns the new index of each
+  // old node (-1 for a removed one).
+  std::vector<int> remove_nodes(const std::vector<std::uint8_t> &remove);
 };
 
 } // namespace sf

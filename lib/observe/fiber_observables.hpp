@@ -14,9 +14,16 @@ struct FiberObservables {
   double nonaffinity = 0; // U_NA: mean |dR - gamma z_ref e_y| over free fiber nodes
 };
 
+// Energies and linker state of what is attached to the network (toy control); zero otherwise.
+struct AttachmentObservables {
+  double e_inclusion = 0, e_linker = 0;
+  double linker_length_mean = 0, linker_rest_mean = 0;
+};
+
 // `reference` is the node-indexed first analysed frame (the relaxed gamma = 0 state) and
 // gamma the absolute imposed strain relative to it.
 FiberObservables measure_fiber(const FiberScene &scene, const std::vector<double> &x, const std::vector<double> &reference,
                                double gamma);
+AttachmentObservables measure_attachments(const FiberScene &scene, const std::vector<double> &x);
 
 } // namespace sf

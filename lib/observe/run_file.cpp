@@ -27,6 +27,14 @@ constexpr RealColumn kRealColumns[] = {{"gamma", &StepRow::gamma},   {"E_total",
 constexpr FiberColumn kFiberColumns[] = {{"E_FB", &FiberObservables::e_fb},         {"E_stretch", &FiberObservables::e_stretch},
                                          {"E_bend", &FiberObservables::e_bend},     {"sigma", &FiberObservables::sigma},
                                          {"T_FB", &FiberObservables::tension},      {"U_NA", &FiberObservables::nonaffinity}};
+struct AttachedColumn {
+  const char *name;
+  double AttachmentObservables::*member;
+};
+constexpr AttachedColumn kAttachedColumns[] = {{"E_inclusion", &AttachmentObservables::e_inclusion},
+                                               {"E_linker", &AttachmentObservables::e_linker},
+                                               {"linker_length_mean", &AttachmentObservables::linker_length_mean},
+                                               {"linker_rest_mean", &AttachmentObservables::linker_rest_mean}};
 constexpr IntColumn kIntColumns[] = {{"iterations", &StepRow::iterations},
                                      {"polish_iterations", &StepRow::polish_iterations},
                                      {"evaluations", &StepRow::evaluations},
@@ -38,6 +46,31 @@ template <std::size_t N> std::vector<std::int64_t> flatten(const std::vector<std
   out.reserve(N * v.size());
   for (const auto &a : v) out.insert(out.end(), a.begin(), a.end());
   return out;
+}
+// The inclusion and linkers of the toy control: topology, z_I, endpoints, rest lengths.
+void write_attachments(h5::File &f, const RunRecord &run, const FiberScene &scene)
+{
+  const SpringInclusion &inc = scene.inclusion;
+  f.group("/inclusion");
+  f.attribute("/inclusion", "N_n", static_cast<std::int64_t>(inc.num_nodes()));
+  f.attribute("/inclusion", "N_b", static_cast<std::int64_t>(inc.bonds.size()));
+  f.attribute("/inclusion", "z_I", inc.coordination());
+  f.attribute("/inclusion", "first_node", static_cast<std::int64_t>(scene.first_inclusion_node()));
+  std::vector<double> sites;
+  for (const Vec3 &r : inc.sites) sites.insert(sites.end(), {r.x, r.y, r.z});
+  f.write("/inclusion/sites", sites, {inc.sites.size(), 3});
+  f.write("/inclusion/bonds", flatten(inc.bonds), {inc.bonds.size(), 2});
+  if (!scene.linkers) return;
+  f.group("/linkers");
+  f.write("/linkers/pairs", flatten(scene.linkers->pairs()), {scene.linkers->size(), 2});
+  f.write("/linkers/rest_lengths", run.linker_rest);
+}
+
+int free_fiber_nodes(const FiberScene &scene)
+{
+  int n = 0;
+  for (int node : scene.energy->layout().node_of_dof) n += node < scene.network.num_nodes();
+  return n;
 }
 } // namespace
 
@@ -60,7 +93,7 @@ void write_run_file(const std::string &path, const RunRecord &run, const FiberSc
     f.attribute("/network", "N_n", static_cast<std::int64_t>(net.num_nodes()));
     f.attribute("/network", "N_b", static_cast<std::int64_t>(net.num_bonds()));
     f.attribute("/network", "N_triplets", static_cast<std::int64_t>(net.triplets.size()));
-    f.attribute("/network", "N_free", static_cast<std::int64_t>(scene.energy->layout().num_blocks()));
+    f.attribute("/network", "N_free", static_cast<std::int64_t>(free_fiber_nodes(scene)));
     f.attribute("/network", "z", net.coordination());
     f.attribute("/network", "L", net.box.L);
     f.attribute("/network", "H", net.box.H);
@@ -72,6 +105,8 @@ void write_run_file(const std::string &path, const RunRecord &run, const FiberSc
     std::vector<double> cav;
     for (const auto &c : scene.cavities) cav.insert(cav.end(), {c.centre.x, c.centre.y, c.centre.z, c.radius});
     f.write("/network/cavities", cav, {static_cast<hsize_t>(scene.cavities.size()), 4});
+    const bool attached = scene.inclusion.num_nodes() > 0;
+    if (attached) write_attachments(f, run, scene);
 
     f.group("/steps");
     std::vector<double> column(run.steps.size());
@@ -87,6 +122,14 @@ void write_run_file(const std::string &path, const RunRecord &run, const FiberSc
     for (const auto &c : kIntColumns) {
       for (std::size_t i = 0; i < run.steps.size(); ++i) icolumn[i] = run.steps[i].*c.member;
       f.write(std::string("/steps/") + c.name, icolumn);
+    }
+    if (attached) {
+      for (const auto &c : kAttachedColumns) {
+        for (std::size_t i = 0; i < run.steps.size(); ++i) column[i] = run.steps[i].attached.*c.member;
+        f.write(std::string("/steps/") + c.name, column);
+      }
+      for (std::size_t i = 0; i < run.steps.size(); ++i) icolumn[i] = run.steps[i].contraction_updates;
+      f.write("/steps/contraction_updates", icolumn);
     }
     std::vector<double> gamma, efb;
     for (const auto &s : run.steps) {
@@ -126,6 +169,15 @@ RunRecord read_run_file(const std::string &path)
     const auto v = f.read_ints(std::string("/steps/") + c.name);
     for (std::size_t i = 0; i < n; ++i) run.steps[i].*c.member = v.at(i);
   }
+  if (f.exists("/steps/E_linker")) {
+    for (const auto &c : kAttachedColumns) {
+      const auto v = f.read_doubles(std::string("/steps/") + c.name);
+      for (std::size_t i = 0; i < n; ++i) run.steps[i].attached.*c.member = v.at(i);
+    }
+    const auto v = f.read_ints("/steps/contraction_updates");
+    for (std::size_t i = 0; i < n; ++i) run.steps[i].contraction_updates = v.at(i);
+  }
+  if (f.exists("/linkers/rest_lengths")) run.linker_rest = f.read_doubles("/linkers/rest_lengths");
   run.reference = f.read_doubles("/configuration/reference");
   run.configuration = f.read_doubles("/configuration/latest");
   return run;

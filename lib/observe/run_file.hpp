@@ -14,6 +14,8 @@ namespace sf {
 struct StepRow {
   double gamma = 0;
   FiberObservables fiber;
+  AttachmentObservables attached;      // written only for scenes with an inclusion
+  std::int64_t contraction_updates = 0; // solver iterations that shortened linker rest lengths
   double e_total = 0;
   double gnorm = 0;
   double seconds = 0;
@@ -30,6 +32,7 @@ struct RunRecord {
   std::vector<StepRow> steps;
   std::vector<double> reference;     // node-indexed relaxed gamma = 0 state
   std::vector<double> configuration; // node-indexed latest relaxed state
+  std::vector<double> linker_rest;   // linker rest lengths of the latest state (toy control)
   bool complete = false;
 };
 

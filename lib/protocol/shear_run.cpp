@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "core/rng.hpp"
+#include "interface/active_contraction.hpp"
 #include "network/lammps_io.hpp"
 #include "observe/run_file.hpp"
 #include "scene/fiber_scene.hpp"
@@ -37,9 +38,24 @@ std::string all_options()
 // An unfinished file must belong to the same run: same seed and the same network.
 void check_resumable(const RunRecord &run, const FiberScene &scene, std::uint64_t seed, const std::string &path)
 {
-  if (run.seed != seed || run.configuration.size() != 3 * static_cast<std::size_t>(scene.network.num_nodes()))
+  const std::size_t linkers = scene.linkers ? scene.linkers->size() : 0;
+  if (run.seed != seed || run.configuration.size() != 3 * static_cast<std::size_t>(scene.num_nodes()) ||
+      run.linker_rest.size() != linkers)
     throw std::runtime_error("output file " + path +
-                             " belongs to a different run (seed or network differ): remove it or pass -resume false");
+                             " belongs to a different run (seed, network or linkers differ): remove it or pass -resume false");
+}
+
+// The gamma = 0 relaxation of an active scene shortens the linker rest lengths at every
+// solver iteration (paper, Eq. active_linker_update); they stay fixed during shear.
+Relaxer::IterationHook contraction_hook(FiberScene &scene, const ContractionRule &rule)
+{
+  return [&scene, rule, lengths = std::vector<double>(scene.linkers->size())](bool *changed, bool *done) mutable -> PetscErrorCode {
+    SpringTerm &linkers = *scene.linkers;
+    linkers.lengths(scene.network.box, scene.energy->positions().data(), lengths.data());
+    *changed = contract_rest_lengths(rule, lengths.data(), linkers.rest_lengths().data(), lengths.size()) > 0;
+    *done = contraction_finished(rule, linkers.rest_lengths().data(), lengths.size());
+    return 0;
+  };
 }
 } // namespace
 
@@ -63,6 +79,7 @@ PetscErrorCode run_shear_realization(const SceneSpec &spec, int index, const std
   if (!run.steps.empty()) {
     check_resumable(run, scene, seed, outcome->path);
     energy.positions() = run.configuration;
+    if (scene.linkers) scene.linkers->rest_lengths() = run.linker_rest;
     outcome->resumed_steps = static_cast<int>(run.steps.size());
   } else {
     run = RunRecord{};
@@ -87,12 +104,17 @@ PetscErrorCode run_shear_realization(const SceneSpec &spec, int index, const std
     energy.set_context(context.str());
     apply_boundary_shear(scene.network, gamma, energy.positions());
 
+    const bool contract = k == 0 && scene.linkers && spec.linkers.active;
+    relaxer.set_iteration_hook(contract ? contraction_hook(scene, spec.linkers.contraction) : nullptr);
     RelaxStats stats;
     PetscCall(relaxer.relax(&stats));
     if (k == 0) run.reference = energy.positions();
+    if (scene.linkers) run.linker_rest = scene.linkers->rest_lengths();
     StepRow row;
     row.gamma = gamma;
     row.fiber = measure_fiber(scene, energy.positions(), run.reference, gamma);
+    row.attached = measure_attachments(scene, energy.positions());
+    row.contraction_updates = stats.hook_changes;
     row.e_total = stats.energy;
     row.gnorm = stats.gnorm;
     row.seconds = stats.seconds;

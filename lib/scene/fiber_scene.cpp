@@ -1,28 +1,68 @@
 #include "scene/fiber_scene.hpp"
 
+#include "interface/permanent_linkers.hpp"
 #include "network/fcc_builder.hpp"
 #include "network/lammps_io.hpp"
 #include "network/ordering.hpp"
 
 namespace sf {
 
-FiberScene make_fiber_scene(FiberNetwork network, double ks, double kb)
+std::vector<double> FiberScene::reference_positions() const
+{
+  std::vector<double> x = network.flat_positions();
+  for (const Vec3 &r : inclusion.sites) x.insert(x.end(), {r.x, r.y, r.z});
+  return x;
+}
+
+namespace {
+std::vector<std::array<int, 2>> offset_pairs(std::vector<std::array<int, 2>> pairs, int first, int second)
+{
+  for (auto &p : pairs) p = {p[0] + first, p[1] + second};
+  return pairs;
+}
+} // namespace
+
+FiberScene make_fiber_scene(FiberNetwork network, double ks, double kb, Attachments attachments)
 {
   FiberScene scene;
   scene.network = std::move(network);
+  scene.inclusion = std::move(attachments.inclusion);
   const FiberNetwork &net = scene.network;
-  std::vector<std::uint8_t> used(net.num_nodes(), 0);
-  for (const auto &b : net.bonds) used[b[0]] = used[b[1]] = 1;
+  const int offset = scene.first_inclusion_node();
+  std::vector<double> x = scene.reference_positions();
+
+  std::vector<std::uint8_t> used(scene.num_nodes(), 0), fixed(net.fixed);
+  fixed.resize(scene.num_nodes(), 0);
+  auto mark_used = [&](const std::vector<std::array<int, 2>> &pairs) {
+    for (const auto &p : pairs) used[p[0]] = used[p[1]] = 1;
+  };
+  std::vector<std::unique_ptr<Term>> terms;
   auto stretch = std::make_unique<SpringTerm>("FiberStretch", TermGroup::Fiber, net.bonds, ks,
                                               std::vector<double>(net.bonds.size(), net.rest_length));
-  auto bend = std::make_unique<BendTerm>(net.triplets, kb);
+  mark_used(net.bonds);
   scene.stretch = stretch.get();
-  scene.bend = bend.get();
-  std::vector<std::unique_ptr<Term>> terms;
   terms.push_back(std::move(stretch));
+  auto bend = std::make_unique<BendTerm>(net.triplets, kb);
+  scene.bend = bend.get();
   terms.push_back(std::move(bend));
-  scene.energy = std::make_unique<Energy>(net.box, std::move(terms), make_dof_layout(net.fixed, used),
-                                          net.flat_positions());
+  if (scene.inclusion.num_nodes() > 0) {
+    auto bonds = offset_pairs(scene.inclusion.bonds, offset, offset);
+    mark_used(bonds);
+    auto springs = std::make_unique<SpringTerm>("InclusionSpring", TermGroup::Other, std::move(bonds), attachments.inclusion_k,
+                                                std::vector<double>(scene.inclusion.bonds.size(), net.rest_length));
+    scene.inclusion_springs = springs.get();
+    terms.push_back(std::move(springs));
+  }
+  if (!attachments.linkers.empty()) {
+    auto pairs = offset_pairs(attachments.linkers, 0, offset);
+    mark_used(pairs);
+    auto linkers = std::make_unique<SpringTerm>("Linker", TermGroup::Other, pairs, attachments.linker_k,
+                                                std::vector<double>(pairs.size(), 0.0));
+    linkers->lengths(net.box, x.data(), linkers->rest_lengths().data()); // force free at the start
+    scene.linkers = linkers.get();
+    terms.push_back(std::move(linkers));
+  }
+  scene.energy = std::make_unique<Energy>(net.box, std::move(terms), make_dof_layout(fixed, used), std::move(x));
   return scene;
 }
 
@@ -31,9 +71,20 @@ FiberScene build_fiber_scene(const SceneSpec &spec, std::uint64_t seed)
   FiberNetwork net = spec.network.read_lammps.empty() ? build_fcc_network({spec.network.L, spec.network.p, seed})
                                                       : read_lammps_data(spec.network.read_lammps);
   const std::vector<Cavity> cavities = place_cavities(net.box, spec.cavities.count, spec.cavities.radius, seed);
-  carve_cavities(net, cavities);
-  net.renumber(node_ordering(net, parse_node_ordering(spec.network.ordering), seed));
-  FiberScene scene = make_fiber_scene(std::move(net), spec.network.ks, spec.network.kb);
+  Carving carving = carve_cavities(net, cavities);
+  const std::vector<int> order = node_ordering(net, parse_node_ordering(spec.network.ordering), seed);
+  net.renumber(order);
+  for (auto &c : carving.cut_bonds) c.survivor = order[c.survivor];
+
+  Attachments attachments;
+  const InclusionParams params{parse_inclusion_type(spec.inclusion.type), spec.inclusion.floppy_z};
+  if (params.type != InclusionType::None) {
+    attachments.inclusion = build_spring_inclusion(net.box, carving.removed_sites, params, seed);
+    attachments.inclusion_k = spec.inclusion.k;
+    attachments.linkers = choose_permanent_linkers(carving.cut_bonds, carving.removed_sites, spec.linkers.count, seed);
+    attachments.linker_k = spec.linkers.k;
+  }
+  FiberScene scene = make_fiber_scene(std::move(net), spec.network.ks, spec.network.kb, std::move(attachments));
   scene.cavities = cavities;
   return scene;
 }

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "inclusion/spring_inclusion.hpp"
 
 namespace sf {
 
@@ -34,7 +35,9 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscInt abort_step = s->abort_after_step;
   PetscInt count = s->cavities.count, nreal = s->realizations, first = s->first_realization;
   PetscBool resume = s->resume ? PETSC_TRUE : PETSC_FALSE, progress = s->progress ? PETSC_TRUE : PETSC_FALSE;
-  const char *criteria[] = {"energy", "gradient"};
+  const char *criteria[] = {"energy", "gradient", "force"};
+  PetscInt min_its = s->relax.min_iterations, nlinkers = s->linkers.count;
+  PetscBool active = s->linkers.active ? PETSC_TRUE : PETSC_FALSE;
   PetscInt criterion = static_cast<PetscInt>(s->relax.criterion);
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, nullptr, "spherofiber scene options", "spherofiber");
@@ -61,7 +64,7 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscCall(PetscOptionsReal("-shear_dgamma", "Shear strain increment (> 0)", "", s->shear.dgamma, &s->shear.dgamma, nullptr));
   PetscCall(PetscOptionsReal("-shear_gamma_max", "Final shear strain (>= 0)", "", s->shear.gamma_max, &s->shear.gamma_max, nullptr));
 
-  PetscCall(PetscOptionsEList("-relax_criterion", "Stopping rule: energy (the paper's E_FB change test, plus any -tao_gatol) or gradient (-tao_gatol/-tao_grtol only)", "", criteria, 2, criteria[criterion], &criterion, nullptr));
+  PetscCall(PetscOptionsEList("-relax_criterion", "Stopping rule: energy (the paper's E_FB change test, plus any -tao_gatol), gradient (-tao_gatol/-tao_grtol only) or force (sum of squared forces, toy control)", "", criteria, 3, criteria[criterion], &criterion, nullptr));
   PetscCall(PetscOptionsInt("-relax_check_interval", "Iterations between E_FB checks of the energy criterion", "", check, &check, nullptr));
   PetscCall(PetscOptionsReal("-relax_energy_atol", "Energy criterion: |Delta E_FB| below this (E_0 units)", "", s->relax.energy_atol, &s->relax.energy_atol, nullptr));
   PetscCall(PetscOptionsReal("-relax_energy_rtol", "Energy criterion: or |Delta E_FB|/|E_FB| below this", "", s->relax.energy_rtol, &s->relax.energy_rtol, nullptr));
@@ -69,6 +72,21 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscBool polish = s->relax.polish ? PETSC_TRUE : PETSC_FALSE;
   PetscCall(PetscOptionsBool("-relax_polish", "After the first solver, polish with a second one configured by -polish_tao_* (default nls, gatol 1e-8)", "", polish, &polish, nullptr));
   s->relax.polish = polish;
+  PetscCall(PetscOptionsReal("-relax_force_sq_atol", "Force criterion: sum of squared force components over free nodes below this", "", s->relax.force_sq_atol, &s->relax.force_sq_atol, nullptr));
+  PetscCall(PetscOptionsInt("-relax_min_iterations", "No stopping rule is tested before this many iterations", "", min_its, &min_its, nullptr));
+
+  PetscCall(get_string(PetscOptionsObject, "-inclusion_type", "Spring-network inclusion filling each cavity: none, floppy or rigid (toy control)", &s->inclusion.type));
+  PetscCall(PetscOptionsReal("-inclusion_k", "Inclusion spring stiffness K_I (>= 0)", "", s->inclusion.k, &s->inclusion.k, nullptr));
+  PetscCall(PetscOptionsReal("-inclusion_floppy_z", "Target connectivity z_I = 2 N_b / N_n of the floppy inclusion", "", s->inclusion.floppy_z, &s->inclusion.floppy_z, nullptr));
+
+  PetscCall(PetscOptionsInt("-linker_count", "Permanent linkers between cavity-boundary fiber nodes and inclusion nodes", "", nlinkers, &nlinkers, nullptr));
+  PetscCall(PetscOptionsReal("-linker_k", "Linker stiffness K_LS (>= 0)", "", s->linkers.k, &s->linkers.k, nullptr));
+  PetscCall(PetscOptionsBool("-linker_active", "Shorten linker rest lengths during the gamma = 0 relaxation (fixed during shear)", "", active, &active, nullptr));
+  ContractionRule &rule = s->linkers.contraction;
+  PetscCall(PetscOptionsReal("-linker_aim_length", "Active contraction: final rest length l_aim", "", rule.aim, &rule.aim, nullptr));
+  PetscCall(PetscOptionsReal("-linker_q", "Active contraction: l0 <- l_aim + q (l0 - l_aim) per FIRE iteration, q in (0, 1)", "", rule.q, &rule.q, nullptr));
+  PetscCall(PetscOptionsReal("-linker_stop_tolerance", "Active contraction ends once l0 <= l_aim + this", "", rule.stop_tolerance, &rule.stop_tolerance, nullptr));
+  PetscCall(PetscOptionsReal("-linker_pause_stretch", "Active contraction pauses while |l - l0| exceeds this", "", rule.pause_stretch, &rule.pause_stretch, nullptr));
   PetscOptionsEnd();
 
   require(seed >= 0, "-seed", seed, "must be non-negative");
@@ -81,6 +99,9 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   s->cavities.count = static_cast<int>(count);
   s->relax.check_interval = static_cast<int>(check);
   s->relax.criterion = static_cast<Criterion>(criterion);
+  s->relax.min_iterations = static_cast<int>(min_its);
+  s->linkers.count = static_cast<int>(nlinkers);
+  s->linkers.active = active;
   PetscFunctionReturn(0);
 }
 
@@ -109,6 +130,20 @@ void validate_scene_spec(const SceneSpec &s)
   require(s.relax.energy_atol >= 0, "-relax_energy_atol", s.relax.energy_atol, "cannot be negative");
   require(s.relax.hessian_shift >= 0, "-hessian_shift", s.relax.hessian_shift, "cannot be negative");
   require(s.relax.energy_rtol >= 0, "-relax_energy_rtol", s.relax.energy_rtol, "cannot be negative");
+  require(s.relax.force_sq_atol > 0, "-relax_force_sq_atol", s.relax.force_sq_atol, "must be positive");
+  require(s.relax.min_iterations >= 0, "-relax_min_iterations", s.relax.min_iterations, "cannot be negative");
+  const InclusionType inclusion = parse_inclusion_type(s.inclusion.type);
+  if (inclusion == InclusionType::None) return;
+  require(s.cavities.count > 0, "-inclusion_type", s.inclusion.type, "needs cavities to fill (-cavity_count > 0)");
+  require(s.inclusion.k >= 0, "-inclusion_k", s.inclusion.k, "a stiffness cannot be negative");
+  require(s.inclusion.floppy_z > 0, "-inclusion_floppy_z", s.inclusion.floppy_z, "must be positive");
+  require(s.linkers.count >= 0, "-linker_count", s.linkers.count, "cannot be negative");
+  require(s.linkers.k >= 0, "-linker_k", s.linkers.k, "a stiffness cannot be negative");
+  const ContractionRule &rule = s.linkers.contraction;
+  require(rule.aim >= 0, "-linker_aim_length", rule.aim, "cannot be negative");
+  require(rule.q > 0 && rule.q < 1, "-linker_q", rule.q, "must lie in (0, 1)");
+  require(rule.stop_tolerance > 0, "-linker_stop_tolerance", rule.stop_tolerance, "must be positive");
+  require(rule.pause_stretch > 0, "-linker_pause_stretch", rule.pause_stretch, "must be positive");
 }
 
 std::string realization_output(const SceneSpec &spec, int index)

@@ -6,9 +6,13 @@
 #include <cstdint>
 #include <string>
 
+#include "interface/active_contraction.hpp"
+
 namespace sf {
 
-enum class Criterion { Energy, Gradient };
+// energy: the paper's E_FB test; gradient: TAO's -tao_gatol; force: the toy control's
+// sum of squared forces below force_sq_atol after more than min_iterations iterations.
+enum class Criterion { Energy, Gradient, Force };
 
 struct NetworkSpec {
   double L = 32.0;
@@ -37,6 +41,23 @@ struct RelaxSpec {
   double energy_rtol = 1e-3;  // or |dE_FB| / |E_FB_prev| < rtol
   double hessian_shift = 0;   // mu added to the Hessian diagonal (second-order solvers)
   bool polish = false;        // run a second solver (-polish_tao_*) after the first
+  double force_sq_atol = 1e-10; // force criterion: sum of squared forces below this
+  int min_iterations = 0;     // no criterion is tested before this many iterations
+};
+
+// Fixed-topology spring-network inclusion filling each cavity (toy control).
+struct InclusionSpec {
+  std::string type = "none"; // none | floppy | rigid
+  double k = 10.0;           // K_I
+  double floppy_z = 4.0;     // target z_I of the floppy inclusion
+};
+
+// Permanent linkers between cavity-boundary fiber nodes and inclusion nodes (toy control).
+struct LinkerSpec {
+  int count = 80;
+  double k = 1.0;            // K_LS
+  bool active = false;       // contract the rest lengths during the gamma = 0 relaxation
+  ContractionRule contraction;
 };
 
 struct SceneSpec {
@@ -52,6 +73,8 @@ struct SceneSpec {
   CavitySpec cavities;
   ShearSpec shear;
   RelaxSpec relax;
+  InclusionSpec inclusion;
+  LinkerSpec linkers;
 };
 
 // Reads the options (with -help texts). Throws InputError for invalid values, naming the option.

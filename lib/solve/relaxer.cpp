@@ -54,11 +54,11 @@ PetscErrorCode Relaxer::setup()
   PetscCall(energy_.create_vector(&x_));
   PetscCall(VecDuplicate(x_, &g_));
   PetscCall(create_tao(nullptr, "fire", &tao_));
-  // Defaults before options: the energy criterion imposes no gradient tolerance (as in the
-  // paper); the gradient criterion uses an absolute one only (TAO's relative grtol would
+  // Defaults before options: the energy and force criteria impose no TAO tolerance (the
+  // paper's rules are tested in convergence_test); the gradient criterion uses an absolute one only (TAO's relative grtol would
   // stop early on a badly scaled start). Iteration caps end hopeless solves with a reason.
-  if (spec_.criterion == Criterion::Energy) PetscCall(TaoSetTolerances(tao_, 0.0, 0.0, 0.0));
-  else PetscCall(TaoSetTolerances(tao_, 1e-8, 0.0, 0.0));
+  if (spec_.criterion == Criterion::Gradient) PetscCall(TaoSetTolerances(tao_, 1e-8, 0.0, 0.0));
+  else PetscCall(TaoSetTolerances(tao_, 0.0, 0.0, 0.0));
   PetscCall(TaoSetConvergenceTest(tao_, convergence_test, this));
   PetscCall(TaoSetFromOptions(tao_));
   PetscCall(attach_hessian_if_used(tao_));
@@ -74,6 +74,32 @@ PetscErrorCode Relaxer::setup()
   PetscFunctionReturn(0);
 }
 
+// Whether the scene's own stopping rule holds at iteration its. Energy (paper), assessed
+// every check_interval iterations: |dE_FB| < atol or |dE_FB|/|E_FB_prev| < rtol, with
+// E_FB_prev the value at the previous check. Force (toy control): ||grad E||^2 over the free
+// DOFs, which is the sum of squared forces, below force_sq_atol.
+PetscErrorCode Relaxer::stop_test(Tao tao, PetscInt its, bool *met)
+{
+  PetscFunctionBeginUser;
+  *met = false;
+  if (spec_.criterion == Criterion::Energy && its > 0 && its % spec_.check_interval == 0) {
+    Vec x;
+    PetscCall(TaoGetSolution(tao, &x));
+    PetscCall(energy_.scatter(x));
+    const double e = energy_.group_energy(TermGroup::Fiber);
+    const double change = std::fabs(e - previous_fiber_energy_);
+    const double prev = std::fabs(previous_fiber_energy_);
+    previous_fiber_energy_ = e;
+    *met = change < spec_.energy_atol || (prev > 0 && change / prev < spec_.energy_rtol);
+  }
+  if (spec_.criterion == Criterion::Force) {
+    PetscReal f, gnorm;
+    PetscCall(TaoGetSolutionStatus(tao, nullptr, &f, &gnorm, nullptr, nullptr, nullptr));
+    *met = gnorm * gnorm < spec_.force_sq_atol;
+  }
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode Relaxer::convergence_test(Tao tao, void *ctx)
 {
   auto *self = static_cast<Relaxer *>(ctx);
@@ -83,18 +109,33 @@ PetscErrorCode Relaxer::convergence_test(Tao tao, void *ctx)
   PetscCall(TaoDefaultConvergenceTest(tao, nullptr));
   PetscCall(TaoGetConvergedReason(tao, &reason));
   PetscCall(TaoGetIterationNumber(tao, &its));
-  if (reason != TAO_CONTINUE_ITERATING || self->spec_.criterion != Criterion::Energy) PetscFunctionReturn(0);
-  if (its == 0 || its % self->spec_.check_interval != 0) PetscFunctionReturn(0);
-  // Paper's criterion: every check_interval iterations, |dE_FB| < atol or |dE_FB|/|E_FB_prev| < rtol.
+  // A tolerance met too early, or while the hook is still changing the objective, does not
+  // count; failures and caps (reason < 0) stand.
+  const bool may_stop = its >= self->spec_.min_iterations && !self->hook_changed_;
+  self->hook_changed_ = false; // consumed: the next iteration's hook (if any) sets it again
+  if (reason > 0 && !may_stop) {
+    PetscCall(TaoSetConvergedReason(tao, TAO_CONTINUE_ITERATING));
+    reason = TAO_CONTINUE_ITERATING;
+  }
+  if (reason != TAO_CONTINUE_ITERATING) PetscFunctionReturn(0);
+  bool met;
+  PetscCall(self->stop_test(tao, its, &met));
+  if (met && may_stop) PetscCall(TaoSetConvergedReason(tao, TAO_CONVERGED_USER));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Relaxer::iteration_update(Tao tao, PetscInt, void *ctx)
+{
+  auto *self = static_cast<Relaxer *>(ctx);
   Vec x;
+  bool changed = false, done = false;
+  PetscFunctionBeginUser;
   PetscCall(TaoGetSolution(tao, &x));
   PetscCall(self->energy_.scatter(x));
-  const double e = self->energy_.group_energy(TermGroup::Fiber);
-  const double change = std::fabs(e - self->previous_fiber_energy_);
-  const double prev = std::fabs(self->previous_fiber_energy_);
-  self->previous_fiber_energy_ = e;
-  if (change < self->spec_.energy_atol || (prev > 0 && change / prev < self->spec_.energy_rtol))
-    PetscCall(TaoSetConvergedReason(tao, TAO_CONVERGED_USER));
+  PetscCall(self->hook_(&changed, &done));
+  self->hook_changed_ = changed;
+  if (changed) ++self->hook_changes_;
+  if (done) PetscCall(TaoSetUpdate(tao, nullptr, nullptr));
   PetscFunctionReturn(0);
 }
 
@@ -106,7 +147,11 @@ PetscErrorCode Relaxer::relax(RelaxStats *stats)
   const long evals0 = energy_.evaluations();
   previous_fiber_energy_ = energy_.group_energy(TermGroup::Fiber);
   PetscCall(energy_.gather(x_));
+  hook_changed_ = static_cast<bool>(hook_); // a hook not yet run may still change the objective
+  hook_changes_ = 0;
+  PetscCall(TaoSetUpdate(tao_, hook_ ? iteration_update : nullptr, this));
   PetscCall(TaoSolve(tao_));
+  stats->hook_changes = hook_changes_;
   PetscCall(TaoGetConvergedReason(tao_, &stats->reason));
   PetscCall(TaoGetIterationNumber(tao_, &stats->iterations));
   if (polish_) {

@@ -3,6 +3,7 @@
 // | bqnls | lmvm | bncg ...), stopping by the paper's E_FB criterion or by gradient norms.
 #include <petsctao.h>
 
+#include <functional>
 #include <string>
 
 #include "energy/energy.hpp"
@@ -16,6 +17,7 @@ struct RelaxStats {
   long evaluations = 0;       // energy evaluations in this solve (objective or gradient)
   double energy = 0;          // total objective at the solution
   double gnorm = 0;           // ||grad E|| at the solution
+  long hook_changes = 0;      // iterations in which the iteration hook changed the objective
   TaoConvergedReason reason = TAO_CONTINUE_ITERATING;
   double seconds = 0;
   bool converged() const { return reason > 0; }
@@ -34,10 +36,20 @@ public:
   // Minimises from the current positions of the energy; leaves the minimiser there.
   PetscErrorCode relax(RelaxStats *stats);
   Tao tao() const { return tao_; }
+  // Runs at the start of every iteration of the following solves (with the energy's
+  // positions at the iterate), e.g. active shortening of rest lengths; it reports whether it
+  // changed the objective, and whether it is done for this solve (it is then no longer
+  // called, which saves FIRE's re-evaluation after each update). No stopping rule is met in
+  // an iteration whose hook changed the objective. Only FIRE (and TAO's bqnls/bncg) tolerate
+  // such changes; an empty hook removes it.
+  using IterationHook = std::function<PetscErrorCode(bool *changed, bool *done)>;
+  void set_iteration_hook(IterationHook hook) { hook_ = std::move(hook); }
   bool uses_hessian() const { return hessian_ != nullptr; }
 
 private:
   static PetscErrorCode convergence_test(Tao tao, void *ctx);
+  static PetscErrorCode iteration_update(Tao tao, PetscInt its, void *ctx);
+  PetscErrorCode stop_test(Tao tao, PetscInt its, bool *met);
   PetscErrorCode create_tao(const char *prefix, const char *default_type, Tao *tao);
   PetscErrorCode attach_hessian_if_used(Tao tao);
 
@@ -47,6 +59,9 @@ private:
   Vec x_ = nullptr, g_ = nullptr;
   Mat hessian_ = nullptr;
   double previous_fiber_energy_ = 0;
+  IterationHook hook_;
+  bool hook_changed_ = false; // in the current iteration
+  long hook_changes_ = 0;
 };
 
 } // namespace sf

@@ -32,4 +32,9 @@ expect_rejected fire_dt "-tao_fire_dt_max" -tao_fire_dt_max -1
 expect_rejected options_file "$WORK/missing.opts" -options_file "$WORK/missing.opts"
 expect_rejected lammps "$WORK/missing.data" -network_read_lammps "$WORK/missing.data"
 expect_rejected cavities "could not place" -box_side 32 -cavity_count 60 -cavity_radius 4
+expect_rejected inclusion_type "unknown inclusion type 'stiff'" -cavity_count 1 -cavity_radius 2.5 -inclusion_type stiff
+expect_rejected inclusion_alone "-inclusion_type = rigid" -inclusion_type rigid
+expect_rejected linker_q "-linker_q = 1.5" -cavity_count 1 -cavity_radius 2.5 -inclusion_type rigid -linker_q 1.5
+expect_rejected linker_count "exceeds the" -cavity_count 1 -cavity_radius 2.5 -inclusion_type rigid -linker_count 5000
+expect_rejected force_tolerance "-relax_force_sq_atol = -1" -relax_force_sq_atol -1
 finish

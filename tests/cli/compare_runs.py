@@ -13,7 +13,7 @@ for name in sorted(a["steps"]):
     if x.shape != y.shape or not np.array_equal(x, y, equal_nan=True):
         print(f"steps/{name} differs: {x} vs {y}")
         sys.exit(1)
-for name in ("configuration/latest", "configuration/reference", "network/bonds"):
-    if not np.array_equal(a[name][()], b[name][()]):
+for name in ("configuration/latest", "configuration/reference", "network/bonds", "linkers/rest_lengths", "linkers/pairs"):
+    if (name in a) != (name in b) or (name in a and not np.array_equal(a[name][()], b[name][()])):
         print(f"{name} differs")
         sys.exit(1)

@@ -13,6 +13,15 @@ for scene in options/intact.opts options/voided-1xR4.77.opts options/voided-8xR3
       || fail "$name: no complete output"
   done
 done
+# The toy-control conditions with their FIRE preset, on a 20^3 box (cavity R = 4.5, 12
+# linkers) so that the gamma = 0 relaxation stays short.
+for scene in options/toy-*-*.opts; do
+  name=$(basename "$scene" .opts)
+  "$RUN" -options_file "$scene" -options_file options/solver-fire-toy.opts -box_side 20 -cavity_radius 4.5 -linker_count 12 \
+    -shear_gamma_max 0 -progress 0 -output "$WORK/$name.h5" >"$WORK/$name.log" 2>&1 || { fail "$name rejected:"; tail -3 "$WORK/$name.log"; continue; }
+  /usr/bin/python3 -c "import h5py,sys; f=h5py.File(sys.argv[1]); assert f.attrs['complete'] == 1 and len(f['linkers/pairs']) == 12" \
+    "$WORK/$name.h5" || fail "$name: no complete output with 12 linkers"
+done
 for wrapper in options/*-newton.opts; do
   "$RUN" -options_file "$wrapper" -shear_gamma_max 0 -progress 0 -output "$WORK/w.h5" -resume 0 >"$WORK/w.log" 2>&1 \
     || { fail "$wrapper rejected:"; tail -3 "$WORK/w.log"; }

@@ -20,4 +20,13 @@ grep -q "already complete" "$WORK/skip.log" || fail "a finished file was not ski
 
 "$RUN" $SMALL -output "$WORK/other.h5" -seed 6 || fail "run with another seed failed"
 $COMPARE "$WORK/full.h5" "$WORK/other.h5" >/dev/null 2>&1 && fail "another seed gave identical numbers"
+# The toy control: a run killed after the contraction step resumes with the contracted
+# linker rest lengths and ends exactly as an uninterrupted run.
+TOY="-box_side 20 -cavity_count 1 -cavity_radius 4.5 -inclusion_type floppy -linker_count 12 -linker_active 1
+     -relax_criterion force -relax_force_sq_atol 1e-6 -shear_gamma_max 0.01 -progress 0"
+"$RUN" $TOY -output "$WORK/toy-full.h5" || fail "uninterrupted toy run failed"
+"$RUN" $TOY -output "$WORK/toy-killed.h5" -abort_after_step 0
+[ $? -ne 0 ] || fail "the simulated kill of the toy run did not end the process with an error status"
+"$RUN" $TOY -output "$WORK/toy-killed.h5" >"$WORK/toy-resume.log" 2>&1 || fail "resumed toy run failed"
+$COMPARE "$WORK/toy-full.h5" "$WORK/toy-killed.h5" || fail "resumed toy run differs from the uninterrupted one"
 finish
