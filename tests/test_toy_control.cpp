@@ -195,23 +195,28 @@ TEST(ToyControl, ForceCriterionStopsAtTheFirstIterationAllowed)
   EXPECT_LT(held.gnorm * held.gnorm, 1e-10);
 }
 
+// Shortens the rest lengths of the chain's first `n` springs by `rule` at every call.
+Relaxer::IterationHook chain_contraction(Energy &chain, const ContractionRule &rule, std::size_t n, int *calls)
+{
+  auto *springs = const_cast<SpringTerm *>(static_cast<const SpringTerm *>(chain.terms()[0].get()));
+  return [&chain, springs, rule, n, calls](bool *changed, bool *done) -> PetscErrorCode {
+    ++*calls;
+    std::vector<double> l(springs->size());
+    springs->lengths(chain.box(), chain.positions().data(), l.data());
+    *changed = contract_rest_lengths(rule, l.data(), springs->rest_lengths().data(), n) > 0;
+    *done = contraction_finished(rule, springs->rest_lengths().data(), n);
+    return 0;
+  };
+}
+
 TEST(ToyControl, NoStopWhileRestLengthsShorten)
 {
   RelaxSpec spec;
   spec.criterion = Criterion::Force;
   spec.force_sq_atol = 1e-10;
   auto chain = spring_chain();
-  auto *springs = const_cast<SpringTerm *>(static_cast<const SpringTerm *>(chain->terms()[0].get()));
-  ContractionRule rule{0.5, 0.99, 1e-3, 10.0};
   int calls = 0;
-  auto hook = [&](bool *changed, bool *done) -> PetscErrorCode {
-    ++calls;
-    std::vector<double> l(springs->size());
-    springs->lengths(chain->box(), chain->positions().data(), l.data());
-    *changed = contract_rest_lengths(rule, l.data(), springs->rest_lengths().data(), l.size()) > 0;
-    *done = contraction_finished(rule, springs->rest_lengths().data(), l.size());
-    return 0;
-  };
+  auto hook = chain_contraction(*chain, {0.5, 0.99, 1e-3, 10.0}, 3, &calls);
   RelaxStats stats;
   ASSERT_EQ(relax_with(*chain, spec, "-tao_type fire", hook, &stats), 0);
   EXPECT_EQ(stats.reason, TAO_CONVERGED_USER);
@@ -219,7 +224,7 @@ TEST(ToyControl, NoStopWhileRestLengthsShorten)
   EXPECT_EQ(stats.hook_changes, 619);
   EXPECT_GT(stats.iterations, 619);
   EXPECT_EQ(calls, 619) << "a finished hook is not called again";
-  for (double r : springs->rest_lengths()) EXPECT_LE(r, 0.5 + 1e-3);
+  for (double r : static_cast<const SpringTerm *>(chain->terms()[0].get())->rest_lengths()) EXPECT_LE(r, 0.5 + 1e-3);
   // Equilibrium of the shortened chain: the free nodes at thirds of the fixed span.
   EXPECT_NEAR(chain->positions()[3], 1.0, 1e-5);
   EXPECT_NEAR(chain->positions()[6], 2.0, 1e-5);
@@ -231,15 +236,8 @@ TEST(ToyControl, ForceFreeStartStillRunsTheHook)
   spec.criterion = Criterion::Force;
   auto chain = spring_chain();
   chain->positions() = {0, 0, 0, 1, 0, 0, 2, 0, 0, 3, 0, 0}; // every spring at rest: F = 0
-  auto *springs = const_cast<SpringTerm *>(static_cast<const SpringTerm *>(chain->terms()[0].get()));
-  ContractionRule rule{0.5, 0.9, 1e-3, 10.0};
-  auto hook = [&](bool *changed, bool *done) -> PetscErrorCode {
-    std::vector<double> l(springs->size());
-    springs->lengths(chain->box(), chain->positions().data(), l.data());
-    *changed = contract_rest_lengths(rule, l.data(), springs->rest_lengths().data(), 1) > 0; // first spring only
-    *done = contraction_finished(rule, springs->rest_lengths().data(), 1);
-    return 0;
-  };
+  int calls = 0;
+  auto hook = chain_contraction(*chain, {0.5, 0.9, 1e-3, 10.0}, 1, &calls); // first spring only
   RelaxStats stats;
   ASSERT_EQ(relax_with(*chain, spec, "-tao_type fire", hook, &stats), 0);
   EXPECT_EQ(stats.reason, TAO_CONVERGED_USER);
