@@ -19,6 +19,9 @@ set(HDF5_PREFER_PARALLEL TRUE)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
 find_library(METIS_LIBRARY metis REQUIRED)
+# CTest before CGAL: CGAL's config declares option(BUILD_TESTING ... OFF), which would win.
+include(CTest)
+find_package(CGAL REQUIRED) # header-only; its target brings GMP/MPFR (lib/tissue/voronoi_tissue.cpp)
 
 file(GLOB_RECURSE SPHEROFIBER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lib/*.cpp)
 add_library(spherofiber STATIC ${SPHEROFIBER_SOURCES})
@@ -27,10 +30,11 @@ target_include_directories(spherofiber PUBLIC ${CMAKE_SOURCE_DIR}/lib ${METIS_IN
 target_compile_options(spherofiber PRIVATE -Wall -Wextra)
 target_link_libraries(spherofiber PUBLIC PkgConfig::PETSC MPI::MPI_CXX MPI::MPI_C
                                          ${HDF5_C_LIBRARIES} ${METIS_LIBRARY})
+# PRIVATE keeps CGAL's compile flags (-frounding-math) off the apps and tests.
+target_link_libraries(spherofiber PRIVATE CGAL::CGAL)
 
 add_subdirectory(app)
 
-include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

@@ -1,0 +1,48 @@
+#pragma once
+// Common part of the vertex-model terms: E = sum_j f(Q_j), where Q_j sums a fan quantity
+// (polygon area, or outward volume contribution) over the polygons of group j (a cell or one
+// exterior polygon) and f(Q) = k (Q - q0)^2 (quadratic penalty) or k Q (tension). Derived
+// classes evaluate energy and gradient; this class gives the coupled node pairs and the exact
+// Hessian f''(Q) grad Q grad Q^T + f'(Q) hess Q, emitted as dense blocks group by group.
+#include <string>
+
+#include "energy/term.hpp"
+#include "tissue/cell_loops.hpp"
+
+namespace sf {
+
+enum class FanQuantity { Area, Volume };
+
+struct GroupPenalty {
+  double k = 0;
+  double q0 = 0;
+  bool quadratic = true;
+  double value(double q) const { return quadratic ? k * (q - q0) * (q - q0) : k * q; }
+  double first(double q) const { return quadratic ? 2.0 * k * (q - q0) : k; }
+  double second() const { return quadratic ? 2.0 * k : 0.0; }
+};
+
+class GroupSumTerm : public Term {
+public:
+  std::string_view name() const override { return name_; }
+  TermGroup group() const override { return TermGroup::Other; }
+  void coupled_nodes(std::vector<std::array<int, 2>> &pairs) const override;
+  void add_hessian(const Box &box, const double *x, HessianSink &sink) const override;
+
+protected:
+  // Throws InputError if a polygon of `loops` or of the derived class (max_face) has more than
+  // kMaxPolygonVertices vertices.
+  GroupSumTerm(std::string name, CellLoops loops, FanQuantity quantity, GroupPenalty penalty, int max_face);
+  const GroupPenalty &penalty() const { return penalty_; }
+
+private:
+  std::string name_;
+  CellLoops loops_;
+  FanQuantity quantity_;
+  GroupPenalty penalty_;
+  // Hessian scratch, sized once for the largest group.
+  mutable std::vector<Vec3> u_, gl_, face_grad_;
+  mutable std::vector<double> group_hess_, face_hess_;
+};
+
+} // namespace sf

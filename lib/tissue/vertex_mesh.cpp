@@ -1,0 +1,187 @@
+#include "tissue/vertex_mesh.hpp"
+
+#include <algorithm>
+#include <utility>
+
+namespace sf {
+
+namespace {
+
+std::array<int, 2> sorted_pair(int a, int b) { return a < b ? std::array<int, 2>{a, b} : std::array<int, 2>{b, a}; }
+
+std::string polygon_name(int p) { return "polygon " + std::to_string(p); }
+std::string cell_name(int c) { return "cell " + std::to_string(c); }
+
+// Loop sizes >= 3, vertices in range and distinct within each loop; no two polygons with the
+// same vertex set.
+std::string check_polygons(const VertexMesh &m)
+{
+  std::vector<std::pair<std::vector<int>, int>> keys(m.num_polygons());
+  for (int p = 0; p < m.num_polygons(); ++p) {
+    const int n = m.polygon_size(p);
+    if (n < 3) return polygon_name(p) + " has " + std::to_string(n) + " vertices (at least 3 required)";
+    std::vector<int> key(m.polygon_loop(p), m.polygon_loop(p) + n);
+    for (int v : key)
+      if (v < 0 || v >= m.num_vertices) return polygon_name(p) + " refers to vertex " + std::to_string(v) + " out of range";
+    std::sort(key.begin(), key.end());
+    if (std::adjacent_find(key.begin(), key.end()) != key.end()) return polygon_name(p) + " repeats a vertex";
+    keys[p] = {std::move(key), p};
+  }
+  std::sort(keys.begin(), keys.end());
+  for (std::size_t i = 1; i < keys.size(); ++i)
+    if (keys[i].first == keys[i - 1].first)
+      return polygon_name(keys[i - 1].second) + " and " + polygon_name(keys[i].second) + " have the same vertices";
+  return {};
+}
+
+// Each polygon in one or two cells, with opposite signs when in two; the derived arrays agree.
+std::string check_polygon_cells(const VertexMesh &m)
+{
+  if (static_cast<int>(m.polygon_cells.size()) != m.num_polygons() || static_cast<int>(m.exterior.size()) != m.num_polygons() ||
+      m.polygon_edges.size() != m.polygon_vertices.size())
+    return "derived incidence arrays are missing or stale (call build_incidence())";
+  std::vector<int> count(m.num_polygons(), 0), sign_sum(m.num_polygons(), 0);
+  std::vector<std::array<int, 2>> cells(m.num_polygons(), {-1, -1});
+  for (int c = 0; c < m.num_cells(); ++c)
+    for (int i = m.cell_offsets[c]; i < m.cell_offsets[c + 1]; ++i) {
+      const int p = m.cell_polygons[i];
+      if (p < 0 || p >= m.num_polygons()) return cell_name(c) + " refers to polygon " + std::to_string(p) + " out of range";
+      if (m.cell_signs[i] != 1 && m.cell_signs[i] != -1) return cell_name(c) + " has an orientation sign other than +-1";
+      if (count[p] < 2) cells[p][count[p]] = c;
+      ++count[p];
+      sign_sum[p] += m.cell_signs[i];
+    }
+  for (int p = 0; p < m.num_polygons(); ++p) {
+    if (count[p] == 0) return polygon_name(p) + " belongs to no cell";
+    if (count[p] > 2) return polygon_name(p) + " belongs to " + std::to_string(count[p]) + " cells";
+    if (count[p] == 2 && cells[p][0] == cells[p][1]) return polygon_name(p) + " appears twice in " + cell_name(cells[p][0]);
+    if (count[p] == 2 && sign_sum[p] != 0)
+      return polygon_name(p) + " has the same orientation in " + cell_name(cells[p][0]) + " and " + cell_name(cells[p][1]);
+    if (cells[p] != m.polygon_cells[p] || m.exterior[p] != (count[p] == 1))
+      return polygon_name(p) + ": stale polygon_cells/exterior (call build_incidence())";
+  }
+  return {};
+}
+
+// Edge list sorted without repeats, and every polygon side is the edge recorded for it.
+std::string check_edges(const VertexMesh &m)
+{
+  for (std::size_t e = 0; e < m.edges.size(); ++e) {
+    if (m.edges[e][0] >= m.edges[e][1]) return "edge " + std::to_string(e) + " is not stored as (a < b)";
+    if (e > 0 && !(m.edges[e - 1] < m.edges[e])) return "edge list is unsorted or has a duplicate at " + std::to_string(e);
+  }
+  for (int p = 0; p < m.num_polygons(); ++p) {
+    const int n = m.polygon_size(p), *loop = m.polygon_loop(p);
+    for (int k = 0; k < n; ++k) {
+      const int e = m.polygon_edges[m.polygon_offsets[p] + k];
+      if (e < 0 || e >= static_cast<int>(m.edges.size()) || m.edges[e] != sorted_pair(loop[k], loop[(k + 1) % n]))
+        return polygon_name(p) + ": side " + std::to_string(k) + " does not match its recorded edge";
+    }
+  }
+  return {};
+}
+
+// Every cell a closed oriented surface of sphere topology: each of its edges traversed once in
+// each direction by its (sign-oriented) loops, and V - E + F = 2.
+std::string check_cell_surfaces(const VertexMesh &m)
+{
+  std::vector<std::array<int, 2>> directed;
+  std::vector<int> vertices;
+  for (int c = 0; c < m.num_cells(); ++c) {
+    directed.clear();
+    vertices.clear();
+    for (int i = m.cell_offsets[c]; i < m.cell_offsets[c + 1]; ++i) {
+      const int p = m.cell_polygons[i], n = m.polygon_size(p), *loop = m.polygon_loop(p);
+      for (int k = 0; k < n; ++k) {
+        const int a = loop[k], b = loop[(k + 1) % n];
+        directed.push_back(m.cell_signs[i] > 0 ? std::array<int, 2>{a, b} : std::array<int, 2>{b, a});
+        vertices.push_back(a);
+      }
+    }
+    std::sort(directed.begin(), directed.end());
+    if (auto d = std::adjacent_find(directed.begin(), directed.end()); d != directed.end())
+      return cell_name(c) + ": edge (" + std::to_string((*d)[0]) + ", " + std::to_string((*d)[1]) +
+             ") is traversed twice in the same direction (inconsistent orientation)";
+    for (const auto &d : directed)
+      if (!std::binary_search(directed.begin(), directed.end(), std::array<int, 2>{d[1], d[0]}))
+        return cell_name(c) + ": edge (" + std::to_string(d[0]) + ", " + std::to_string(d[1]) +
+               ") is used by only one of its polygons (open surface)";
+    std::sort(vertices.begin(), vertices.end());
+    const long nv = std::unique(vertices.begin(), vertices.end()) - vertices.begin();
+    const long ne = static_cast<long>(directed.size()) / 2, nf = m.cell_size(c);
+    if (nv - ne + nf != 2)
+      return cell_name(c) + ": V - E + F = " + std::to_string(nv) + " - " + std::to_string(ne) + " + " + std::to_string(nf) +
+             " != 2";
+  }
+  return {};
+}
+
+// No two cells share more than one polygon.
+std::string check_cell_pairs(const VertexMesh &m)
+{
+  std::vector<std::array<int, 2>> pairs;
+  for (int p = 0; p < m.num_polygons(); ++p)
+    if (!m.exterior[p]) pairs.push_back(sorted_pair(m.polygon_cells[p][0], m.polygon_cells[p][1]));
+  std::sort(pairs.begin(), pairs.end());
+  if (auto d = std::adjacent_find(pairs.begin(), pairs.end()); d != pairs.end())
+    return cell_name((*d)[0]) + " and " + cell_name((*d)[1]) + " share more than one polygon";
+  return {};
+}
+
+} // namespace
+
+int VertexMesh::add_polygon(const std::vector<int> &loop)
+{
+  polygon_vertices.insert(polygon_vertices.end(), loop.begin(), loop.end());
+  polygon_offsets.push_back(static_cast<int>(polygon_vertices.size()));
+  return num_polygons() - 1;
+}
+
+int VertexMesh::add_cell(const std::vector<int> &polygons, const std::vector<std::int8_t> &signs)
+{
+  cell_polygons.insert(cell_polygons.end(), polygons.begin(), polygons.end());
+  cell_signs.insert(cell_signs.end(), signs.begin(), signs.end());
+  cell_offsets.push_back(static_cast<int>(cell_polygons.size()));
+  return num_cells() - 1;
+}
+
+void VertexMesh::build_incidence()
+{
+  const int np = num_polygons();
+  polygon_cells.assign(np, {-1, -1});
+  std::vector<int> count(np, 0);
+  for (int c = 0; c < num_cells(); ++c)
+    for (int i = cell_offsets[c]; i < cell_offsets[c + 1]; ++i) {
+      const int p = cell_polygons[i];
+      if (p >= 0 && p < np && count[p] < 2) polygon_cells[p][count[p]] = c;
+      if (p >= 0 && p < np) ++count[p];
+    }
+  exterior.assign(np, 0);
+  for (int p = 0; p < np; ++p) exterior[p] = count[p] == 1;
+
+  edges.clear();
+  for (int p = 0; p < np; ++p) {
+    const int n = polygon_size(p), *loop = polygon_loop(p);
+    for (int k = 0; k < n; ++k) edges.push_back(sorted_pair(loop[k], loop[(k + 1) % n]));
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  polygon_edges.resize(polygon_vertices.size());
+  for (int p = 0; p < np; ++p) {
+    const int n = polygon_size(p), *loop = polygon_loop(p);
+    for (int k = 0; k < n; ++k) {
+      const auto e = sorted_pair(loop[k], loop[(k + 1) % n]);
+      polygon_edges[polygon_offsets[p] + k] = static_cast<int>(std::lower_bound(edges.begin(), edges.end(), e) - edges.begin());
+    }
+  }
+}
+
+std::string VertexMesh::validate() const
+{
+  if (cell_signs.size() != cell_polygons.size()) return "cell_signs and cell_polygons differ in length";
+  for (auto check : {check_polygons, check_polygon_cells, check_edges, check_cell_surfaces, check_cell_pairs})
+    if (std::string error = check(*this); !error.empty()) return error;
+  return {};
+}
+
+} // namespace sf

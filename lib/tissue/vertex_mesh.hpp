@@ -1,0 +1,48 @@
+#pragma once
+// Topology of a 3D vertex model: vertices, edges, polygons (ordered vertex loops) and cells
+// (polygons with an orientation sign), in flat CSR-like index arrays. Positions live outside,
+// in a node-indexed array x[3 * node]. Conventions are in docs/tissue.md.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace sf {
+
+struct VertexMesh {
+  int num_vertices = 0;
+
+  // Polygon p is the loop polygon_vertices[polygon_offsets[p] .. polygon_offsets[p + 1]).
+  std::vector<int> polygon_offsets{0};
+  std::vector<int> polygon_vertices;
+
+  // Cell c has the polygons cell_polygons[cell_offsets[c] .. cell_offsets[c + 1]); sign +1 when
+  // the loop's right-hand normal points out of the cell, -1 when it points in.
+  std::vector<int> cell_offsets{0};
+  std::vector<int> cell_polygons;
+  std::vector<std::int8_t> cell_signs;
+
+  // Derived by build_incidence(): for each polygon its cell(s), {first, second or -1} in the
+  // order the cells list it; exterior = polygon of a single cell; the sorted edge list (a < b)
+  // and, parallel to polygon_vertices, the edge from loop vertex k to vertex k + 1.
+  std::vector<std::array<int, 2>> polygon_cells;
+  std::vector<std::uint8_t> exterior;
+  std::vector<std::array<int, 2>> edges;
+  std::vector<int> polygon_edges;
+
+  int num_polygons() const { return static_cast<int>(polygon_offsets.size()) - 1; }
+  int num_cells() const { return static_cast<int>(cell_offsets.size()) - 1; }
+  int polygon_size(int p) const { return polygon_offsets[p + 1] - polygon_offsets[p]; }
+  const int *polygon_loop(int p) const { return polygon_vertices.data() + polygon_offsets[p]; }
+  int cell_size(int c) const { return cell_offsets[c + 1] - cell_offsets[c]; }
+
+  int add_polygon(const std::vector<int> &loop);
+  int add_cell(const std::vector<int> &polygons, const std::vector<std::int8_t> &signs);
+  // Recomputes the derived arrays from polygons and cells.
+  void build_incidence();
+  // Empty when the mesh is a valid set of closed, consistently oriented cells (see the .cpp);
+  // otherwise a description of the first problem found.
+  std::string validate() const;
+};
+
+} // namespace sf

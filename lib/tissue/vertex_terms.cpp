@@ -1,0 +1,41 @@
+#include "tissue/vertex_terms.hpp"
+
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace sf {
+
+namespace {
+
+// Returns `value` when it is >= 0 (or > 0 when `positive`), otherwise throws naming it.
+double checked(const char *term, const char *parameter, double value, bool positive = false)
+{
+  if (positive ? !(value > 0) : !(value >= 0))
+    throw InputError(std::string(term) + ": " + parameter + " = " + std::to_string(value) + " must be " +
+                     (positive ? "positive" : "non-negative"));
+  return value;
+}
+
+} // namespace
+
+CellVolumeTerm::CellVolumeTerm(const VertexMesh &mesh, int node_offset, double k_v, double v0)
+  : VolumeSumTerm("CellVolume", cell_loops(mesh, node_offset), cell_polygon_groups(mesh, node_offset),
+               {checked("CellVolume", "K_V", k_v), checked("CellVolume", "V0", v0, true), true})
+{
+}
+
+CellAreaTerm::CellAreaTerm(const VertexMesh &mesh, int node_offset, double k_a, double s0, double v0)
+  : AreaSumTerm("CellArea", cell_loops(mesh, node_offset), cell_polygon_groups(mesh, node_offset),
+               {checked("CellArea", "K_A", k_a),
+                checked("CellArea", "s0", s0, true) * std::cbrt(checked("CellArea", "V0", v0, true) * v0), true})
+{
+}
+
+BoundaryTensionTerm::BoundaryTensionTerm(const VertexMesh &mesh, int node_offset, double gamma)
+  : AreaSumTerm("BoundaryTension", exterior_loops(mesh, node_offset), exterior_polygon_groups(mesh, node_offset),
+               {checked("BoundaryTension", "Gamma", gamma), 0.0, false})
+{
+}
+
+} // namespace sf
