@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/rng.hpp"
+#include "term_checks.hpp"
 #include "energy/energy.hpp"
 #include "tissue/mesh_geometry.hpp"
 #include "tissue/vertex_terms.hpp"
@@ -21,6 +22,7 @@
 namespace {
 
 using namespace sf;
+using namespace sf::test;
 
 const Box kBox; // L = 32
 
@@ -74,91 +76,6 @@ std::vector<std::unique_ptr<Term>> vertex_terms(const VertexMesh &m, int which)
   return terms;
 }
 
-// Gradient of a sum of terms (node-indexed).
-std::vector<double> gradient(const std::vector<std::unique_ptr<Term>> &terms, const std::vector<double> &x)
-{
-  std::vector<double> g(x.size(), 0.0);
-  for (const auto &t : terms) t->energy_gradient(kBox, x.data(), g.data());
-  return g;
-}
-
-// ||g_fd - g|| / ||g|| by central differences of the energy over every coordinate.
-double gradient_error(const std::vector<std::unique_ptr<Term>> &terms, std::vector<double> x, double h)
-{
-  const std::vector<double> g = gradient(terms, x);
-  auto energy = [&] {
-    double e = 0;
-    for (const auto &t : terms) e += t->energy(kBox, x.data());
-    return e;
-  };
-  double num = 0, den = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    const double xi = x[i];
-    x[i] = xi + h;
-    const double ep = energy(), sp = x[i];
-    x[i] = xi - h;
-    const double em = energy(), sm = x[i];
-    x[i] = xi;
-    const double fd = (ep - em) / (sp - sm);
-    num += (fd - g[i]) * (fd - g[i]);
-    den += g[i] * g[i];
-  }
-  return std::sqrt(num / den);
-}
-
-struct HessianCheck {
-  double rel_fd = -1; // ||H - H_fd||_F / ||H||_F
-  double asym = -1;   // max |H_ij - H_ji| / max |H_ij|
-  double mallocs = -1;
-};
-
-// Assembles the Hessian of `energy` (every node a DOF, in node order) at x into H and compares
-// each column with central differences of the analytic gradient.
-PetscErrorCode check_hessian(Energy &energy, Mat H, const std::vector<double> &x, double h, HessianCheck *out)
-{
-  Vec X;
-  PetscFunctionBeginUser;
-  energy.positions() = x;
-  PetscCall(energy.create_vector(&X));
-  PetscCall(energy.gather(X));
-  PetscCall(energy.hessian(X, H));
-  PetscCall(VecDestroy(&X));
-  MatInfo info;
-  PetscCall(MatGetInfo(H, MAT_LOCAL, &info));
-  out->mallocs = info.mallocs;
-  Mat D;
-  PetscCall(MatConvert(H, MATSEQDENSE, MAT_INITIAL_MATRIX, &D));
-  PetscInt n, lda;
-  PetscCall(MatGetSize(D, &n, nullptr));
-  PetscCall(MatDenseGetLDA(D, &lda));
-  const PetscScalar *a;
-  PetscCall(MatDenseGetArrayRead(D, &a)); // column-major
-  std::vector<double> xs = x;
-  double num = 0, den = 0, amax = 0, asym = 0;
-  for (PetscInt j = 0; j < n; ++j) {
-    const double xj = xs[j];
-    xs[j] = xj + h;
-    const std::vector<double> gp = gradient(energy.terms(), xs);
-    const double sp = xs[j];
-    xs[j] = xj - h;
-    const std::vector<double> gm = gradient(energy.terms(), xs);
-    const double sm = xs[j];
-    xs[j] = xj;
-    for (PetscInt i = 0; i < n; ++i) {
-      const double hij = a[j * lda + i], fd = (gp[i] - gm[i]) / (sp - sm);
-      num += (fd - hij) * (fd - hij);
-      den += hij * hij;
-      amax = std::max(amax, std::fabs(hij));
-      asym = std::max(asym, std::fabs(hij - a[i * lda + j]));
-    }
-  }
-  PetscCall(MatDenseRestoreArrayRead(D, &a));
-  PetscCall(MatDestroy(&D));
-  out->rel_fd = std::sqrt(num / den);
-  out->asym = asym / amax;
-  PetscFunctionReturn(0);
-}
-
 // Hessian checks at two configurations of one topology: the second assembly takes the
 // in-place path, which also verifies that the blocks come in the same order.
 PetscErrorCode run_hessian_checks(const VertexMesh &m, int which, const std::vector<double> &x1,
@@ -189,7 +106,7 @@ TEST_P(TissueTerms, GradientsMatchFiniteDifferences)
     EXPECT_GT(cells_across_boundary(t), 5);
   }
   for (int which = 0; which < 4; ++which) {
-    const double err = gradient_error(vertex_terms(t.mesh, which), t.x, 1e-6);
+    const double err = gradient_error(kBox, vertex_terms(t.mesh, which), t.x, 1e-6);
     std::cout << (across ? "across boundary, " : "") << kTermNames[which] << ": gradient FD error " << err << "\n";
     EXPECT_LT(err, 1e-6) << kTermNames[which];
   }
@@ -229,7 +146,7 @@ TEST(TissueTermsPeriodic, WrappedStorageGivesTheSameEnergyAndGradient)
     const double e = term->energy(kBox, whole.x.data());
     EXPECT_NEAR(term->energy(kBox, wrapped.x.data()), e, 1e-12 * e) << term->name();
   }
-  const std::vector<double> g = gradient(terms, whole.x), gw = gradient(terms, wrapped.x);
+  const std::vector<double> g = gradient(kBox, terms, whole.x), gw = gradient(kBox, terms, wrapped.x);
   double gmax = 0;
   for (double v : g) gmax = std::max(gmax, std::fabs(v));
   for (std::size_t i = 0; i < g.size(); ++i) EXPECT_NEAR(gw[i], g[i], 1e-11 * gmax) << "entry " << i;

@@ -56,16 +56,8 @@ void SpringTerm::add_hessian(const Box &box, const double *x, HessianSink &sink)
   double kb[9], minus[9];
   for (std::size_t b = 0; b < pairs_.size(); ++b) {
     const int i = pairs_[b][0], j = pairs_[b][1];
-    const Vec3 d = box.delta(load(x, i), load(x, j));
-    const double l = norm(d);
-    const Vec3 u = (1.0 / l) * d;
-    // K = k [u u^T + (1 - l0/l)(I - u u^T)]; +K on the diagonal blocks, -K off them.
-    const double t = 1.0 - rest_[b] / l;
-    for (int p = 0; p < 3; ++p)
-      for (int q = 0; q < 3; ++q) {
-        kb[3 * p + q] = k_ * ((1.0 - t) * u[p] * u[q] + (p == q ? t : 0.0));
-        minus[3 * p + q] = -kb[3 * p + q];
-      }
+    spring_block(k_, box.delta(load(x, i), load(x, j)), rest_[b], kb);
+    for (int p = 0; p < 9; ++p) minus[p] = -kb[p]; // +K on the diagonal blocks, -K off them
     sink.add(i, i, kb);
     sink.add(j, j, kb);
     sink.add(i, j, minus);

@@ -6,6 +6,16 @@
 
 namespace sf {
 
+// d^2/dd^2 of (k/2)(|d| - l0)^2 as a row-major 3x3 block: k [u u^T + (1 - l0/l)(I - u u^T)]
+// with l = |d| and u = d / l.
+inline void spring_block(double k, Vec3 d, double rest, double *block)
+{
+  const double l = norm(d), t = 1.0 - rest / l;
+  const Vec3 u = (1.0 / l) * d;
+  for (int p = 0; p < 3; ++p)
+    for (int q = 0; q < 3; ++q) block[3 * p + q] = k * ((1.0 - t) * u[p] * u[q] + (p == q ? t : 0.0));
+}
+
 class SpringTerm final : public Term {
 public:
   SpringTerm(std::string name, TermGroup group, std::vector<std::array<int, 2>> pairs, double stiffness,
