@@ -42,9 +42,9 @@ def at(run, target):
     return g[k] if abs(gamma[k] - target) < 1e-9 else np.nan
 
 
-def fmt(values):
+def fmt(values, spec=".4f"):
     m, se = mean_se(values)
-    return f"{m:.4f} ± {se:.4f}"
+    return f"{m:{spec}} ± {se:{spec}}"
 
 
 def main():
@@ -64,7 +64,7 @@ def main():
     for key in CONDITIONS:
         runs = [data[key][i] for i in paired]
         cells = [fmt([at(r, s) for r in runs]) for s in strains]
-        print(f"| {key[0]} {key[1]} | {runs[0][3]:.3f} | {fmt([r[2][0] for r in runs])} | " + " | ".join(cells) + " |")
+        print(f"| {key[0]} {key[1]} | {runs[0][3]:.3f} | {fmt([r[2][0] for r in runs], '.3e')} | " + " | ".join(cells) + " |")
 
     def excess(inclusion, s):
         return np.array([at(data[(inclusion, "active")][i], s) - at(data[(inclusion, "noncontractile")][i], s) for i in paired])
@@ -78,7 +78,7 @@ def main():
         for s in strains) + " |")
     print("| active excess, floppy - rigid | " + " | ".join(fmt(excess("floppy", s) - excess("rigid", s)) for s in strains) + " |")
     sig = {t: np.array([data[(t, "active")][i][2][0] for i in paired]) for t in ("floppy", "rigid")}
-    print(f"\nactive prestress, floppy - rigid (paired): {fmt(sig['floppy'] - sig['rigid'])}")
+    print(f"\nactive prestress, floppy - rigid (paired): {fmt(sig['floppy'] - sig['rigid'], '.3e')}")
 
     import matplotlib
     matplotlib.use("Agg")
