@@ -1,12 +1,11 @@
 // Vertex-model terms on irregular cells (a randomly perturbed Voronoi spheroid, non-planar
 // polygons): gradients and assembled Hessians against central differences, also with the
 // spheroid across the periodic x boundary and its vertices stored wrapped; in-place Hessian
-// re-assembly; the energy+gradient time of an R = 4.77 spheroid.
+// re-assembly. (Timing is in the tissue benchmark, never in a test.)
 #include <gtest/gtest.h>
 #include <petscmat.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -173,26 +172,6 @@ TEST(TissueTermsPeriodic, TermEnergiesEqualSumsOfMeasuredCells)
   EXPECT_NEAR(terms[0]->energy(kBox, t.x.data()), ev, 1e-12 * ev);
   EXPECT_NEAR(terms[1]->energy(kBox, t.x.data()), ea, 1e-12 * ea);
   EXPECT_NEAR(terms[2]->energy(kBox, t.x.data()), eg, 1e-12 * eg);
-}
-
-TEST(TissueTermsTiming, EnergyGradientOfAnR477Spheroid)
-{
-  const VoronoiTissue t = build_voronoi_tissue(kBox, {{{0, 0, 0}, 4.77}}, 1);
-  const auto terms = vertex_terms(t.mesh, 3);
-  std::vector<double> g(t.positions.size());
-  const int reps = 200;
-  double e = 0;
-  const auto start = std::chrono::steady_clock::now();
-  for (int r = 0; r < reps; ++r) {
-    std::fill(g.begin(), g.end(), 0.0);
-    for (const auto &term : terms) e += term->energy_gradient(kBox, t.positions.data(), g.data());
-  }
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / reps;
-  std::cout << "R = 4.77 spheroid (" << t.mesh.num_cells() << " cells, " << t.mesh.num_vertices
-            << " vertices): energy + gradient of the three terms " << ms << " ms\n";
-  EXPECT_GT(e, 0.0);
-  // Target 0.5 ms on one core; the bound leaves room for a loaded test machine.
-  EXPECT_LT(ms, 5.0);
 }
 
 } // namespace
