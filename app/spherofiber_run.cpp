@@ -6,6 +6,7 @@
 #include <exception>
 #include <string>
 
+#include "core/app_main.hpp"
 #include "core/error.hpp"
 #include "protocol/shear_run.hpp"
 #include "solve/fire.hpp"
@@ -84,16 +85,4 @@ static PetscErrorCode run()
   PetscFunctionReturn(0);
 }
 
-int main(int argc, char **argv)
-{
-  PetscCall(PetscInitialize(&argc, &argv, nullptr, help));
-  int status = 0;
-  try {
-    PetscCall(run());
-  } catch (const std::exception &e) {
-    PetscCall(PetscFPrintf(PETSC_COMM_SELF, stderr, "spherofiber-run: error: %s\n", e.what()));
-    status = 1;
-  }
-  PetscCall(PetscFinalize());
-  return status;
-}
+int main(int argc, char **argv) { return sf::run_petsc_program(argc, argv, "spherofiber-run", help, run); }

@@ -1,0 +1,206 @@
+// spherofiber-spheroid: overdamped dynamics of one standalone vertex-model spheroid (no fiber
+// network) with cellular reconnections; writes the time series to HDF5 and prints progress.
+#include <petscsys.h>
+
+#include <cmath>
+#include <exception>
+#include <sstream>
+#include <string>
+
+#include "core/app_main.hpp"
+#include "core/error.hpp"
+#include "observe/h5.hpp"
+#include "tissue/reconnection_surface.hpp"
+#include "tissue/tissue_dynamics.hpp"
+#include "tissue/voronoi_tissue.hpp"
+
+static const char help[] =
+  "spherofiber-spheroid: overdamped relaxation of a standalone Voronoi spheroid (vertex model,\n"
+  "K_V = 10, K_A = 1, Gamma = 1, V0 = 1) with I->H / H->I reconnections (docs/reconnections.md).\n"
+  "Usage: spherofiber-spheroid -spheroid_radius 4.77 -spheroid_s0 5.0 -spheroid_time 600 -seed 1 -output run.h5\n"
+  "Every option not used by the run is an error.\n\n";
+
+namespace {
+
+struct Options {
+  double radius = 4.77, s0 = 5.0, time = 600, record = 1.0, dt = 0.005;
+  double k_v = 10, k_a = 1, gamma = 1;
+  std::uint64_t seed = 1;
+  sf::ReconnectionSpec reconnection;
+  int interval = 10;
+  bool progress = true;
+  std::string output;
+};
+
+template <class T> void require(bool ok, const char *option, T value, const char *rule)
+{
+  if (ok) return;
+  std::ostringstream msg;
+  msg << "invalid option " << option << " = " << value << ": " << rule;
+  throw sf::InputError(msg.str());
+}
+
+PetscErrorCode parse(Options *o)
+{
+  PetscInt seed = static_cast<PetscInt>(o->seed), interval = o->interval;
+  PetscBool progress = o->progress ? PETSC_TRUE : PETSC_FALSE, set = PETSC_FALSE;
+  char output[PETSC_MAX_PATH_LEN] = "";
+  sf::ReconnectionSpec &r = o->reconnection;
+  PetscFunctionBeginUser;
+  PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "standalone spheroid options", "spherofiber");
+  PetscCall(PetscOptionsReal("-spheroid_radius", "Spheroid radius R (cells within R of the centre are kept)", "", o->radius, &o->radius, nullptr));
+  PetscCall(PetscOptionsReal("-spheroid_s0", "Target shape index s0 (5.0 solid-like, 5.8 fluid-like)", "", o->s0, &o->s0, nullptr));
+  PetscCall(PetscOptionsReal("-spheroid_kv", "Volume stiffness K_V", "", o->k_v, &o->k_v, nullptr));
+  PetscCall(PetscOptionsReal("-spheroid_ka", "Area stiffness K_A", "", o->k_a, &o->k_a, nullptr));
+  PetscCall(PetscOptionsReal("-spheroid_gamma", "Boundary-face tension Gamma", "", o->gamma, &o->gamma, nullptr));
+  PetscCall(PetscOptionsReal("-spheroid_time", "Simulated time (t0)", "", o->time, &o->time, nullptr));
+  PetscCall(PetscOptionsReal("-spheroid_dt", "Overdamped forward-Euler time step (t0)", "", o->dt, &o->dt, nullptr));
+  PetscCall(PetscOptionsReal("-spheroid_record_interval", "Time between recorded samples (t0, a multiple of dt)", "", o->record, &o->record, nullptr));
+  PetscCall(PetscOptionsInt("-seed", "Seed of the Voronoi tissue", "", seed, &seed, nullptr));
+  PetscCall(PetscOptionsReal("-reconnect_threshold", "Edges (and triangles with a side) shorter than this reconnect", "", r.threshold, &r.threshold, nullptr));
+  PetscCall(PetscOptionsReal("-reconnect_new_length_factor", "New edges and triangle sides get this factor times the threshold (> 1)", "", r.new_length_factor, &r.new_length_factor, nullptr));
+  PetscCall(PetscOptionsInt("-reconnect_interval", "Overdamped steps between reconnection sweeps", "", interval, &interval, nullptr));
+  PetscCall(PetscOptionsBool("-progress", "Print one line per recorded sample", "", progress, &progress, nullptr));
+  PetscCall(PetscOptionsString("-output", "HDF5 output file", "", output, output, sizeof output, &set));
+  PetscOptionsEnd();
+  require(seed >= 0, "-seed", seed, "must be non-negative");
+  o->seed = static_cast<std::uint64_t>(seed);
+  o->interval = static_cast<int>(interval);
+  o->progress = progress;
+  o->output = output;
+  PetscFunctionReturn(0);
+}
+
+void validate(const Options &o)
+{
+  require(o.radius > 0 && o.radius <= 12, "-spheroid_radius", o.radius, "must lie in (0, 12] (the spheroid must fit the L = 32 box)");
+  require(o.s0 > 0, "-spheroid_s0", o.s0, "must be positive");
+  require(o.time > 0, "-spheroid_time", o.time, "must be positive");
+  require(o.dt > 0, "-spheroid_dt", o.dt, "must be positive");
+  require(o.record > 0, "-spheroid_record_interval", o.record, "must be positive");
+  require(o.interval >= 1, "-reconnect_interval", o.interval, "must be at least 1");
+  require(!o.output.empty(), "-output", "\"\"", "must name a file");
+}
+
+PetscErrorCode check_unused_options()
+{
+  PetscInt n;
+  char **names, **values;
+  PetscFunctionBeginUser;
+  PetscCall(PetscOptionsLeftGet(nullptr, &n, &names, &values));
+  std::string unused;
+  for (PetscInt i = 0; i < n; ++i) unused += std::string(" -") + names[i];
+  PetscCall(PetscOptionsLeftRestore(nullptr, &n, &names, &values));
+  if (!unused.empty()) throw sf::InputError("unknown or unused option(s):" + unused + " (see -help)");
+  PetscFunctionReturn(0);
+}
+
+// Mean time of one energy + gradient evaluation (best of 5 batches of 20).
+PetscErrorCode time_evaluation(sf::Energy &energy, double *seconds)
+{
+  Vec x, g;
+  PetscReal f;
+  PetscFunctionBeginUser;
+  PetscCall(energy.create_vector(&x));
+  PetscCall(VecDuplicate(x, &g));
+  PetscCall(energy.gather(x));
+  *seconds = 1e300;
+  for (int batch = 0; batch < 5; ++batch) {
+    PetscLogDouble t0, t1;
+    PetscCall(PetscTime(&t0));
+    for (int i = 0; i < 20; ++i) PetscCall(energy.objective_gradient(x, &f, g));
+    PetscCall(PetscTime(&t1));
+    *seconds = std::min(*seconds, (t1 - t0) / 20);
+  }
+  PetscCall(VecDestroy(&x));
+  PetscCall(VecDestroy(&g));
+  PetscFunctionReturn(0);
+}
+
+void write_output(const Options &o, const std::vector<sf::TissueSample> &series, const sf::TissueDynamicsStats &stats,
+                  const sf::Reconnector &reconnector, const sf::SurfaceMergeStats &merge, double evaluation_seconds)
+{
+  sf::h5::File file = sf::h5::File::create(o.output);
+  file.group("/series");
+  auto column = [&](const char *name, auto get) {
+    std::vector<double> v;
+    for (const auto &s : series) v.push_back(static_cast<double>(get(s)));
+    file.write(std::string("/series/") + name, v);
+  };
+  column("time", [](const sf::TissueSample &s) { return s.time; });
+  column("energy", [](const sf::TissueSample &s) { return s.energy; });
+  column("mean_shape_index", [](const sf::TissueSample &s) { return s.mean_shape_index; });
+  column("i_to_h", [](const sf::TissueSample &s) { return s.i_to_h; });
+  column("h_to_i", [](const sf::TissueSample &s) { return s.h_to_i; });
+  column("rejected", [](const sf::TissueSample &s) { return s.rejected; });
+  column("reversals", [](const sf::TissueSample &s) { return s.reversals; });
+  column("dissolved", [](const sf::TissueSample &s) { return s.dissolved; });
+  column("neighbour_changes", [](const sf::TissueSample &s) { return s.neighbour_changes; });
+  column("polygons", [](const sf::TissueSample &s) { return s.polygons; });
+  column("vertices", [](const sf::TissueSample &s) { return s.vertices; });
+  const std::pair<const char *, double> real_attributes[] = {
+    {"radius", o.radius}, {"s0", o.s0}, {"k_v", o.k_v}, {"k_a", o.k_a}, {"gamma", o.gamma}, {"dt", o.dt},
+    {"reconnect_threshold", o.reconnection.threshold}, {"reconnect_new_length_factor", o.reconnection.new_length_factor},
+    {"max_energy_increase", stats.max_energy_increase}, {"step_seconds", stats.step_seconds / std::max(1L, stats.steps)},
+    {"evaluation_seconds", evaluation_seconds}, {"sweep_seconds", stats.sweep_seconds},
+    {"validate_seconds", reconnector.validate_seconds()}, {"copy_seconds", reconnector.copy_seconds()}};
+  for (const auto &[name, value] : real_attributes) file.attribute("/", name, value);
+  const std::pair<const char *, long> int_attributes[] = {
+    {"seed", static_cast<long>(o.seed)}, {"reconnect_interval", o.interval}, {"cells", series.back().cells}, {"steps", stats.steps},
+    {"sweeps", stats.sweeps}, {"rebuilds", stats.rebuilds}, {"merged_patches", merge.patches}, {"kept_two_edge_vertices", merge.kept_two_edge_vertices}};
+  for (const auto &[name, value] : int_attributes) file.attribute("/", name, static_cast<std::int64_t>(value));
+  std::string reasons;
+  for (const auto &r : reconnector.rejections()) reasons += std::to_string(r.count) + " x " + r.reason + "\n";
+  file.attribute("/", "rejections", reasons);
+}
+
+PetscErrorCode run()
+{
+  Options o;
+  PetscFunctionBeginUser;
+  PetscCall(parse(&o));
+  PetscBool help_requested;
+  PetscCall(PetscOptionsHasHelp(nullptr, &help_requested));
+  if (help_requested) PetscFunctionReturn(0);
+  validate(o);
+  PetscCall(check_unused_options());
+
+  sf::TissueDynamicsSpec spec;
+  spec.mechanics = {o.k_v, o.k_a, o.s0, o.gamma, 1.0};
+  spec.overdamped.dt = o.dt;
+  spec.total_time = o.time;
+  spec.record_interval = o.record;
+  spec.reconnect_interval = o.interval;
+  spec.reconnection = o.reconnection;
+  sf::Reconnector reconnector(spec.reconnection);
+
+  const sf::Box box;
+  sf::VoronoiTissue tissue = sf::build_voronoi_tissue(box, {{{0, 0, 0}, o.radius}}, o.seed);
+  const sf::SurfaceMergeStats merge = sf::merge_exterior_patches(tissue.mesh, tissue.positions);
+  double evaluation_seconds;
+  PetscCall(time_evaluation(*sf::make_tissue_energy(box, tissue.mesh, spec.mechanics, tissue.positions), &evaluation_seconds));
+  PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%s] R = %g, s0 = %g, seed %llu: %d cells, %d polygons, %d vertices (%d surface patches merged); energy+gradient %.3f ms\n",
+                        o.output.c_str(), o.radius, o.s0, static_cast<unsigned long long>(o.seed), tissue.mesh.num_cells(),
+                        tissue.mesh.num_polygons(), tissue.mesh.num_vertices, merge.patches, 1e3 * evaluation_seconds));
+  auto print = [&](const sf::TissueSample &s) -> PetscErrorCode {
+    PetscFunctionBeginUser;
+    if (o.progress)
+      PetscCall(PetscPrintf(PETSC_COMM_SELF, "t = %8.2f  E_VM = %.6f  s = %.5f  I->H %ld  H->I %ld  rejected %ld  reversals %ld  dissolved %ld  neighbour changes %ld\n",
+                            s.time, s.energy, s.mean_shape_index, s.i_to_h, s.h_to_i, s.rejected, s.reversals, s.dissolved, s.neighbour_changes));
+    PetscFunctionReturn(0);
+  };
+  std::vector<sf::TissueSample> series;
+  sf::TissueDynamicsStats stats;
+  PetscCall(sf::evolve_tissue(box, spec, tissue.mesh, tissue.positions, reconnector, print, &series, &stats));
+  if (std::string error = tissue.mesh.validate(); !error.empty()) throw std::logic_error("final mesh invalid: " + error);
+  write_output(o, series, stats, reconnector, merge, evaluation_seconds);
+  PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%s] done: %ld steps (%.3f ms each), %ld sweeps (%.1f s in total, validation %.1f s), max energy rise in a step %g\n",
+                        o.output.c_str(), stats.steps, 1e3 * stats.step_seconds / std::max(1L, stats.steps), stats.sweeps, stats.sweep_seconds,
+                        reconnector.validate_seconds(), stats.max_energy_increase));
+  for (const auto &r : reconnector.rejections()) PetscCall(PetscPrintf(PETSC_COMM_SELF, "  rejected %ld x %s\n", r.count, r.reason.c_str()));
+  PetscFunctionReturn(0);
+}
+
+} // namespace
+
+int main(int argc, char **argv) { return sf::run_petsc_program(argc, argv, "spherofiber-spheroid", help, run); }

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Standalone spheroid dynamics with reconnections (docs/reconnections.md): an R = 4.77 spheroid,
+# s0 = 5.0 (solid-like) and 5.8 (fluid-like), overdamped dt = 0.005 for T t0, seeds 1..M.
+# Writes $out/s<s0>-seed<k>.h5 (time series: E_VM, mean shape index, cumulative I->H, H->I,
+# rejected, reversals, distinct neighbour changes) and a log with one progress line per t0.
+# Usage: jobs/spheroid-standalone.sh [T=600] [M=3] [workers=2] [first_seed=1] (seeds first..first+M-1)
+# Environment: SPHEROFIBER_SPHEROID (executable, default build/app/spherofiber-spheroid),
+# SPHEROID_OUT (output directory, default runs/spheroid-standalone).
+set -euo pipefail
+top=$(cd "$(dirname "$0")/.." && pwd)
+cd "$top"
+time=${1:-600}
+seeds=${2:-3}
+workers=${3:-2}
+first=${4:-1}
+export exe=${SPHEROFIBER_SPHEROID:-build/app/spherofiber-spheroid} out=${SPHEROID_OUT:-runs/spheroid-standalone} time
+mkdir -p "$out"
+
+one_run() { # s0 seed
+  OMP_NUM_THREADS=1 "$exe" -spheroid_radius 4.77 -spheroid_s0 "$1" -spheroid_time "$time" -seed "$2" \
+    -reconnect_threshold 0.02 -reconnect_interval 10 -spheroid_record_interval 1 \
+    -output "$out/s$1-seed$2.h5" > "$out/s$1-seed$2.log" 2>&1
+}
+export -f one_run
+for ((k = first; k < first + seeds; ++k)); do
+  for s0 in 5.0 5.8; do echo "$s0 $k"; done
+done | xargs -P "$workers" -L 1 bash -c 'one_run "$0" "$1" && echo "done: s0 = $0, seed $1"'

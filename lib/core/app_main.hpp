@@ -1,0 +1,24 @@
+#pragma once
+// The main() of the executables: PETSc initialised around `run`, and any exception (bad
+// input, unreadable file) reported as "<program>: error: ..." with exit status 1.
+#include <petscsys.h>
+
+#include <exception>
+
+namespace sf {
+
+template <class Run> int run_petsc_program(int argc, char **argv, const char *program, const char *help, Run &&run)
+{
+  PetscCall(PetscInitialize(&argc, &argv, nullptr, help));
+  int status = 0;
+  try {
+    PetscCall(run());
+  } catch (const std::exception &e) {
+    PetscCall(PetscFPrintf(PETSC_COMM_SELF, stderr, "%s: error: %s\n", program, e.what()));
+    status = 1;
+  }
+  PetscCall(PetscFinalize());
+  return status;
+}
+
+} // namespace sf

@@ -1,0 +1,85 @@
+#pragma once
+// Reconnection sweeps (docs/reconnections.md): H->I on every triangle with a side shorter
+// than the threshold, then I->H on every shorter edge that is not a side of a triangle,
+// shortest first, rescanning after each change. A short edge ending at a vertex with only two
+// edges (left by the surface merge) has no reconnection pattern: that vertex is dissolved
+// instead (removed from its loops). Each change is checked with VertexMesh::validate()
+// (closed oriented cells with V - E + F = 2, no duplicate polygons or edges, no two cells
+// sharing two polygons); an invalid result is rolled back to a bit-identical copy and counted
+// as rejected, as is every pattern the moves do not handle. Nothing here throws or exits on an unexpected topology.
+//
+// Positions are 3 per vertex (vertex v at x[3v], node offset 0); after a sweep that changed
+// the topology the caller rebuilds its Energy (terms and DofLayout) from the mesh and x.
+#include <array>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/box.hpp"
+#include "tissue/reconnection_pattern.hpp"
+
+namespace sf {
+
+struct ReconnectionSpec {
+  double threshold = 0.02;        // edges, and triangles with a side, shorter than this reconnect
+  double new_length_factor = 1.5; // new edges / triangle sides get factor * threshold
+  int max_per_sweep = 1000;       // guard against a sweep that never ends
+  double new_length() const { return new_length_factor * threshold; }
+};
+
+struct ReconnectionCounts {
+  long i_to_h = 0, h_to_i = 0;
+  long rejected = 0;  // attempts not done (unhandled pattern or invalid result rolled back)
+  long reversals = 0; // a change on the same five cells as the previous one there, of the opposite kind
+  long dissolved = 0; // two-edge vertices at the end of a short edge removed (no reconnection)
+};
+
+struct RejectionReason {
+  std::string reason;
+  long count = 0;
+  std::string example; // the first validation message, for rolled-back results
+};
+
+class Reconnector {
+public:
+  explicit Reconnector(ReconnectionSpec spec); // throws InputError for a bad spec
+  // The check every changed mesh must pass (empty string: valid); VertexMesh::validate() by
+  // default. Tests replace it to exercise the rollback.
+  using MeshCheck = std::function<std::string(const VertexMesh &)>;
+  void set_check(MeshCheck check) { check_ = std::move(check); }
+  // One sweep; returns the number of reconnections done.
+  int sweep(const Box &box, VertexMesh &mesh, std::vector<double> &x);
+
+  const ReconnectionSpec &spec() const { return spec_; }
+  const ReconnectionCounts &counts() const { return counts_; }
+  const std::vector<RejectionReason> &rejections() const { return rejections_; }
+  long rollback_copies() const { return copies_; }
+  double copy_seconds() const { return copy_seconds_; }         // taking the rollback copies
+  double validate_seconds() const { return validate_seconds_; } // validating the results
+
+private:
+  enum class Kind { HToI, IToH, Dissolve };
+  struct Candidate {
+    double length;
+    Kind kind;
+    std::array<int, 3> key; // sorted vertices (edges: {a, b, -1})
+    int element;            // the triangle of an H->I, the two-edge vertex of a Dissolve
+  };
+  std::vector<Candidate> candidates(const Box &box, const VertexMesh &mesh, const std::vector<double> &x) const;
+  // Returns true when the change was made and kept; `moved` gets a renamed vertex {old, new}.
+  bool attempt(const Box &box, const Candidate &c, const VertexPolygons &vp, VertexMesh &mesh, std::vector<double> &x,
+               std::array<int, 2> *moved);
+  void reject(const std::string &reason, const std::string &example = {});
+  void record(Kind kind, std::array<int, 5> cells);
+
+  ReconnectionSpec spec_;
+  MeshCheck check_ = [](const VertexMesh &mesh) { return mesh.validate(); };
+  ReconnectionCounts counts_;
+  std::vector<RejectionReason> rejections_;
+  std::map<std::array<int, 5>, Kind> last_change_; // by the sorted five cells (outside = -1)
+  long copies_ = 0;
+  double copy_seconds_ = 0, validate_seconds_ = 0;
+};
+
+} // namespace sf

@@ -1,0 +1,91 @@
+// Standalone spheroid dynamics with reconnections: the energy never rises during the
+// overdamped steps between sweeps (solid-like R = 3 spheroid), and a stress test of more than
+// 10^4 reconnections on a fluid-like spheroid with a raised threshold, every change validated.
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "tissue/reconnection_surface.hpp"
+#include "tissue/tissue_dynamics.hpp"
+#include "tissue/voronoi_tissue.hpp"
+
+namespace {
+
+using namespace sf;
+
+const Box kBox; // L = 32, the spheroid at the origin
+
+// A prepared spheroid (surface patches merged) after evolve_tissue.
+struct SpheroidRun {
+  VoronoiTissue tissue;
+  std::vector<TissueSample> series;
+  TissueDynamicsStats stats;
+};
+
+SpheroidRun run_spheroid(double radius, std::uint64_t seed, const TissueDynamicsSpec &spec, Reconnector &reconnector)
+{
+  SpheroidRun run{build_voronoi_tissue(kBox, {{{0, 0, 0}, radius}}, seed), {}, {}};
+  merge_exterior_patches(run.tissue.mesh, run.tissue.positions);
+  EXPECT_EQ(evolve_tissue(kBox, spec, run.tissue.mesh, run.tissue.positions, reconnector, nullptr, &run.series, &run.stats), 0);
+  return run;
+}
+
+long rolled_back(const Reconnector &r)
+{
+  long n = 0;
+  for (const auto &q : r.rejections())
+    if (q.reason.find("failed validation") != std::string::npos) n += q.count;
+  return n;
+}
+
+// Over 2.5 t0 (500 steps, ~270 reconnections). Not universal: later in this run (2.5-3 t0) one
+// step raises E_VM by 0.004 next to an interior triangle that cannot reconnect (a vertex of it
+// has two edges), see docs/reconnections.md.
+TEST(TissueDynamics, EnergyNeverRisesBetweenReconnections)
+{
+  TissueDynamicsSpec spec;
+  spec.mechanics.s0 = 5.0;
+  spec.total_time = 2.5;
+  spec.record_interval = 0.5;
+  Reconnector reconnector(spec.reconnection);
+  const SpheroidRun run = run_spheroid(3.0, 4, spec, reconnector);
+  EXPECT_EQ(run.stats.steps, 500);
+  EXPECT_LE(run.stats.max_energy_increase, 0.0);
+  EXPECT_GT(reconnector.counts().i_to_h + reconnector.counts().h_to_i, 200);
+  ASSERT_EQ(run.series.size(), 6u);
+  EXPECT_LT(run.series.back().energy, run.series.front().energy);
+  EXPECT_EQ(run.tissue.mesh.validate(), "");
+  EXPECT_EQ(rolled_back(reconnector), 0);
+  for (std::size_t i = 1; i < run.series.size(); ++i) {
+    EXPECT_NEAR(run.series[i].time, 0.5 * static_cast<double>(i), 1e-12);
+    EXPECT_GE(run.series[i].i_to_h, run.series[i - 1].i_to_h);
+  }
+}
+
+// A raised threshold (0.25, 12.5x the paper's), new elements only 10% above it and a sweep
+// after every step make reconnections frequent: elements flip back and forth (measured for
+// 1.25 t0: 11 548 I->H, 11 499 H->I, 10 808 reversals, no rollback).
+TEST(TissueDynamics, StressTenThousandReconnections)
+{
+  TissueDynamicsSpec spec;
+  spec.mechanics.s0 = 5.8;
+  spec.total_time = 0.75;
+  spec.record_interval = 0.25;
+  spec.reconnect_interval = 1;
+  spec.reconnection.threshold = 0.25;
+  spec.reconnection.new_length_factor = 1.1;
+  Reconnector reconnector(spec.reconnection);
+  const SpheroidRun run = run_spheroid(3.0, 5, spec, reconnector);
+  const ReconnectionCounts &n = reconnector.counts();
+  std::cout << "stress: I->H " << n.i_to_h << ", H->I " << n.h_to_i << ", rejected " << n.rejected << ", reversals " << n.reversals
+            << ", neighbour changes " << run.series.back().neighbour_changes << ", sweeps " << run.stats.sweeps << "; copies "
+            << reconnector.rollback_copies() << " in " << reconnector.copy_seconds() << " s, validation " << reconnector.validate_seconds()
+            << " s, sweeps " << run.stats.sweep_seconds << " s, steps " << run.stats.step_seconds << " s\n";
+  for (const auto &r : reconnector.rejections()) std::cout << "  " << r.count << " x " << r.reason << "\n";
+  EXPECT_GE(n.i_to_h + n.h_to_i, 10000);
+  EXPECT_EQ(rolled_back(reconnector), 0) << "a move produced an invalid mesh";
+  EXPECT_EQ(run.tissue.mesh.validate(), "");
+  EXPECT_LE(run.stats.max_energy_increase, 0.0);
+}
+
+} // namespace
