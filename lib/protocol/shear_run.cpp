@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/error.hpp"
 #include "core/rng.hpp"
 #include "interface/active_contraction.hpp"
 #include "network/lammps_io.hpp"
@@ -94,6 +95,12 @@ PetscErrorCode run_shear_realization(const SceneSpec &spec, int index, const std
   TaoType type;
   PetscCall(TaoGetType(relaxer.tao(), &type));
   run.solver = type;
+  // Rest lengths change inside the gamma = 0 solve: line-search and trust-region solvers fail
+  // on an objective that changes under them (PLATFORM-NOTES); FIRE, bqnls and bncg cope.
+  const std::string solver = type;
+  if (scene.linkers && spec.linkers.active && solver != "fire" && solver != "bqnls" && solver != "bncg")
+    throw InputError("-linker_active contracts rest lengths at every iteration of the solve, which -tao_type " + solver +
+                     " cannot follow: use -tao_type fire (the paper's protocol), bqnls or bncg");
 
   const std::vector<double> strains = shear_strains(spec.shear);
   bool options_checked = false;

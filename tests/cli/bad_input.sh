@@ -36,5 +36,6 @@ expect_rejected inclusion_type "unknown inclusion type 'stiff'" -cavity_count 1 
 expect_rejected inclusion_alone "-inclusion_type = rigid" -inclusion_type rigid
 expect_rejected linker_q "-linker_q = 1.5" -cavity_count 1 -cavity_radius 2.5 -inclusion_type rigid -linker_q 1.5
 expect_rejected linker_count "exceeds the" -cavity_count 1 -cavity_radius 2.5 -inclusion_type rigid -linker_count 5000
+expect_rejected active_newton "cannot follow" -cavity_count 1 -cavity_radius 2.5 -inclusion_type rigid -linker_count 4 -linker_active 1 -tao_type nls
 expect_rejected force_tolerance "-relax_force_sq_atol = -1" -relax_force_sq_atol -1
 finish
