@@ -74,6 +74,7 @@ SpringInclusion build_spring_inclusion(const Box &box, const std::vector<Vec3> &
   if (params.type == InclusionType::None) return inc;
   if (sites.size() < 2) throw InputError("spring inclusion: the cavity holds fewer than two lattice sites");
   inc.sites = sites;
+  inc.bond_length = params.bond_length;
   inc.bonds = nearest_neighbour_bonds(box, sites, params.bond_length);
   if (params.type == InclusionType::Floppy) {
     if (!(params.floppy_z > 0) || params.floppy_z > inc.coordination())

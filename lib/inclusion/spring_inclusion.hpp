@@ -27,6 +27,7 @@ struct InclusionParams {
 struct SpringInclusion {
   std::vector<Vec3> sites;                // node positions (initially force free)
   std::vector<std::array<int, 2>> bonds;  // local node indices, i < j
+  double bond_length = 0;                 // rest length l_I0 of every bond (= lattice spacing)
   int num_nodes() const { return static_cast<int>(sites.size()); }
   double coordination() const { return sites.empty() ? 0.0 : 2.0 * bonds.size() / sites.size(); }
 };

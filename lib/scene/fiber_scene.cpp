@@ -49,7 +49,7 @@ FiberScene make_fiber_scene(FiberNetwork network, double ks, double kb, Attachme
     auto bonds = offset_pairs(scene.inclusion.bonds, offset, offset);
     mark_used(bonds);
     auto springs = std::make_unique<SpringTerm>("InclusionSpring", TermGroup::Other, std::move(bonds), attachments.inclusion_k,
-                                                std::vector<double>(scene.inclusion.bonds.size(), net.rest_length));
+                                                std::vector<double>(scene.inclusion.bonds.size(), scene.inclusion.bond_length));
     scene.inclusion_springs = springs.get();
     terms.push_back(std::move(springs));
   }

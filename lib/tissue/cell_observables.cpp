@@ -14,14 +14,10 @@ Vec3 cell_reference(const MeshPositions &m, int c)
 
 Vec3 unwrapped(const MeshPositions &m, Vec3 ref, int vertex) { return m.box.delta(ref, load(m.x, m.node_offset + vertex)); }
 
-Vec3 centroid_of(const MeshPositions &m, Vec3 ref, int p)
-{
-  const int n = m.mesh.polygon_size(p);
-  const int *loop = m.mesh.polygon_loop(p);
-  Vec3 c;
-  for (int k = 0; k < n; ++k) c += unwrapped(m, ref, loop[k]);
-  return (1.0 / n) * c;
-}
+// Polygon centroid (vertex mean) next to the cell's reference position.
+Vec3 centroid_of(const MeshPositions &m, Vec3 ref, int p) { return m.box.delta(ref, polygon_centroid(m, p)); }
+
+double pressure_of(const CellMechanics &mech, double volume) { return 2.0 * mech.k_v * (volume - mech.v0); }
 } // namespace
 
 Sym3 cell_stress(const MeshPositions &m, int c, const CellMechanics &mech, double *volume, double *area)
@@ -45,7 +41,7 @@ Sym3 cell_stress(const MeshPositions &m, int c, const CellMechanics &mech, doubl
       add_outer(s, -tension / len, a, a);
     }
   }
-  const double pressure = 2.0 * mech.k_v * (*volume - mech.v0);
+  const double pressure = pressure_of(mech, *volume);
   for (double &v : s) v /= *volume;
   for (int d = 0; d < 3; ++d) s[4 * d] += pressure;
   return s;
@@ -126,7 +122,7 @@ CellTable measure_cells(const MeshPositions &m, const CellMechanics &mech)
     t.volume.push_back(v);
     t.area.push_back(a);
     t.shape_index.push_back(shape_index(a, v));
-    t.pressure.push_back(2.0 * mech.k_v * (v - mech.v0));
+    t.pressure.push_back(pressure_of(mech, v));
     t.tau_max.push_back(maximum_shear_stress(t.stress.back()));
     t.shape.push_back(cell_shape_tensor(m, c));
     t.anisotropy.push_back(shape_anisotropy(t.shape.back()));
