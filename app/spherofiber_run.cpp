@@ -8,13 +8,15 @@
 
 #include "core/app_main.hpp"
 #include "core/error.hpp"
+#include "protocol/composite_run.hpp"
 #include "protocol/shear_run.hpp"
 #include "solve/fire.hpp"
 #include "solve/relaxer.hpp"
 
 static const char help[] =
   "spherofiber-run: quasi-static shear of fiber-network scenes (intact, voided, and the toy\n"
-  "control: a spring-network inclusion joined by permanent, optionally contracting linkers).\n"
+  "control: a spring-network inclusion joined by permanent, optionally contracting linkers) and of\n"
+  "the composite (-spheroids: vertex-model spheroids in the cavities, dynamic linkers, pretreatment).\n"
   "Usage: mpiexec -n N spherofiber-run -options_file options/intact.opts [-option value ...]\n"
   "Solver: -tao_type fire (default) | nls | ntr | bnls | bqnls | lmvm | bncg, with -tao_* options.\n"
   "Every option not used by the run is an error.\n\n";
@@ -76,7 +78,8 @@ static PetscErrorCode run()
       checked = true;
       PetscFunctionReturn(0);
     };
-    PetscCall(sf::run_shear_realization(spec, index, check_once, &outcome));
+    if (spec.spheroids.enabled) PetscCall(sf::run_composite_realization(spec, index, check_once, &outcome));
+    else PetscCall(sf::run_shear_realization(spec, index, check_once, &outcome));
     if (outcome.skipped) PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%s] already complete, skipped\n", outcome.path.c_str()));
     else if (outcome.unconverged)
       PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%s] finished; %d step(s) stopped without converging (see /steps/reason)\n",

@@ -7,7 +7,7 @@ include(GoogleTest)
 gtest_discover_tests(spherofiber-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # Command-line behaviour of the main executable: bad input, resume after a kill, ranks.
-foreach(script bad_input resume ranks options_files)
+foreach(script bad_input resume composite_resume ranks options_files)
   add_test(NAME cli.${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}.sh)
   set_tests_properties(cli.${script} PROPERTIES TIMEOUT 900
                        ENVIRONMENT "SPHEROFIBER_RUN=$<TARGET_FILE:spherofiber-run>")

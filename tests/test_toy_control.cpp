@@ -199,12 +199,12 @@ TEST(ToyControl, ForceCriterionStopsAtTheFirstIterationAllowed)
 Relaxer::IterationHook chain_contraction(Energy &chain, const ContractionRule &rule, std::size_t n, int *calls)
 {
   auto *springs = const_cast<SpringTerm *>(static_cast<const SpringTerm *>(chain.terms()[0].get()));
-  return [&chain, springs, rule, n, calls](bool *changed, bool *done) -> PetscErrorCode {
+  return [&chain, springs, rule, n, calls](PetscInt, Relaxer::HookOutcome *out) -> PetscErrorCode {
     ++*calls;
     std::vector<double> l(springs->size());
     springs->lengths(chain.box(), chain.positions().data(), l.data());
-    *changed = contract_rest_lengths(rule, l.data(), springs->rest_lengths().data(), n) > 0;
-    *done = contraction_finished(rule, springs->rest_lengths().data(), n);
+    out->changed = contract_rest_lengths(rule, l.data(), springs->rest_lengths().data(), n) > 0;
+    out->done = contraction_finished(rule, springs->rest_lengths().data(), n);
     return 0;
   };
 }

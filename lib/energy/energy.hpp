@@ -20,6 +20,9 @@ public:
   const Box &box() const { return box_; }
   const DofLayout &layout() const { return layout_; }
   const std::vector<std::unique_ptr<Term>> &terms() const { return terms_; }
+  // Hands the terms over (to build the Energy of a changed topology); this Energy is then
+  // unusable. Positions go with std::move(positions()).
+  std::vector<std::unique_ptr<Term>> release_terms() { return std::move(terms_); }
   // Node-indexed positions, fixed nodes included. Objective callbacks overwrite the free
   // entries with the iterate they are given: after a solve, scatter the solution.
   std::vector<double> &positions() { return x_; }

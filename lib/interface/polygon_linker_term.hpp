@@ -3,6 +3,7 @@
 // and the centroid (vertex mean) of an exterior polygon; the centroid's force is shared equally
 // by the polygon's vertices, so the gradient is exact. The linker set changes with renewal:
 // add/remove between solves (a new linker is force free) and rebuild the Hessian pattern.
+#include <cstdint>
 #include <string>
 
 #include "energy/term.hpp"
@@ -11,9 +12,10 @@ namespace sf {
 
 struct PolygonLinker {
   int fiber_node = -1;
-  int polygon = -1;          // mesh polygon index (bookkeeping for validity and renewal)
+  int polygon = -1;          // mesh polygon index at the current topology
   std::vector<int> vertices; // scene nodes of the polygon's vertices, in loop order
   double rest_length = 0;
+  std::int64_t polygon_id = -1; // VertexMesh::polygon_ids entry: survives index renaming
 };
 
 class PolygonLinkerTerm final : public Term {
@@ -32,6 +34,7 @@ public:
   std::vector<PolygonLinker> &linkers() { return linkers_; }
   const std::vector<PolygonLinker> &linkers() const { return linkers_; }
   double length(const Box &box, const double *x, int index) const;
+  double stiffness() const { return k_; }
 
 private:
   // Fiber node -> centroid vector (minimum image), centroid unwrapped next to vertex 0.

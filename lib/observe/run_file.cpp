@@ -74,7 +74,7 @@ int free_fiber_nodes(const FiberScene &scene)
 }
 } // namespace
 
-void write_run_file(const std::string &path, const RunRecord &run, const FiberScene &scene)
+void write_run_file(const std::string &path, const RunRecord &run, const FiberScene &scene, const std::function<void(h5::File &)> &extra)
 {
   const std::string tmp = path + ".tmp";
   {
@@ -141,6 +141,7 @@ void write_run_file(const std::string &path, const RunRecord &run, const FiberSc
     f.group("/configuration");
     f.write("/configuration/reference", run.reference, {run.reference.size() / 3, 3});
     f.write("/configuration/latest", run.configuration, {run.configuration.size() / 3, 3});
+    if (extra) extra(f);
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp + " to " + path);
 }

@@ -4,12 +4,17 @@
 // rewritten after every step to a temporary file that is then renamed, so a killed run
 // always leaves a consistent file to resume from.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "observe/fiber_observables.hpp"
 
 namespace sf {
+
+namespace h5 {
+class File;
+}
 
 struct StepRow {
   double gamma = 0;
@@ -37,7 +42,10 @@ struct RunRecord {
 };
 
 // Writes path atomically (path.tmp, then rename); G(gamma) is recomputed from the steps.
-void write_run_file(const std::string &path, const RunRecord &run, const FiberScene &scene);
+// `extra` adds what a scene has beyond the fiber network (the composite's tissue, linkers and
+// stage columns) to the same file before it is renamed.
+void write_run_file(const std::string &path, const RunRecord &run, const FiberScene &scene,
+                    const std::function<void(h5::File &)> &extra = {});
 // Reads a file written by write_run_file (for resuming); throws std::runtime_error.
 RunRecord read_run_file(const std::string &path);
 

@@ -50,11 +50,11 @@ void check_resumable(const RunRecord &run, const FiberScene &scene, std::uint64_
 // solver iteration (paper, Eq. active_linker_update); they stay fixed during shear.
 Relaxer::IterationHook contraction_hook(FiberScene &scene, const ContractionRule &rule)
 {
-  return [&scene, rule, lengths = std::vector<double>(scene.linkers->size())](bool *changed, bool *done) mutable -> PetscErrorCode {
+  return [&scene, rule, lengths = std::vector<double>(scene.linkers->size())](PetscInt, Relaxer::HookOutcome *out) mutable -> PetscErrorCode {
     SpringTerm &linkers = *scene.linkers;
     linkers.lengths(scene.network.box, scene.energy->positions().data(), lengths.data());
-    *changed = contract_rest_lengths(rule, lengths.data(), linkers.rest_lengths().data(), lengths.size()) > 0;
-    *done = contraction_finished(rule, linkers.rest_lengths().data(), lengths.size());
+    out->changed = contract_rest_lengths(rule, lengths.data(), linkers.rest_lengths().data(), lengths.size()) > 0;
+    out->done = contraction_finished(rule, linkers.rest_lengths().data(), lengths.size());
     return 0;
   };
 }

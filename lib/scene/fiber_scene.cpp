@@ -66,15 +66,22 @@ FiberScene make_fiber_scene(FiberNetwork network, double ks, double kb, Attachme
   return scene;
 }
 
+CarvedNetwork build_carved_network(const SceneSpec &spec, std::uint64_t seed)
+{
+  CarvedNetwork c{spec.network.read_lammps.empty() ? build_fcc_network({spec.network.L, spec.network.p, seed})
+                                                   : read_lammps_data(spec.network.read_lammps),
+                  {}, {}};
+  c.cavities = place_cavities(c.network.box, spec.cavities.count, spec.cavities.radius, seed);
+  c.carving = carve_cavities(c.network, c.cavities);
+  const std::vector<int> order = node_ordering(c.network, parse_node_ordering(spec.network.ordering), seed);
+  c.network.renumber(order);
+  for (auto &cut : c.carving.cut_bonds) cut.survivor = order[cut.survivor];
+  return c;
+}
+
 FiberScene build_fiber_scene(const SceneSpec &spec, std::uint64_t seed)
 {
-  FiberNetwork net = spec.network.read_lammps.empty() ? build_fcc_network({spec.network.L, spec.network.p, seed})
-                                                      : read_lammps_data(spec.network.read_lammps);
-  const std::vector<Cavity> cavities = place_cavities(net.box, spec.cavities.count, spec.cavities.radius, seed);
-  Carving carving = carve_cavities(net, cavities);
-  const std::vector<int> order = node_ordering(net, parse_node_ordering(spec.network.ordering), seed);
-  net.renumber(order);
-  for (auto &c : carving.cut_bonds) c.survivor = order[c.survivor];
+  auto [net, cavities, carving] = build_carved_network(spec, seed);
 
   Attachments attachments;
   const InclusionParams params{parse_inclusion_type(spec.inclusion.type), spec.inclusion.floppy_z};

@@ -41,6 +41,15 @@ struct FiberScene {
 // start force free (rest length = initial length).
 FiberScene make_fiber_scene(FiberNetwork network, double ks, double kb, Attachments attachments = {});
 
+// The network of one realisation with its cavities carved (cut bonds in the renumbered node
+// order) and its nodes ordered for locality.
+struct CarvedNetwork {
+  FiberNetwork network;
+  std::vector<Cavity> cavities;
+  Carving carving;
+};
+CarvedNetwork build_carved_network(const SceneSpec &spec, std::uint64_t seed);
+
 // Builds the scene of one realisation (seed = realisation seed): the same seed gives the
 // same network whether cavities are carved or not, so matched scenes share it, and the same
 // inclusion sites and linker endpoints whatever the inclusion type.

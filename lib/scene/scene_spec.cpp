@@ -27,6 +27,29 @@ template <class T> void require(bool ok, const char *option, T value, const char
   msg << "invalid option " << option << " = " << value << ": " << rule;
   throw InputError(msg.str());
 }
+
+void validate_spheroids(const SceneSpec &s)
+{
+  const SpheroidSpec &sph = s.spheroids;
+  require(s.cavities.count > 0, "-spheroids", "true", "needs cavities to fill (-cavity_count > 0)");
+  require(sph.mechanics.s0 > 0, "-spheroid_s0", sph.mechanics.s0, "must be positive");
+  require(sph.mechanics.k_v >= 0, "-spheroid_kv", sph.mechanics.k_v, "a stiffness cannot be negative");
+  require(sph.mechanics.k_a >= 0, "-spheroid_ka", sph.mechanics.k_a, "a stiffness cannot be negative");
+  require(sph.mechanics.gamma >= 0, "-spheroid_gamma", sph.mechanics.gamma, "a tension cannot be negative");
+  require(sph.dt > 0, "-pretreat_dt", sph.dt, "must be positive");
+  const double steps = sph.pretreat_time / sph.dt;
+  require(sph.pretreat_time >= 0 && std::abs(steps - std::round(steps)) <= 1e-6 * std::max(1.0, steps), "-pretreat_time",
+          sph.pretreat_time, "must be a non-negative multiple of -pretreat_dt");
+  const double record = sph.record_interval / sph.dt;
+  require(sph.record_interval > 0 && std::abs(record - std::round(record)) <= 1e-6 * std::max(1.0, record),
+          "-pretreat_record_interval", sph.record_interval, "must be a positive multiple of -pretreat_dt");
+  require(sph.reconnect_interval >= 1, "-pretreat_reconnect_interval", sph.reconnect_interval, "must be at least 1");
+  require(sph.reconnection.threshold > 0, "-reconnect_threshold", sph.reconnection.threshold, "must be positive");
+  require(sph.fire_reconnect_interval >= 1, "-fire_reconnect_interval", sph.fire_reconnect_interval, "must be at least 1");
+  require(sph.renewal_interval >= 1, "-linker_renewal_interval", sph.renewal_interval, "must be at least 1");
+  require(sph.linker_reach > 0, "-linker_reach", sph.linker_reach, "must be positive");
+  require(sph.linker_target >= 0, "-linker_target", sph.linker_target, "cannot be negative");
+}
 } // namespace
 
 PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
@@ -39,6 +62,10 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscInt min_its = s->relax.min_iterations, nlinkers = s->linkers.count;
   PetscBool active = s->linkers.active ? PETSC_TRUE : PETSC_FALSE;
   PetscInt criterion = static_cast<PetscInt>(s->relax.criterion);
+  SpheroidSpec &sph = s->spheroids;
+  PetscBool spheroids = sph.enabled ? PETSC_TRUE : PETSC_FALSE;
+  PetscInt rec_interval = sph.reconnect_interval, fire_rec = sph.fire_reconnect_interval, renewal = sph.renewal_interval;
+  PetscInt target = sph.linker_target;
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, nullptr, "spherofiber scene options", "spherofiber");
   PetscCall(get_string(PetscOptionsObject, "-scene_name", "Name recorded in the output", &s->name));
@@ -87,7 +114,27 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscCall(PetscOptionsReal("-linker_q", "Active contraction: l0 <- l_aim + q (l0 - l_aim) per FIRE iteration, q in (0, 1)", "", rule.q, &rule.q, nullptr));
   PetscCall(PetscOptionsReal("-linker_stop_tolerance", "Active contraction ends once l0 <= l_aim + this", "", rule.stop_tolerance, &rule.stop_tolerance, nullptr));
   PetscCall(PetscOptionsReal("-linker_pause_stretch", "Active contraction pauses while |l - l0| exceeds this", "", rule.pause_stretch, &rule.pause_stretch, nullptr));
+
+  PetscCall(PetscOptionsBool("-spheroids", "Fill each cavity with a vertex-model spheroid joined by dynamic linkers (composite scene)", "", spheroids, &spheroids, nullptr));
+  PetscCall(PetscOptionsReal("-spheroid_s0", "Target shape index s0 (5.0 solid-like, 5.8 fluid-like)", "", sph.mechanics.s0, &sph.mechanics.s0, nullptr));
+  PetscCall(PetscOptionsReal("-spheroid_kv", "Cell volume stiffness K_V (>= 0)", "", sph.mechanics.k_v, &sph.mechanics.k_v, nullptr));
+  PetscCall(PetscOptionsReal("-spheroid_ka", "Cell area stiffness K_A (>= 0)", "", sph.mechanics.k_a, &sph.mechanics.k_a, nullptr));
+  PetscCall(PetscOptionsReal("-spheroid_gamma", "Boundary-face tension Gamma (>= 0)", "", sph.mechanics.gamma, &sph.mechanics.gamma, nullptr));
+  PetscCall(PetscOptionsReal("-pretreat_time", "Overdamped pretreatment before contraction (t0, a multiple of -pretreat_dt; 0: none)", "", sph.pretreat_time, &sph.pretreat_time, nullptr));
+  PetscCall(PetscOptionsReal("-pretreat_dt", "Overdamped forward-Euler time step (t0)", "", sph.dt, &sph.dt, nullptr));
+  PetscCall(PetscOptionsReal("-pretreat_record_interval", "Time between pretreatment samples and progress lines (t0)", "", sph.record_interval, &sph.record_interval, nullptr));
+  PetscCall(PetscOptionsInt("-pretreat_reconnect_interval", "Overdamped steps between reconnection sweeps", "", rec_interval, &rec_interval, nullptr));
+  PetscCall(PetscOptionsReal("-reconnect_threshold", "Edges (and triangles with a side) shorter than this reconnect", "", sph.reconnection.threshold, &sph.reconnection.threshold, nullptr));
+  PetscCall(PetscOptionsInt("-fire_reconnect_interval", "FIRE iterations between reconnection sweeps while active shortening goes on", "", fire_rec, &fire_rec, nullptr));
+  PetscCall(PetscOptionsInt("-linker_renewal_interval", "FIRE iterations between linker validity checks and re-pairing", "", renewal, &renewal, nullptr));
+  PetscCall(PetscOptionsReal("-linker_reach", "A boundary fiber node proposes exterior polygons whose centroid is within this distance", "", sph.linker_reach, &sph.linker_reach, nullptr));
+  PetscCall(PetscOptionsInt("-linker_target", "Target linker number N_LS^tar (0: 80 per R = 4.77 spheroid surface area)", "", target, &target, nullptr));
   PetscOptionsEnd();
+  sph.enabled = spheroids;
+  sph.reconnect_interval = static_cast<int>(rec_interval);
+  sph.fire_reconnect_interval = static_cast<int>(fire_rec);
+  sph.renewal_interval = static_cast<int>(renewal);
+  sph.linker_target = static_cast<int>(target);
 
   require(seed >= 0, "-seed", seed, "must be non-negative");
   s->seed = static_cast<std::uint64_t>(seed);
@@ -133,8 +180,12 @@ void validate_scene_spec(const SceneSpec &s)
   require(s.relax.force_sq_atol > 0, "-relax_force_sq_atol", s.relax.force_sq_atol, "must be positive");
   require(s.relax.min_iterations >= 0, "-relax_min_iterations", s.relax.min_iterations, "cannot be negative");
   const InclusionType inclusion = parse_inclusion_type(s.inclusion.type);
-  if (inclusion == InclusionType::None) return;
-  require(s.cavities.count > 0, "-inclusion_type", s.inclusion.type, "needs cavities to fill (-cavity_count > 0)");
+  if (s.spheroids.enabled) validate_spheroids(s);
+  if (inclusion == InclusionType::None && !s.spheroids.enabled) return;
+  if (inclusion != InclusionType::None) {
+    require(s.cavities.count > 0, "-inclusion_type", s.inclusion.type, "needs cavities to fill (-cavity_count > 0)");
+    require(!s.spheroids.enabled, "-inclusion_type", s.inclusion.type, "and -spheroids both fill the cavities: choose one");
+  }
   require(s.inclusion.k >= 0, "-inclusion_k", s.inclusion.k, "a stiffness cannot be negative");
   require(s.inclusion.floppy_z > 0, "-inclusion_floppy_z", s.inclusion.floppy_z, "must be positive");
   require(s.linkers.count >= 0, "-linker_count", s.linkers.count, "cannot be negative");

@@ -7,6 +7,8 @@
 #include <string>
 
 #include "interface/active_contraction.hpp"
+#include "tissue/cell_observables.hpp"
+#include "tissue/reconnection.hpp"
 
 namespace sf {
 
@@ -60,6 +62,22 @@ struct LinkerSpec {
   ContractionRule contraction;
 };
 
+// Vertex-model spheroids filling the cavities, joined to the network by dynamic linkers
+// (the paper's composite scenes; docs/composite.md).
+struct SpheroidSpec {
+  bool enabled = false;
+  CellMechanics mechanics;        // s0 = 5.0 solid-like, 5.8 fluid-like
+  double pretreat_time = 600;     // t0 of overdamped dynamics before contraction
+  double dt = 0.005;              // overdamped time step (t0)
+  double record_interval = 10;    // t0 between pretreatment samples
+  int reconnect_interval = 10;    // overdamped steps between reconnection sweeps
+  ReconnectionSpec reconnection;
+  int fire_reconnect_interval = 1000; // FIRE iterations between sweeps while shortening goes on
+  int renewal_interval = 100;         // FIRE iterations between linker validity checks
+  double linker_reach = 2.0;          // a node proposes polygons within this distance
+  int linker_target = 0;              // N_LS^tar; 0: round(80 sum R^2 / 4.77^2)
+};
+
 struct SceneSpec {
   std::string name = "intact";
   std::uint64_t seed = 1;
@@ -75,6 +93,7 @@ struct SceneSpec {
   RelaxSpec relax;
   InclusionSpec inclusion;
   LinkerSpec linkers;
+  SpheroidSpec spheroids;
 };
 
 // Reads the options (with -help texts). Throws InputError for invalid values, naming the option.

@@ -19,6 +19,7 @@ struct TaoFire {
   PetscInt n_delay, n_neg_max;            // steps before dt may grow; uphill steps allowed
   PetscBool initial_delay;                // no dt decrease during the first n_delay steps
   PetscBool dt_start_set, dt_min_set;     // given explicitly; else derived from dt_max
+  PetscBool objective_unchanged;          // set by the update hook of this iteration
   Vec v;                                  // velocity
   FireStats stats;                        // of the last solve
 };
@@ -144,8 +145,9 @@ PetscErrorCode TaoSolve_FIRE(Tao tao)
   while (tao->reason == TAO_CONTINUE_ITERATING) {
     // The hook may change the objective (or stop the solve): re-evaluate so F matches it.
     if (tao->ops->update) {
+      fire->objective_unchanged = PETSC_FALSE;
       PetscCall((*tao->ops->update)(tao, tao->niter, tao->user_update));
-      PetscCall(Evaluate(tao, v, &f, &gnorm, &gv));
+      if (!fire->objective_unchanged) PetscCall(Evaluate(tao, v, &f, &gnorm, &gv));
       if (tao->reason != TAO_CONTINUE_ITERATING) break;
     }
 
@@ -317,6 +319,16 @@ PetscErrorCode RegisterFireTao()
 {
   PetscFunctionBegin;
   PetscCall(TaoRegister(kFireType, TaoCreate_FIRE)); // re-registering replaces the entry
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode TaoFireSetObjectiveUnchanged(Tao tao)
+{
+  PetscBool isfire;
+
+  PetscFunctionBegin;
+  PetscCall(PetscObjectTypeCompare((PetscObject)tao, kFireType, &isfire));
+  if (isfire) static_cast<TaoFire *>(tao->data)->objective_unchanged = PETSC_TRUE;
   PetscFunctionReturn(0);
 }
 

@@ -16,6 +16,10 @@ struct FireStats {
   PetscReal final_dt;                  // time step at the end of the solve
 };
 
+// Called from an update hook (TaoSetUpdate) that left the objective as it was: FIRE then skips
+// its re-evaluation after the hook. No effect on other types.
+PetscErrorCode TaoFireSetObjectiveUnchanged(Tao tao);
+
 // Statistics of the last TaoSolve; errors if the Tao is not of type "fire".
 PetscErrorCode TaoFireGetStats(Tao tao, FireStats *stats);
 

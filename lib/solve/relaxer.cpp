@@ -124,18 +124,23 @@ PetscErrorCode Relaxer::convergence_test(Tao tao, void *ctx)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode Relaxer::iteration_update(Tao tao, PetscInt, void *ctx)
+PetscErrorCode Relaxer::iteration_update(Tao tao, PetscInt its, void *ctx)
 {
   auto *self = static_cast<Relaxer *>(ctx);
   Vec x;
-  bool changed = false, done = false;
+  HookOutcome outcome;
   PetscFunctionBeginUser;
   PetscCall(TaoGetSolution(tao, &x));
   PetscCall(self->energy_.scatter(x));
-  PetscCall(self->hook_(&changed, &done));
-  self->hook_changed_ = changed;
-  if (changed) ++self->hook_changes_;
-  if (done) PetscCall(TaoSetUpdate(tao, nullptr, nullptr));
+  PetscCall(self->hook_(its, &outcome));
+  self->hook_changed_ = outcome.changed;
+  if (outcome.changed) ++self->hook_changes_;
+  else PetscCall(TaoFireSetObjectiveUnchanged(tao));
+  if (outcome.done) PetscCall(TaoSetUpdate(tao, nullptr, nullptr));
+  if (outcome.interrupt) {
+    self->interrupted_ = true;
+    PetscCall(TaoSetConvergedReason(tao, TAO_CONVERGED_USER));
+  }
   PetscFunctionReturn(0);
 }
 
@@ -149,12 +154,14 @@ PetscErrorCode Relaxer::relax(RelaxStats *stats)
   PetscCall(energy_.gather(x_));
   hook_changed_ = static_cast<bool>(hook_); // a hook not yet run may still change the objective
   hook_changes_ = 0;
+  interrupted_ = false;
   PetscCall(TaoSetUpdate(tao_, hook_ ? iteration_update : nullptr, this));
   PetscCall(TaoSolve(tao_));
   stats->hook_changes = hook_changes_;
+  stats->interrupted = interrupted_;
   PetscCall(TaoGetConvergedReason(tao_, &stats->reason));
   PetscCall(TaoGetIterationNumber(tao_, &stats->iterations));
-  if (polish_) {
+  if (polish_ && !interrupted_) {
     PetscInt its;
     PetscCall(TaoSolve(polish_));
     PetscCall(TaoGetConvergedReason(polish_, &stats->reason));

@@ -18,6 +18,7 @@ struct RelaxStats {
   double energy = 0;          // total objective at the solution
   double gnorm = 0;           // ||grad E|| at the solution
   long hook_changes = 0;      // iterations in which the iteration hook changed the objective
+  bool interrupted = false;   // the hook stopped the solve (not converged, not failed)
   TaoConvergedReason reason = TAO_CONTINUE_ITERATING;
   double seconds = 0;
   bool converged() const { return reason > 0; }
@@ -37,12 +38,17 @@ public:
   PetscErrorCode relax(RelaxStats *stats);
   Tao tao() const { return tao_; }
   // Runs at the start of every iteration of the following solves (with the energy's
-  // positions at the iterate), e.g. active shortening of rest lengths; it reports whether it
-  // changed the objective, and whether it is done for this solve (it is then no longer
-  // called, which saves FIRE's re-evaluation after each update). No stopping rule is met in
-  // an iteration whose hook changed the objective. Only FIRE (and TAO's bqnls/bncg) tolerate
-  // such changes; an empty hook removes it.
-  using IterationHook = std::function<PetscErrorCode(bool *changed, bool *done)>;
+  // positions at the iterate and the solver's iteration number), e.g. active shortening of
+  // rest lengths or linker renewal. It reports whether it changed the objective, whether it is
+  // done for this solve (it is then no longer called, which saves FIRE's re-evaluation after
+  // each update) and whether the solve must stop here because the degrees of freedom are about
+  // to change (a reconnection; RelaxStats::interrupted). No stopping rule is met in an
+  // iteration whose hook changed the objective. Only FIRE (and TAO's bqnls/bncg) tolerate such
+  // changes; an empty hook removes it.
+  struct HookOutcome {
+    bool changed = false, done = false, interrupt = false;
+  };
+  using IterationHook = std::function<PetscErrorCode(PetscInt iteration, HookOutcome *outcome)>;
   void set_iteration_hook(IterationHook hook) { hook_ = std::move(hook); }
   bool uses_hessian() const { return hessian_ != nullptr; }
 
@@ -61,6 +67,7 @@ private:
   double previous_fiber_energy_ = 0;
   IterationHook hook_;
   bool hook_changed_ = false; // in the current iteration
+  bool interrupted_ = false;
   long hook_changes_ = 0;
 };
 

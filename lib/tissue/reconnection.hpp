@@ -53,6 +53,8 @@ public:
 
   const ReconnectionSpec &spec() const { return spec_; }
   const ReconnectionCounts &counts() const { return counts_; }
+  // Continues the counters of a resumed run (the reversal memory starts empty).
+  void restore_counts(const ReconnectionCounts &counts) { counts_ = counts; }
   const std::vector<RejectionReason> &rejections() const { return rejections_; }
   long rollback_copies() const { return copies_; }
   double copy_seconds() const { return copy_seconds_; }         // taking the rollback copies

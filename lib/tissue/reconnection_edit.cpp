@@ -75,7 +75,9 @@ void remove_polygon(VertexMesh &mesh, int polygon)
   if (polygon != moved) {
     replace_loops(mesh, {{polygon, std::vector<int>(mesh.polygon_loop(moved), mesh.polygon_loop(moved) + mesh.polygon_size(moved))}});
     std::replace(mesh.cell_polygons.begin(), mesh.cell_polygons.end(), moved, polygon);
+    mesh.polygon_ids[polygon] = mesh.polygon_ids[moved];
   }
+  mesh.polygon_ids.pop_back();
   mesh.polygon_vertices.resize(mesh.polygon_offsets[moved]);
   mesh.polygon_offsets.pop_back();
 }

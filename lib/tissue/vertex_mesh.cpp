@@ -40,6 +40,7 @@ std::string check_polygon_cells(const VertexMesh &m)
   if (static_cast<int>(m.polygon_cells.size()) != m.num_polygons() || static_cast<int>(m.exterior.size()) != m.num_polygons() ||
       m.polygon_edges.size() != m.polygon_vertices.size())
     return "derived incidence arrays are missing or stale (call build_incidence())";
+  if (static_cast<int>(m.polygon_ids.size()) != m.num_polygons()) return "polygon ids do not match the polygons";
   std::vector<int> count(m.num_polygons(), 0), sign_sum(m.num_polygons(), 0);
   std::vector<std::array<int, 2>> cells(m.num_polygons(), {-1, -1});
   for (int c = 0; c < m.num_cells(); ++c)
@@ -134,6 +135,7 @@ int VertexMesh::add_polygon(const std::vector<int> &loop)
 {
   polygon_vertices.insert(polygon_vertices.end(), loop.begin(), loop.end());
   polygon_offsets.push_back(static_cast<int>(polygon_vertices.size()));
+  polygon_ids.push_back(next_polygon_id++);
   return num_polygons() - 1;
 }
 

@@ -22,6 +22,11 @@ struct VertexMesh {
   std::vector<int> cell_polygons;
   std::vector<std::int8_t> cell_signs;
 
+  // A stable identity per polygon (kept through the index renaming of removals), so that
+  // what refers to a polygon (a linker) can tell whether a reconnection eliminated it.
+  std::vector<std::int64_t> polygon_ids;
+  std::int64_t next_polygon_id = 0;
+
   // Derived by build_incidence(): for each polygon its cell(s), {first, second or -1} in the
   // order the cells list it; exterior = polygon of a single cell; the sorted edge list (a < b)
   // and, parallel to polygon_vertices, the edge from loop vertex k to vertex k + 1.

@@ -13,7 +13,10 @@ for name in sorted(a["steps"]):
     if x.shape != y.shape or not np.array_equal(x, y, equal_nan=True):
         print(f"steps/{name} differs: {x} vs {y}")
         sys.exit(1)
-for name in ("configuration/latest", "configuration/reference", "network/bonds", "linkers/rest_lengths", "linkers/pairs"):
+compared = ("configuration/latest", "configuration/reference", "network/bonds", "linkers/rest_lengths", "linkers/pairs",
+            "linkers/rest_length", "linkers/fiber_node", "linkers/polygon_id", "tissue/polygon_vertices", "tissue/cell_polygons",
+            "pretreatment/E_VM", "pretreatment/N_LS")
+for name in compared:
     if (name in a) != (name in b) or (name in a and not np.array_equal(a[name][()], b[name][()])):
         print(f"{name} differs")
         sys.exit(1)

@@ -1,0 +1,137 @@
+#include "observe/composite_file.hpp"
+
+#include "observe/h5.hpp"
+
+namespace sf {
+
+namespace {
+// Columns as member pointers: one list serves writing and reading.
+template <class Row, class T> struct Column {
+  const char *name;
+  T Row::*member;
+};
+constexpr Column<CompositeRow, double> kRowReals[] = {
+  {"E_VM", &CompositeRow::e_vm},
+  {"E_LS", &CompositeRow::e_linker},
+  {"F_L", &CompositeRow::linker_force},
+  {"linker_length_mean", &CompositeRow::linker_length_mean},
+  {"linker_rest_mean", &CompositeRow::linker_rest_mean},
+  {"A_L", &CompositeRow::activity},
+  {"chi_L", &CompositeRow::chi}};
+constexpr Column<CompositeRow, std::int64_t> kRowInts[] = {
+  {"N_LS", &CompositeRow::linkers},
+  {"N_LS_target", &CompositeRow::target},
+  {"new_assignments", &CompositeRow::new_assignments},
+  {"removed_linkers", &CompositeRow::removed},
+  {"logged_intervals", &CompositeRow::intervals},
+  {"N_new", &CompositeRow::cumulative_new},
+  {"reconnections", &CompositeRow::reconnections},
+  {"restarts", &CompositeRow::restarts},
+  {"contraction_updates", &CompositeRow::contraction_updates}};
+constexpr Column<PretreatSample, double> kSampleReals[] = {
+  {"time", &PretreatSample::time}, {"E_VM", &PretreatSample::e_vm}, {"E_FB", &PretreatSample::e_fb}, {"E_LS", &PretreatSample::e_linker}};
+constexpr Column<PretreatSample, std::int64_t> kSampleInts[] = {
+  {"N_LS", &PretreatSample::linkers}, {"new_assignments", &PretreatSample::new_assignments}, {"i_to_h", &PretreatSample::i_to_h},
+  {"h_to_i", &PretreatSample::h_to_i},  {"cells", &PretreatSample::cells},                     {"vertices", &PretreatSample::vertices}};
+constexpr Column<ReconnectionCounts, long> kCounts[] = {{"i_to_h", &ReconnectionCounts::i_to_h},
+                                                         {"h_to_i", &ReconnectionCounts::h_to_i},
+                                                         {"rejected", &ReconnectionCounts::rejected},
+                                                         {"reversals", &ReconnectionCounts::reversals},
+                                                         {"dissolved", &ReconnectionCounts::dissolved}};
+
+template <class Row, class T, std::size_t N>
+void write_columns(h5::File &f, const std::string &group, const std::vector<Row> &rows, const Column<Row, T> (&columns)[N])
+{
+  for (const auto &c : columns) {
+    std::vector<std::conditional_t<std::is_floating_point_v<T>, double, std::int64_t>> v;
+    for (const Row &r : rows) v.push_back(r.*c.member);
+    f.write(group + "/" + c.name, v);
+  }
+}
+
+template <class Row, class T, std::size_t N>
+void read_columns(const h5::File &f, const std::string &group, std::vector<Row> &rows, const Column<Row, T> (&columns)[N])
+{
+  for (const auto &c : columns) {
+    if constexpr (std::is_floating_point_v<T>) {
+      const auto v = f.read_doubles(group + "/" + c.name);
+      rows.resize(v.size());
+      for (std::size_t i = 0; i < v.size(); ++i) rows[i].*c.member = v[i];
+    } else {
+      const auto v = f.read_ints(group + "/" + c.name);
+      rows.resize(v.size());
+      for (std::size_t i = 0; i < v.size(); ++i) rows[i].*c.member = static_cast<T>(v[i]);
+    }
+  }
+}
+
+std::vector<std::int64_t> widen(const std::vector<int> &v) { return {v.begin(), v.end()}; }
+std::vector<int> narrow(const std::vector<std::int64_t> &v) { return {v.begin(), v.end()}; }
+} // namespace
+
+void write_composite(h5::File &f, const CompositeRecord &r)
+{
+  write_columns(f, "/steps", r.rows, kRowReals);
+  write_columns(f, "/steps", r.rows, kRowInts);
+  f.group("/pretreatment");
+  f.attribute("/pretreatment", "steps_done", r.pretreat_steps);
+  write_columns(f, "/pretreatment", r.pretreatment, kSampleReals);
+  write_columns(f, "/pretreatment", r.pretreatment, kSampleInts);
+
+  const VertexMesh &m = r.mesh;
+  f.group("/tissue");
+  f.attribute("/tissue", "cells", static_cast<std::int64_t>(m.num_cells()));
+  f.attribute("/tissue", "vertices", static_cast<std::int64_t>(m.num_vertices));
+  f.attribute("/tissue", "next_polygon_id", m.next_polygon_id);
+  f.attribute("/tissue", "linkers_at_zero", r.linkers_at_zero);
+  f.write("/tissue/polygon_offsets", widen(m.polygon_offsets));
+  f.write("/tissue/polygon_vertices", widen(m.polygon_vertices));
+  f.write("/tissue/polygon_ids", m.polygon_ids);
+  f.write("/tissue/cell_offsets", widen(m.cell_offsets));
+  f.write("/tissue/cell_polygons", widen(m.cell_polygons));
+  f.write("/tissue/cell_signs", std::vector<std::int64_t>(m.cell_signs.begin(), m.cell_signs.end()));
+  for (const auto &c : kCounts) f.attribute("/tissue", std::string("reconnections_") + c.name, static_cast<std::int64_t>(r.reconnections.*c.member));
+
+  f.group("/linkers");
+  std::vector<std::int64_t> nodes, ids;
+  std::vector<double> rest;
+  for (const SavedLinker &l : r.linkers) {
+    nodes.push_back(l.fiber_node);
+    ids.push_back(l.polygon_id);
+    rest.push_back(l.rest_length);
+  }
+  f.write("/linkers/fiber_node", nodes);
+  f.write("/linkers/polygon_id", ids);
+  f.write("/linkers/rest_length", rest);
+}
+
+CompositeRecord read_composite(const h5::File &f)
+{
+  CompositeRecord r;
+  read_columns(f, "/steps", r.rows, kRowReals);
+  read_columns(f, "/steps", r.rows, kRowInts);
+  r.pretreat_steps = f.read_attribute_int("/pretreatment", "steps_done");
+  read_columns(f, "/pretreatment", r.pretreatment, kSampleReals);
+  read_columns(f, "/pretreatment", r.pretreatment, kSampleInts);
+
+  VertexMesh &m = r.mesh;
+  m.num_vertices = static_cast<int>(f.read_attribute_int("/tissue", "vertices"));
+  m.next_polygon_id = f.read_attribute_int("/tissue", "next_polygon_id");
+  r.linkers_at_zero = f.read_attribute_int("/tissue", "linkers_at_zero");
+  m.polygon_offsets = narrow(f.read_ints("/tissue/polygon_offsets"));
+  m.polygon_vertices = narrow(f.read_ints("/tissue/polygon_vertices"));
+  m.polygon_ids = f.read_ints("/tissue/polygon_ids");
+  m.cell_offsets = narrow(f.read_ints("/tissue/cell_offsets"));
+  m.cell_polygons = narrow(f.read_ints("/tissue/cell_polygons"));
+  const auto signs = f.read_ints("/tissue/cell_signs");
+  m.cell_signs.assign(signs.begin(), signs.end());
+  m.build_incidence();
+  for (const auto &c : kCounts) r.reconnections.*c.member = f.read_attribute_int("/tissue", std::string("reconnections_") + c.name);
+
+  const auto nodes = f.read_ints("/linkers/fiber_node"), ids = f.read_ints("/linkers/polygon_id");
+  const auto rest = f.read_doubles("/linkers/rest_length");
+  for (std::size_t i = 0; i < nodes.size(); ++i) r.linkers.push_back({nodes[i], ids.at(i), rest.at(i)});
+  return r;
+}
+
+} // namespace sf

@@ -1,0 +1,56 @@
+#pragma once
+// What a composite run adds to its realisation file (observe/run_file.hpp): the stage
+// columns, the pretreatment series, the tissue topology, the linkers and the counters, so that
+// a killed run resumes from its own output. Layout in docs/composite.md.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "tissue/reconnection.hpp"
+#include "tissue/vertex_mesh.hpp"
+
+namespace sf {
+
+namespace h5 {
+class File;
+}
+
+// One row per relaxed state (parallel to RunRecord::steps).
+struct CompositeRow {
+  double e_vm = 0, e_linker = 0;
+  double linker_force = 0;                       // F_L
+  double linker_length_mean = 0, linker_rest_mean = 0;
+  double activity = 0;                           // A_L = new assignments / logged intervals
+  double chi = 0;                                // chi_L = N_new(0, gamma) / N_LS(0)
+  std::int64_t linkers = 0, target = 0;
+  std::int64_t new_assignments = 0, removed = 0; // in this stage
+  std::int64_t intervals = 0;                    // logged intervals M_k (per check interval)
+  std::int64_t cumulative_new = 0;               // N_new(0, gamma): shear stages only
+  std::int64_t reconnections = 0, restarts = 0;  // in this stage; restarts: solves resumed after one
+  std::int64_t contraction_updates = 0;
+};
+
+struct PretreatSample {
+  double time = 0, e_vm = 0, e_fb = 0, e_linker = 0;
+  std::int64_t linkers = 0, new_assignments = 0, i_to_h = 0, h_to_i = 0, cells = 0, vertices = 0;
+};
+
+struct SavedLinker {
+  std::int64_t fiber_node = -1, polygon_id = -1;
+  double rest_length = 0;
+};
+
+struct CompositeRecord {
+  std::vector<CompositeRow> rows;
+  std::vector<PretreatSample> pretreatment;
+  std::int64_t pretreat_steps = 0; // overdamped steps done
+  std::int64_t linkers_at_zero = 0; // N_LS(0), at the recorded gamma = 0 state
+  VertexMesh mesh;                 // topology (incidence rebuilt on reading)
+  std::vector<SavedLinker> linkers;
+  ReconnectionCounts reconnections;
+};
+
+void write_composite(h5::File &f, const CompositeRecord &record);
+CompositeRecord read_composite(const h5::File &f); // throws std::runtime_error
+
+} // namespace sf

@@ -1,0 +1,334 @@
+#include "protocol/composite_run.hpp"
+
+#include <petsctao.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "core/error.hpp"
+#include "core/rng.hpp"
+#include "interface/active_contraction.hpp"
+#include "observe/composite_file.hpp"
+#include "observe/h5.hpp"
+#include "observe/linker_observables.hpp"
+#include "observe/run_file.hpp"
+#include "scene/spheroid_scene.hpp"
+#include "solve/overdamped.hpp"
+#include "solve/relaxer.hpp"
+
+namespace sf {
+
+namespace {
+
+std::string all_options()
+{
+  char *text = nullptr;
+  if (PetscOptionsGetAll(nullptr, &text)) return "";
+  std::string s = text ? text : "";
+  PetscFree(text);
+  return s;
+}
+
+// Everything of one realisation that evolves: the scene, the reconnector and the records.
+struct Composite {
+  const SceneSpec &spec;
+  SpheroidScene scene;
+  Reconnector reconnector;
+  RunRecord run;
+  CompositeRecord record;
+  std::string path;
+
+  const Box &box() const { return scene.fibers.network.box; }
+
+  // One reconnection sweep on the scene's mesh; rebuilds the energy when it changed and then
+  // checks the linkers (validity, re-pairing). Returns the reconnections done.
+  int reconnect_and_renew(RenewalCounts *renewal)
+  {
+    std::vector<double> vx = scene.vertex_positions();
+    const int done = reconnector.sweep(box(), scene.mesh, vx);
+    int vanished = 0;
+    if (done > 0) vanished = scene.replace_tissue(std::move(scene.mesh), vx);
+    *renewal = scene.renewal->renew(scene.mesh_positions(), *scene.linkers);
+    renewal->vanished = vanished;
+    return done;
+  }
+
+  // The linkers as saved: fiber node, polygon identity, rest length.
+  void save_state()
+  {
+    run.configuration = scene.energy().positions();
+    record.mesh = scene.mesh;
+    record.linkers.clear();
+    for (const PolygonLinker &l : scene.linkers->linkers())
+      record.linkers.push_back({l.fiber_node, l.polygon_id, l.rest_length});
+    record.reconnections = reconnector.counts();
+  }
+
+  void write()
+  {
+    save_state();
+    write_run_file(path, run, scene.fibers, [this](h5::File &f) { write_composite(f, record); });
+  }
+
+  // Puts a saved state back: positions, topology, linkers and counters.
+  void restore()
+  {
+    const int nf = scene.vertex_offset();
+    if (3 * static_cast<std::size_t>(nf + record.mesh.num_vertices) != run.configuration.size())
+      throw std::runtime_error("output file " + path + " belongs to a different run (network or tissue differ): remove it or pass -resume false");
+    std::copy_n(run.configuration.begin(), 3 * nf, scene.energy().positions().begin());
+    scene.mesh = record.mesh;
+    scene.replace_tissue(std::move(scene.mesh), std::vector<double>(run.configuration.begin() + 3 * nf, run.configuration.end()));
+    std::unordered_map<std::int64_t, int> index_of_id;
+    for (int p = 0; p < scene.mesh.num_polygons(); ++p) index_of_id.emplace(scene.mesh.polygon_ids[p], p);
+    auto &linkers = scene.linkers->linkers();
+    linkers.clear();
+    const MeshPositions m = scene.mesh_positions();
+    for (const SavedLinker &s : record.linkers) {
+      const auto it = index_of_id.find(s.polygon_id);
+      if (it == index_of_id.end()) throw std::runtime_error("output file " + path + ": a saved linker refers to a polygon the saved tissue lacks");
+      linkers.push_back({static_cast<int>(s.fiber_node), it->second, polygon_nodes(m, it->second), s.rest_length, s.polygon_id});
+    }
+    reconnector.restore_counts(record.reconnections);
+  }
+};
+
+PetscErrorCode pretreat(Composite &c, const std::function<PetscErrorCode()> &check_options, bool *checked)
+{
+  const SpheroidSpec &sph = c.spec.spheroids;
+  const long total = std::lround(sph.pretreat_time / sph.dt), record = std::lround(sph.record_interval / sph.dt);
+  const OverdampedSpec od{sph.dt, 1.0};
+  auto sample = [&c, &sph](long step) {
+    const ReconnectionCounts &n = c.reconnector.counts();
+    const LinkerObservables lo = measure_linkers(*c.scene.linkers, c.box(), c.scene.energy().positions().data());
+    PretreatSample s{step * sph.dt, c.scene.vertex_model_energy(), c.scene.energy().group_energy(TermGroup::Fiber), lo.energy, lo.count,
+                     0, n.i_to_h, n.h_to_i, c.scene.mesh.num_cells(), c.scene.mesh.num_vertices};
+    return s;
+  };
+  PetscLogDouble start, now;
+  PetscFunctionBeginUser;
+  PetscCall(PetscTime(&start));
+  if (c.record.pretreatment.empty()) c.record.pretreatment.push_back(sample(0));
+  long new_assignments = c.record.pretreatment.back().new_assignments;
+  for (long step = c.record.pretreat_steps; step < total;) {
+    const long chunk = std::min({sph.reconnect_interval - step % sph.reconnect_interval, record - step % record, total - step});
+    std::ostringstream context;
+    context << "pretreatment step " << step << " (t = " << step * sph.dt << ") of " << c.path;
+    c.scene.energy().set_context(context.str());
+    OverdampedStats stats;
+    PetscCall(advance_overdamped(c.scene.energy(), od, chunk, &stats));
+    step += chunk;
+    if (step % sph.reconnect_interval == 0) {
+      RenewalCounts renewal;
+      c.reconnect_and_renew(&renewal);
+      new_assignments += renewal.added;
+    }
+    if (step % record != 0 && step != total) continue;
+    PretreatSample s = sample(step);
+    s.new_assignments = new_assignments;
+    c.record.pretreatment.push_back(s);
+    c.record.pretreat_steps = step;
+    PetscCall(PetscTime(&now));
+    if (c.spec.progress)
+      PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%s] pretreatment t %7.2f/%g  E_VM %.6e  E_FB %.6e  linkers %3" PetscInt64_FMT "/%d  new %" PetscInt64_FMT "  I->H %" PetscInt64_FMT "  H->I %" PetscInt64_FMT "  %.1fs\n",
+                            c.path.c_str(), s.time, sph.pretreat_time, s.e_vm, s.e_fb, s.linkers, c.scene.renewal->target(), s.new_assignments, s.i_to_h, s.h_to_i, now - start));
+    if (!*checked) PetscCall(check_options());
+    *checked = true;
+    c.write();
+  }
+  PetscFunctionReturn(0);
+}
+
+// What happens inside one FIRE relaxation besides the solver's own steps.
+struct StageCounters {
+  long new_assignments = 0, removed = 0, reconnections = 0, restarts = 0, contraction_updates = 0;
+};
+
+PetscErrorCode relax_stage(Composite &c, bool active, StageCounters *counters, RelaxStats *total)
+{
+  const SpheroidSpec &sph = c.spec.spheroids;
+  const ContractionRule &rule = c.spec.linkers.contraction;
+  std::vector<double> lengths, rest;
+  long base = 0; // iterations of earlier solves of this stage (a reconnection restarts the solve)
+  VertexMesh pending_mesh;
+  std::vector<double> pending_x;
+  auto shortening_ongoing = [&]() {
+    if (!active) return false;
+    for (const PolygonLinker &l : c.scene.linkers->linkers())
+      if (l.rest_length > rule.aim + rule.stop_tolerance) return true;
+    return false;
+  };
+  auto hook = [&](PetscInt its, Relaxer::HookOutcome *out) -> PetscErrorCode {
+    PetscFunctionBeginUser;
+    const long iteration = base + its;
+    // Reconnections are tried on a copy: a change ends this solve, the protocol rebuilds.
+    if (its > 0 && iteration % sph.fire_reconnect_interval == 0 && shortening_ongoing()) {
+      pending_mesh = c.scene.mesh;
+      pending_x = c.scene.vertex_positions();
+      if (c.reconnector.sweep(c.box(), pending_mesh, pending_x) > 0) {
+        out->interrupt = true;
+        PetscFunctionReturn(0);
+      }
+    }
+    PolygonLinkerTerm &term = *c.scene.linkers;
+    if (active) {
+      const std::size_t n = term.linkers().size();
+      lengths.resize(n);
+      rest.resize(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        lengths[i] = term.length(c.box(), c.scene.energy().positions().data(), static_cast<int>(i));
+        rest[i] = term.linkers()[i].rest_length;
+      }
+      if (contract_rest_lengths(rule, lengths.data(), rest.data(), n) > 0) {
+        for (std::size_t i = 0; i < n; ++i) term.linkers()[i].rest_length = rest[i];
+        out->changed = true;
+        ++counters->contraction_updates;
+      }
+    }
+    if (its > 0 && iteration % sph.renewal_interval == 0) {
+      const RenewalCounts r = c.scene.renewal->renew(c.scene.mesh_positions(), term);
+      counters->new_assignments += r.added;
+      counters->removed += r.invalid;
+      out->changed = out->changed || r.changed();
+    }
+    PetscFunctionReturn(0);
+  };
+
+  PetscFunctionBeginUser;
+  *total = {};
+  for (;;) {
+    Relaxer relaxer(c.scene.energy(), c.spec.relax);
+    PetscCall(relaxer.setup());
+    relaxer.set_iteration_hook(hook);
+    RelaxStats stats;
+    PetscCall(relaxer.relax(&stats));
+    total->iterations += stats.iterations;
+    total->evaluations += stats.evaluations;
+    total->seconds += stats.seconds;
+    total->energy = stats.energy;
+    total->gnorm = stats.gnorm;
+    total->reason = stats.reason;
+    base += stats.iterations;
+    if (!stats.interrupted) break;
+    // The sweep of the interrupted iteration: apply it, then check the linkers.
+    counters->reconnections += 1;
+    ++counters->restarts;
+    const int vanished = c.scene.replace_tissue(std::move(pending_mesh), pending_x);
+    const RenewalCounts r = c.scene.renewal->renew(c.scene.mesh_positions(), *c.scene.linkers);
+    counters->removed += vanished + r.invalid;
+    counters->new_assignments += r.added;
+  }
+  PetscFunctionReturn(0);
+}
+
+} // namespace
+
+PetscErrorCode run_composite_realization(const SceneSpec &spec, int index, const std::function<PetscErrorCode()> &before_first_write,
+                                         RealizationOutcome *outcome)
+{
+  PetscFunctionBeginUser;
+  outcome->path = realization_output(spec, index);
+  const std::uint64_t seed = realisation_seed(spec.seed, static_cast<std::uint64_t>(index));
+  Composite c{spec, build_spheroid_scene(spec, seed), Reconnector(spec.spheroids.reconnection), {}, {}, outcome->path};
+  bool checked = false;
+  auto check_options = [&]() -> PetscErrorCode {
+    PetscFunctionBeginUser;
+    if (!checked && before_first_write) PetscCall(before_first_write());
+    checked = true;
+    PetscFunctionReturn(0);
+  };
+  if (spec.resume && std::filesystem::exists(outcome->path)) {
+    c.run = read_run_file(outcome->path);
+    if (c.run.complete) {
+      outcome->skipped = true;
+      PetscFunctionReturn(0);
+    }
+    if (c.run.seed != seed) throw std::runtime_error("output file " + outcome->path + " belongs to a different seed: remove it or pass -resume false");
+    c.record = read_composite(h5::File::open_read(outcome->path));
+    c.restore();
+    outcome->resumed_steps = static_cast<int>(c.run.steps.size());
+  }
+  c.run.scene_name = spec.name;
+  c.run.options = all_options();
+  c.run.seed = seed;
+  c.run.realization = index;
+  c.run.solver = "fire";
+  {
+    // The protocol contracts and renews inside FIRE's iterations and restarts after a
+    // reconnection; other solvers would need it applied between solves (not built).
+    Relaxer probe(c.scene.energy(), spec.relax);
+    PetscCall(probe.setup());
+    TaoType type;
+    PetscCall(TaoGetType(probe.tao(), &type));
+    if (std::string(type) != "fire")
+      throw InputError(std::string("-spheroids runs the paper's per-iteration contraction and renewal protocol, which needs -tao_type fire, not ") + type);
+  }
+
+  PetscCall(pretreat(c, check_options, &checked));
+  const std::vector<double> strains = shear_strains(spec.shear);
+  const int nf = c.scene.vertex_offset();
+  for (std::size_t k = c.run.steps.size(); k < strains.size(); ++k) {
+    const double gamma = strains[k];
+    std::ostringstream context;
+    context << "shear step " << k << " (gamma = " << gamma << ") of " << outcome->path;
+    c.scene.energy().set_context(context.str());
+    apply_boundary_shear(c.scene.fibers.network, gamma, c.scene.energy().positions());
+    StageCounters counters;
+    RelaxStats stats;
+    const long reconnections_before = c.reconnector.counts().i_to_h + c.reconnector.counts().h_to_i;
+    PetscCall(relax_stage(c, spec.linkers.active, &counters, &stats));
+    const std::vector<double> &x = c.scene.energy().positions();
+    if (k == 0) {
+      c.run.reference.assign(x.begin(), x.begin() + 3 * nf); // U_NA and displacements: fiber nodes
+      c.record.linkers_at_zero = static_cast<std::int64_t>(c.scene.linkers->linkers().size());
+    }
+    StepRow row;
+    row.gamma = gamma;
+    row.fiber = measure_fiber(c.scene.fibers, x, c.run.reference, gamma);
+    row.e_total = stats.energy;
+    row.gnorm = stats.gnorm;
+    row.seconds = stats.seconds;
+    row.iterations = stats.iterations;
+    row.evaluations = stats.evaluations;
+    row.reason = stats.reason;
+    c.run.steps.push_back(row);
+
+    const LinkerObservables lo = measure_linkers(*c.scene.linkers, c.box(), x.data());
+    CompositeRow cr;
+    cr.e_vm = c.scene.vertex_model_energy();
+    cr.e_linker = lo.energy;
+    cr.linker_force = lo.force;
+    cr.linker_length_mean = lo.length_mean;
+    cr.linker_rest_mean = lo.rest_mean;
+    cr.linkers = lo.count;
+    cr.target = c.scene.renewal->target();
+    cr.new_assignments = counters.new_assignments;
+    cr.removed = counters.removed;
+    cr.intervals = std::max<std::int64_t>(1, (stats.iterations + spec.relax.check_interval - 1) / spec.relax.check_interval);
+    cr.activity = static_cast<double>(cr.new_assignments) / cr.intervals;
+    cr.cumulative_new = (k == 0 ? 0 : c.record.rows.back().cumulative_new + cr.new_assignments);
+    cr.chi = c.record.linkers_at_zero > 0 ? static_cast<double>(cr.cumulative_new) / c.record.linkers_at_zero : 0.0;
+    cr.reconnections = c.reconnector.counts().i_to_h + c.reconnector.counts().h_to_i - reconnections_before;
+    cr.restarts = counters.restarts;
+    cr.contraction_updates = counters.contraction_updates;
+    c.record.rows.push_back(cr);
+    c.run.complete = k + 1 == strains.size();
+    if (!stats.converged()) ++outcome->unconverged;
+    if (spec.progress)
+      PetscCall(PetscPrintf(PETSC_COMM_SELF,
+                            "[%s] step %3zu/%zu  gamma %.4f  E_FB %.8e  sigma %+.4e  E_VM %.5e  F_L %.3e  linkers %3" PetscInt64_FMT
+                            "/%" PetscInt64_FMT "  new %3" PetscInt64_FMT "  its %7" PetscInt_FMT "  restarts %" PetscInt64_FMT "  %-18s %.1fs\n",
+                            outcome->path.c_str(), k, strains.size() - 1, gamma, row.fiber.e_fb, row.fiber.sigma, cr.e_vm, cr.linker_force,
+                            cr.linkers, cr.target, cr.new_assignments, stats.iterations, cr.restarts, stats.reason_name().c_str(), stats.seconds));
+    PetscCall(check_options());
+    c.write();
+    if (static_cast<int>(k) == spec.abort_after_step) std::_Exit(137);
+  }
+  PetscFunctionReturn(0);
+}
+
+} // namespace sf

@@ -1,0 +1,110 @@
+#include "scene/spheroid_scene.hpp"
+
+#include <algorithm>
+
+#include "core/rng.hpp"
+#include "tissue/reconnection_surface.hpp"
+#include "tissue/vertex_terms.hpp"
+#include "tissue/voronoi_tissue.hpp"
+
+namespace sf {
+
+namespace {
+bool is_vertex_model_term(const Term &t)
+{
+  const std::string_view n = t.name();
+  return n == "CellVolume" || n == "CellArea" || n == "BoundaryTension";
+}
+
+// The Energy over fiber nodes and vertices, keeping the fiber and linker terms of `previous`.
+std::unique_ptr<Energy> composite_energy(SpheroidScene &scene, std::vector<std::unique_ptr<Term>> kept, std::vector<double> x)
+{
+  const int offset = scene.vertex_offset(), nv = scene.mesh.num_vertices;
+  std::vector<std::unique_ptr<Term>> terms;
+  for (auto &t : kept)
+    if (!is_vertex_model_term(*t)) terms.push_back(std::move(t));
+  const CellMechanics &m = scene.mechanics;
+  terms.push_back(std::make_unique<CellVolumeTerm>(scene.mesh, offset, m.k_v, m.v0));
+  terms.push_back(std::make_unique<CellAreaTerm>(scene.mesh, offset, m.k_a, m.s0, m.v0));
+  terms.push_back(std::make_unique<BoundaryTensionTerm>(scene.mesh, offset, m.gamma));
+  std::vector<std::uint8_t> fixed(scene.fibers.network.fixed), used(scene.fiber_used);
+  fixed.resize(offset + nv, 0);
+  used.resize(offset + nv, 1);
+  return std::make_unique<Energy>(scene.fibers.network.box, std::move(terms), make_dof_layout(fixed, used), std::move(x));
+}
+
+std::vector<int> eligible_nodes(const Carving &carving, const std::vector<std::uint8_t> &used, const std::vector<std::uint8_t> &fixed)
+{
+  std::vector<int> nodes;
+  for (const CutBond &c : carving.cut_bonds)
+    if (used[c.survivor] && !fixed[c.survivor]) nodes.push_back(c.survivor);
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  return nodes;
+}
+} // namespace
+
+std::vector<double> SpheroidScene::vertex_positions() const
+{
+  const std::vector<double> &x = energy().positions();
+  return std::vector<double>(x.begin() + 3 * vertex_offset(), x.end());
+}
+
+int SpheroidScene::replace_tissue(VertexMesh new_mesh, const std::vector<double> &vertex_x)
+{
+  mesh = std::move(new_mesh);
+  std::vector<double> x = std::move(energy().positions());
+  x.resize(3 * vertex_offset());
+  x.insert(x.end(), vertex_x.begin(), vertex_x.end());
+  fibers.energy = composite_energy(*this, fibers.energy->release_terms(), std::move(x));
+  return renewal->follow_topology(mesh_positions(), *linkers);
+}
+
+double SpheroidScene::vertex_model_energy() const
+{
+  double e = 0;
+  for (const auto &t : energy().terms())
+    if (is_vertex_model_term(*t)) e += t->energy(energy().box(), energy().positions().data());
+  return e;
+}
+
+SpheroidScene build_spheroid_scene(const SceneSpec &spec, std::uint64_t seed)
+{
+  auto [net, cavities, carving] = build_carved_network(spec, seed);
+  SpheroidScene scene;
+  scene.fiber_used.assign(net.num_nodes(), 0);
+  for (const auto &b : net.bonds) scene.fiber_used[b[0]] = scene.fiber_used[b[1]] = 1;
+  const std::vector<int> eligible = eligible_nodes(carving, scene.fiber_used, net.fixed);
+  scene.fibers = make_fiber_scene(std::move(net), spec.network.ks, spec.network.kb);
+  scene.fibers.cavities = cavities;
+  scene.mechanics = spec.spheroids.mechanics;
+
+  std::vector<SpheroidPlacement> placements;
+  std::vector<double> radii;
+  for (const Cavity &c : cavities) {
+    placements.push_back({c.centre, c.radius});
+    radii.push_back(c.radius);
+  }
+  VoronoiTissue tissue = build_voronoi_tissue(scene.fibers.network.box, placements, mix64(seed ^ static_cast<std::uint64_t>(Stream::Tissue)));
+  merge_exterior_patches(tissue.mesh, tissue.positions);
+  scene.mesh = std::move(tissue.mesh);
+  scene.cell_spheroid = std::move(tissue.cell_spheroid);
+
+  auto linkers = std::make_unique<PolygonLinkerTerm>(spec.linkers.k);
+  scene.linkers = linkers.get();
+  std::vector<std::unique_ptr<Term>> terms = scene.fibers.energy->release_terms();
+  terms.push_back(std::move(linkers));
+  std::vector<double> x = std::move(scene.fibers.energy->positions());
+  x.insert(x.end(), tissue.positions.begin(), tissue.positions.end());
+  scene.fibers.energy = composite_energy(scene, std::move(terms), std::move(x));
+
+  const SpheroidSpec &sph = spec.spheroids;
+  AssignmentRule rule;
+  rule.max_distance = sph.linker_reach;
+  const int target = sph.linker_target > 0 ? sph.linker_target : target_linker_count(radii);
+  scene.renewal = std::make_unique<LinkerRenewal>(eligible, scene.vertex_offset(), target, rule);
+  scene.renewal->renew(scene.mesh_positions(), *scene.linkers);
+  return scene;
+}
+
+} // namespace sf

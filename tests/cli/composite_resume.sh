@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# The composite protocol (spheroid, network, dynamic linkers) is reproducible, and a run killed
+# during the shear stage resumes from its own output (tissue topology, linkers, counters) and
+# ends exactly as an uninterrupted run.
+. "$(dirname "$0")/common.sh"
+COMPARE="/usr/bin/python3 $(dirname "$0")/compare_runs.py"
+COMPOSITE="-box_side 20 -cavity_count 1 -cavity_radius 3 -spheroids -linker_active -pretreat_time 1
+           -pretreat_record_interval 0.5 -shear_gamma_max 0.015 -progress 0"
+
+"$RUN" $COMPOSITE -output "$WORK/full.h5" || fail "uninterrupted composite run failed"
+"$RUN" $COMPOSITE -output "$WORK/again.h5" || fail "repeated composite run failed"
+$COMPARE "$WORK/full.h5" "$WORK/again.h5" || fail "same seed, different numbers"
+/usr/bin/python3 -c "
+import h5py, sys
+f = h5py.File(sys.argv[1])
+assert f['steps/restarts'][()].sum() > 0, 'no reconnection during the FIRE stages: the test would not exercise them'
+assert f['tissue/polygon_ids'].shape[0] == f['tissue/polygon_offsets'].shape[0] - 1
+" "$WORK/full.h5" || fail "the composite run did not record reconnections and its tissue"
+
+"$RUN" $COMPOSITE -output "$WORK/killed.h5" -abort_after_step 1
+[ $? -ne 0 ] || fail "the simulated kill did not end the process with an error status"
+/usr/bin/python3 -c "import h5py,sys; f=h5py.File(sys.argv[1]); assert f.attrs['complete']==0 and len(f['steps/gamma'])==2" "$WORK/killed.h5" \
+  || fail "killed run did not leave 2 finished steps in an unfinished file"
+"$RUN" $COMPOSITE -output "$WORK/killed.h5" >"$WORK/resume.log" 2>&1 || fail "resumed composite run failed"
+$COMPARE "$WORK/full.h5" "$WORK/killed.h5" || fail "resumed composite run differs from the uninterrupted one"
+finish
