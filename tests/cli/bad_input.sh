@@ -37,5 +37,10 @@ expect_rejected inclusion_alone "-inclusion_type = rigid" -inclusion_type rigid
 expect_rejected linker_q "-linker_q = 1.5" -cavity_count 1 -cavity_radius 2.5 -inclusion_type rigid -linker_q 1.5
 expect_rejected linker_count "exceeds the" -cavity_count 1 -cavity_radius 2.5 -inclusion_type rigid -linker_count 5000
 expect_rejected active_newton "cannot follow" -cavity_count 1 -cavity_radius 2.5 -inclusion_type rigid -linker_count 4 -linker_active 1 -tao_type nls
+expect_rejected spheroids_alone "-spheroids = true" -spheroids
+expect_rejected spheroids_and_inclusion "choose one" -cavity_count 1 -cavity_radius 2.5 -spheroids -inclusion_type rigid
+expect_rejected pretreat_time "-pretreat_time = 0.0123" -cavity_count 1 -cavity_radius 2.5 -spheroids -pretreat_time 0.0123
+expect_rejected spheroid_s0 "-spheroid_s0 = -5" -cavity_count 1 -cavity_radius 2.5 -spheroids -spheroid_s0 -5
+expect_rejected spheroid_newton "needs -tao_type fire" -cavity_count 1 -cavity_radius 2.5 -spheroids -pretreat_time 0 -tao_type nls
 expect_rejected force_tolerance "-relax_force_sq_atol = -1" -relax_force_sq_atol -1
 finish

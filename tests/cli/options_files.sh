@@ -22,6 +22,25 @@ for scene in options/toy-*-*.opts; do
   /usr/bin/python3 -c "import h5py,sys; f=h5py.File(sys.argv[1]); assert f.attrs['complete'] == 1 and len(f['linkers/pairs']) == 12" \
     "$WORK/$name.h5" || fail "$name: no complete output with 12 linkers"
 done
+# The composite files: every geometry as a composite (solid, passive) and as its matched
+# voided control (intact.opts + the geometry); the fluid state and the active and slow
+# contraction files once (no pretreatment, gamma = 0 only, to stay short).
+check_complete() { /usr/bin/python3 -c "import h5py,sys; assert h5py.File(sys.argv[1]).attrs['complete'] == 1" "$1" || fail "$1: no complete output"; }
+for geometry in options/cavities-*.opts; do
+  name=$(basename "$geometry" .opts)
+  "$RUN" -options_file options/composite.opts -options_file "$geometry" -options_file options/spheroid-solid.opts \
+    -options_file options/linkers-passive.opts -pretreat_time 0 -shear_gamma_max 0 -progress 0 -output "$WORK/c-$name.h5" \
+    >"$WORK/c-$name.log" 2>&1 || { fail "composite $name rejected:"; tail -3 "$WORK/c-$name.log"; continue; }
+  check_complete "$WORK/c-$name.h5"
+  "$RUN" -options_file options/intact.opts -options_file "$geometry" -shear_gamma_max 0 -progress 0 -output "$WORK/v-$name.h5" \
+    >"$WORK/v-$name.log" 2>&1 || { fail "voided $name rejected:"; tail -3 "$WORK/v-$name.log"; continue; }
+  check_complete "$WORK/v-$name.h5"
+done
+for slow in "" options/linkers-slow2x.opts options/linkers-slow4x.opts; do
+  "$RUN" -options_file options/composite.opts -options_file options/cavities-1xR3.opts -options_file options/spheroid-fluid.opts \
+    -options_file options/linkers-active.opts ${slow:+-options_file "$slow"} -pretreat_time 0 -shear_gamma_max 0 -progress 0 \
+    -output "$WORK/active.h5" -resume 0 >"$WORK/active.log" 2>&1 || { fail "active composite ${slow} rejected:"; tail -3 "$WORK/active.log"; }
+done
 for wrapper in options/*-newton.opts; do
   "$RUN" -options_file "$wrapper" -shear_gamma_max 0 -progress 0 -output "$WORK/w.h5" -resume 0 >"$WORK/w.log" 2>&1 \
     || { fail "$wrapper rejected:"; tail -3 "$WORK/w.log"; }
