@@ -118,6 +118,7 @@ SceneSpec small_spec(bool spheroids)
   spec.cavities = {1, 3.0};
   if (!spheroids) spec.cavities.count = 0;
   spec.spheroids.enabled = spheroids;
+  spec.spheroids.prerelax_time = 0;
   return spec;
 }
 

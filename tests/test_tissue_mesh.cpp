@@ -213,7 +213,7 @@ TEST(TissueMesh, TermsRejectInvalidParameters)
 }
 
 // ---------------------------------------------------------------------------------------------
-// validate() on generated meshes and on broken copies.
+// validate() and validate_near() on generated meshes and on broken copies.
 
 VertexMesh small_spheroid() { return build_voronoi_tissue(kBox, {{{0, 0, 0}, 2.5}}, 5).mesh; }
 
@@ -250,33 +250,41 @@ TEST(TissueMesh, ValidateCatchesBrokenMeshes)
   const int entry = interior_entry(m);
   ASSERT_GE(entry, 0);
   const int polygon = m.cell_polygons[entry];
+  const std::vector<int> loop(m.polygon_loop(polygon), m.polygon_loop(polygon) + m.polygon_size(polygon));
+  // The whole-mesh check and the local one around the broken polygon find the same problem.
+  auto expect_caught = [](const VertexMesh &broken, const std::vector<int> &near, const char *fragment) {
+    EXPECT_NE(broken.validate().find(fragment), std::string::npos) << broken.validate();
+    EXPECT_NE(broken.validate_near(near).find(fragment), std::string::npos) << broken.validate_near(near);
+  };
+  EXPECT_EQ(m.validate_near(loop), "");
 
   // A polygon removed from a cell: that cell's surface is open.
-  EXPECT_NE(without_cell_entry(m, entry).validate().find("open surface"), std::string::npos);
+  expect_caught(without_cell_entry(m, entry), loop, "open surface");
   // An exterior polygon removed from its only cell: it belongs to no cell.
   int ext_entry = 0;
   while (!m.exterior[m.cell_polygons[ext_entry]]) ++ext_entry;
-  EXPECT_NE(without_cell_entry(m, ext_entry).validate().find("belongs to no cell"), std::string::npos);
+  const int ext = m.cell_polygons[ext_entry];
+  expect_caught(without_cell_entry(m, ext_entry), std::vector<int>(m.polygon_loop(ext), m.polygon_loop(ext) + m.polygon_size(ext)),
+                "belongs to no cell");
 
   // A flipped orientation sign: both cells see the polygon the same way.
   VertexMesh flipped = m;
   flipped.cell_signs[entry] = static_cast<std::int8_t>(-flipped.cell_signs[entry]);
-  EXPECT_NE(flipped.validate().find("same orientation"), std::string::npos) << flipped.validate();
+  expect_caught(flipped, loop, "same orientation");
 
   // A reversed loop: its neighbours in each cell traverse shared edges in the same direction.
   VertexMesh reversed = m;
   std::reverse(reversed.polygon_vertices.begin() + m.polygon_offsets[polygon],
                reversed.polygon_vertices.begin() + m.polygon_offsets[polygon + 1]);
   reversed.build_incidence();
-  EXPECT_NE(reversed.validate().find("same direction"), std::string::npos) << reversed.validate();
+  expect_caught(reversed, loop, "same direction");
 
   // A duplicated polygon (a second copy in the first cell).
   VertexMesh duplicated = m;
-  const std::vector<int> loop(m.polygon_loop(polygon), m.polygon_loop(polygon) + m.polygon_size(polygon));
   duplicated.add_polygon(loop);
   duplicated.add_cell({duplicated.num_polygons() - 1}, {1});
   duplicated.build_incidence();
-  EXPECT_NE(duplicated.validate().find("same vertices"), std::string::npos) << duplicated.validate();
+  expect_caught(duplicated, loop, "same vertices");
 
   // Derived arrays not rebuilt after an edit.
   VertexMesh stale = m;

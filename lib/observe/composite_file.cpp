@@ -75,6 +75,9 @@ void write_composite(h5::File &f, const CompositeRecord &r)
   write_columns(f, "/steps", r.rows, kRowInts);
   f.group("/pretreatment");
   f.attribute("/pretreatment", "steps_done", r.pretreat_steps);
+  f.attribute("/pretreatment", "step_seconds", r.pretreat_step_seconds);
+  f.attribute("/pretreatment", "sweep_seconds", r.pretreat_sweep_seconds);
+  f.attribute("/pretreatment", "setup_seconds", r.prerelax_seconds);
   write_columns(f, "/pretreatment", r.pretreatment, kSampleReals);
   write_columns(f, "/pretreatment", r.pretreatment, kSampleInts);
 
@@ -111,6 +114,9 @@ CompositeRecord read_composite(const h5::File &f)
   read_columns(f, "/steps", r.rows, kRowReals);
   read_columns(f, "/steps", r.rows, kRowInts);
   r.pretreat_steps = f.read_attribute_int("/pretreatment", "steps_done");
+  r.pretreat_step_seconds = f.read_attribute_double("/pretreatment", "step_seconds");
+  r.pretreat_sweep_seconds = f.read_attribute_double("/pretreatment", "sweep_seconds");
+  r.prerelax_seconds = f.read_attribute_double("/pretreatment", "setup_seconds");
   read_columns(f, "/pretreatment", r.pretreatment, kSampleReals);
   read_columns(f, "/pretreatment", r.pretreatment, kSampleInts);
 

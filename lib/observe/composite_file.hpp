@@ -44,6 +44,9 @@ struct CompositeRecord {
   std::vector<CompositeRow> rows;
   std::vector<PretreatSample> pretreatment;
   std::int64_t pretreat_steps = 0; // overdamped steps done
+  double pretreat_step_seconds = 0;  // inside the forward-Euler steps
+  double pretreat_sweep_seconds = 0; // reconnection sweeps, energy rebuilds and linker checks
+  double prerelax_seconds = 0;       // scene set-up including the spheroids' pre-relaxation
   std::int64_t linkers_at_zero = 0; // N_LS(0), at the recorded gamma = 0 state
   VertexMesh mesh;                 // topology (incidence rebuilt on reading)
   std::vector<SavedLinker> linkers;

@@ -121,11 +121,16 @@ PetscErrorCode pretreat(Composite &c, const std::function<PetscErrorCode()> &che
     c.scene.energy().set_context(context.str());
     OverdampedStats stats;
     PetscCall(advance_overdamped(c.scene.energy(), od, chunk, &stats));
+    c.record.pretreat_step_seconds += stats.seconds;
     step += chunk;
     if (step % sph.reconnect_interval == 0) {
+      PetscLogDouble t0, t1;
+      PetscCall(PetscTime(&t0));
       RenewalCounts renewal;
       c.reconnect_and_renew(&renewal);
       new_assignments += renewal.added;
+      PetscCall(PetscTime(&t1));
+      c.record.pretreat_sweep_seconds += t1 - t0;
     }
     if (step % record != 0 && step != total) continue;
     PretreatSample s = sample(step);
@@ -134,8 +139,9 @@ PetscErrorCode pretreat(Composite &c, const std::function<PetscErrorCode()> &che
     c.record.pretreat_steps = step;
     PetscCall(PetscTime(&now));
     if (c.spec.progress)
-      PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%s] pretreatment t %7.2f/%g  E_VM %.6e  E_FB %.6e  linkers %3" PetscInt64_FMT "/%d  new %" PetscInt64_FMT "  I->H %" PetscInt64_FMT "  H->I %" PetscInt64_FMT "  %.1fs\n",
-                            c.path.c_str(), s.time, sph.pretreat_time, s.e_vm, s.e_fb, s.linkers, c.scene.renewal->target(), s.new_assignments, s.i_to_h, s.h_to_i, now - start));
+      PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%s] pretreatment t %7.2f/%g  E_VM %.6e  E_FB %.6e  linkers %3" PetscInt64_FMT "/%d  new %" PetscInt64_FMT "  I->H %" PetscInt64_FMT "  H->I %" PetscInt64_FMT "  %.1fs (%.2f ms/step)\n",
+                            c.path.c_str(), s.time, sph.pretreat_time, s.e_vm, s.e_fb, s.linkers, c.scene.renewal->target(), s.new_assignments, s.i_to_h, s.h_to_i, now - start,
+                            1e3 * (c.record.pretreat_step_seconds + c.record.pretreat_sweep_seconds) / step));
     if (!*checked) PetscCall(check_options());
     *checked = true;
     c.write();
@@ -233,7 +239,10 @@ PetscErrorCode run_composite_realization(const SceneSpec &spec, int index, const
   PetscFunctionBeginUser;
   outcome->path = realization_output(spec, index);
   const std::uint64_t seed = realisation_seed(spec.seed, static_cast<std::uint64_t>(index));
+  PetscLogDouble setup_start, setup_end;
+  PetscCall(PetscTime(&setup_start));
   Composite c{spec, build_spheroid_scene(spec, seed), Reconnector(spec.spheroids.reconnection), {}, {}, outcome->path};
+  PetscCall(PetscTime(&setup_end));
   bool checked = false;
   auto check_options = [&]() -> PetscErrorCode {
     PetscFunctionBeginUser;
@@ -251,6 +260,8 @@ PetscErrorCode run_composite_realization(const SceneSpec &spec, int index, const
     c.record = read_composite(h5::File::open_read(outcome->path));
     c.restore();
     outcome->resumed_steps = static_cast<int>(c.run.steps.size());
+  } else {
+    c.record.prerelax_seconds = setup_end - setup_start;
   }
   c.run.scene_name = spec.name;
   c.run.options = all_options();

@@ -37,9 +37,12 @@ void validate_spheroids(const SceneSpec &s)
   require(sph.mechanics.k_a >= 0, "-spheroid_ka", sph.mechanics.k_a, "a stiffness cannot be negative");
   require(sph.mechanics.gamma >= 0, "-spheroid_gamma", sph.mechanics.gamma, "a tension cannot be negative");
   require(sph.dt > 0, "-pretreat_dt", sph.dt, "must be positive");
-  const double steps = sph.pretreat_time / sph.dt;
-  require(sph.pretreat_time >= 0 && std::abs(steps - std::round(steps)) <= 1e-6 * std::max(1.0, steps), "-pretreat_time",
-          sph.pretreat_time, "must be a non-negative multiple of -pretreat_dt");
+  auto multiple_of_dt = [&](double t) {
+    const double steps = t / sph.dt;
+    return t >= 0 && std::abs(steps - std::round(steps)) <= 1e-6 * std::max(1.0, steps);
+  };
+  require(multiple_of_dt(sph.pretreat_time), "-pretreat_time", sph.pretreat_time, "must be a non-negative multiple of -pretreat_dt");
+  require(multiple_of_dt(sph.prerelax_time), "-spheroid_prerelax_time", sph.prerelax_time, "must be a non-negative multiple of -pretreat_dt");
   const double record = sph.record_interval / sph.dt;
   require(sph.record_interval > 0 && std::abs(record - std::round(record)) <= 1e-6 * std::max(1.0, record),
           "-pretreat_record_interval", sph.record_interval, "must be a positive multiple of -pretreat_dt");
@@ -120,6 +123,7 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscCall(PetscOptionsReal("-spheroid_kv", "Cell volume stiffness K_V (>= 0)", "", sph.mechanics.k_v, &sph.mechanics.k_v, nullptr));
   PetscCall(PetscOptionsReal("-spheroid_ka", "Cell area stiffness K_A (>= 0)", "", sph.mechanics.k_a, &sph.mechanics.k_a, nullptr));
   PetscCall(PetscOptionsReal("-spheroid_gamma", "Boundary-face tension Gamma (>= 0)", "", sph.mechanics.gamma, &sph.mechanics.gamma, nullptr));
+  PetscCall(PetscOptionsReal("-spheroid_prerelax_time", "Standalone overdamped dynamics of each cut spheroid (with reconnections) before it is linked to the network (t0, a multiple of -pretreat_dt; 0: none)", "", sph.prerelax_time, &sph.prerelax_time, nullptr));
   PetscCall(PetscOptionsReal("-pretreat_time", "Overdamped pretreatment before contraction (t0, a multiple of -pretreat_dt; 0: none)", "", sph.pretreat_time, &sph.pretreat_time, nullptr));
   PetscCall(PetscOptionsReal("-pretreat_dt", "Overdamped forward-Euler time step (t0)", "", sph.dt, &sph.dt, nullptr));
   PetscCall(PetscOptionsReal("-pretreat_record_interval", "Time between pretreatment samples and progress lines (t0)", "", sph.record_interval, &sph.record_interval, nullptr));

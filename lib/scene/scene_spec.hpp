@@ -67,6 +67,7 @@ struct LinkerSpec {
 struct SpheroidSpec {
   bool enabled = false;
   CellMechanics mechanics;        // s0 = 5.0 solid-like, 5.8 fluid-like
+  double prerelax_time = 100;     // t0 of standalone dynamics of the cut spheroid before linking
   double pretreat_time = 600;     // t0 of overdamped dynamics before contraction
   double dt = 0.005;              // overdamped time step (t0)
   double record_interval = 10;    // t0 between pretreatment samples

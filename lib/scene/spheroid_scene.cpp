@@ -1,9 +1,11 @@
 #include "scene/spheroid_scene.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "core/rng.hpp"
 #include "tissue/reconnection_surface.hpp"
+#include "tissue/tissue_dynamics.hpp"
 #include "tissue/vertex_terms.hpp"
 #include "tissue/voronoi_tissue.hpp"
 
@@ -33,13 +35,31 @@ std::unique_ptr<Energy> composite_energy(SpheroidScene &scene, std::vector<std::
   return std::make_unique<Energy>(scene.fibers.network.box, std::move(terms), make_dof_layout(fixed, used), std::move(x));
 }
 
-std::vector<int> eligible_nodes(const Carving &carving, const std::vector<std::uint8_t> &used, const std::vector<std::uint8_t> &fixed)
+// The paper cuts its spheroids from a relaxed bulk tissue; ours are cut from an unrelaxed
+// Voronoi tissue, so each first relaxes on its own (same dynamics and reconnections, no
+// network) before the linkers are made. Its counters are not carried into the run.
+void prerelax(const Box &box, const SpheroidSpec &sph, VoronoiTissue &tissue)
+{
+  if (sph.prerelax_time <= 0) return;
+  TissueDynamicsSpec dyn;
+  dyn.mechanics = sph.mechanics;
+  dyn.overdamped = {sph.dt, 1.0};
+  dyn.total_time = dyn.record_interval = sph.prerelax_time;
+  dyn.reconnect_interval = sph.reconnect_interval;
+  dyn.reconnection = sph.reconnection;
+  Reconnector reconnector(sph.reconnection);
+  std::vector<TissueSample> series;
+  TissueDynamicsStats stats;
+  if (evolve_tissue(box, dyn, tissue.mesh, tissue.positions, reconnector, nullptr, &series, &stats))
+    throw std::runtime_error("the pre-relaxation of the spheroids failed (PETSc error above)");
+}
+
+// Eligible: free fiber nodes that lost a bond when the cavities were carved and still have one.
+std::vector<int> eligible_nodes(const FiberNetwork &net, const std::vector<std::uint8_t> &used)
 {
   std::vector<int> nodes;
-  for (const CutBond &c : carving.cut_bonds)
-    if (used[c.survivor] && !fixed[c.survivor]) nodes.push_back(c.survivor);
-  std::sort(nodes.begin(), nodes.end());
-  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  for (int i = 0; i < net.num_nodes(); ++i)
+    if (net.cavity_boundary[i] && used[i] && !net.fixed[i]) nodes.push_back(i);
   return nodes;
 }
 } // namespace
@@ -74,7 +94,7 @@ SpheroidScene build_spheroid_scene(const SceneSpec &spec, std::uint64_t seed)
   SpheroidScene scene;
   scene.fiber_used.assign(net.num_nodes(), 0);
   for (const auto &b : net.bonds) scene.fiber_used[b[0]] = scene.fiber_used[b[1]] = 1;
-  const std::vector<int> eligible = eligible_nodes(carving, scene.fiber_used, net.fixed);
+  const std::vector<int> eligible = eligible_nodes(net, scene.fiber_used);
   scene.fibers = make_fiber_scene(std::move(net), spec.network.ks, spec.network.kb);
   scene.fibers.cavities = cavities;
   scene.mechanics = spec.spheroids.mechanics;
@@ -87,6 +107,7 @@ SpheroidScene build_spheroid_scene(const SceneSpec &spec, std::uint64_t seed)
   }
   VoronoiTissue tissue = build_voronoi_tissue(scene.fibers.network.box, placements, mix64(seed ^ static_cast<std::uint64_t>(Stream::Tissue)));
   merge_exterior_patches(tissue.mesh, tissue.positions);
+  prerelax(scene.fibers.network.box, spec.spheroids, tissue);
   scene.mesh = std::move(tissue.mesh);
   scene.cell_spheroid = std::move(tissue.cell_spheroid);
 

@@ -113,16 +113,21 @@ bool Reconnector::attempt(const Box &box, const Candidate &c, const VertexPolygo
   ++copies_;
 
   std::string failure;
+  std::vector<int> changed; // vertices whose cells the change touched (empty: check everything)
   if (c.kind == Kind::IToH) {
     apply_i_to_h(box, edge, spec_.new_length(), mesh, x, &failure);
+    changed = {edge.a, edge.b, mesh.num_vertices - 1};
   } else if (c.kind == Kind::HToI) {
     *moved = {apply_h_to_i(box, triangle, spec_.new_length(), mesh, x), triangle.t[2]};
+    changed = {triangle.t[0], triangle.t[1]};
+    for (int &v : changed)
+      if (v == (*moved)[0]) v = (*moved)[1]; // the last vertex took the removed one's index
   } else if (const int old_index = dissolve_vertex(vp, c.element, mesh, x, &failure); old_index >= 0) {
     *moved = {old_index, c.element};
   }
   if (failure.empty()) {
     const auto validate_start = std::chrono::steady_clock::now();
-    const std::string error = check_(mesh);
+    const std::string error = check_ ? check_(mesh) : changed.empty() ? mesh.validate() : mesh.validate_near(changed);
     validate_seconds_ += seconds_since(validate_start);
     if (!error.empty()) {
       const char *name[] = {"H->I", "I->H", "dissolve"};

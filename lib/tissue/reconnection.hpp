@@ -5,7 +5,7 @@
 // edges (left by the surface merge) has no reconnection pattern: that vertex is dissolved
 // instead (removed from its loops). Each change is checked with VertexMesh::validate()
 // (closed oriented cells with V - E + F = 2, no duplicate polygons or edges, no two cells
-// sharing two polygons); an invalid result is rolled back to a bit-identical copy and counted
+// sharing two polygons), restricted to the cells the change touched; an invalid result is rolled back to a bit-identical copy and counted
 // as rejected, as is every pattern the moves do not handle. Nothing here throws or exits on an unexpected topology.
 //
 // Positions are 3 per vertex (vertex v at x[3v], node offset 0); after a sweep that changed
@@ -44,8 +44,9 @@ struct RejectionReason {
 class Reconnector {
 public:
   explicit Reconnector(ReconnectionSpec spec); // throws InputError for a bad spec
-  // The check every changed mesh must pass (empty string: valid); VertexMesh::validate() by
-  // default. Tests replace it to exercise the rollback.
+  // The check every changed mesh must pass (empty string: valid). By default
+  // VertexMesh::validate_near() on the vertices of the change (validate() after a dissolve);
+  // tests replace it to exercise the rollback.
   using MeshCheck = std::function<std::string(const VertexMesh &)>;
   void set_check(MeshCheck check) { check_ = std::move(check); }
   // One sweep; returns the number of reconnections done.
@@ -76,7 +77,7 @@ private:
   void record(Kind kind, std::array<int, 5> cells);
 
   ReconnectionSpec spec_;
-  MeshCheck check_ = [](const VertexMesh &mesh) { return mesh.validate(); };
+  MeshCheck check_; // empty: the default described at set_check
   ReconnectionCounts counts_;
   std::vector<RejectionReason> rejections_;
   std::map<std::array<int, 5>, Kind> last_change_; // by the sorted five cells (outside = -1)

@@ -14,10 +14,11 @@ std::string cell_name(int c) { return "cell " + std::to_string(c); }
 
 // Loop sizes >= 3, vertices in range and distinct within each loop; no two polygons with the
 // same vertex set.
-std::string check_polygons(const VertexMesh &m)
+std::string check_polygons(const VertexMesh &m, const std::vector<int> &polygons)
 {
-  std::vector<std::pair<std::vector<int>, int>> keys(m.num_polygons());
-  for (int p = 0; p < m.num_polygons(); ++p) {
+  std::vector<std::pair<std::vector<int>, int>> keys(polygons.size());
+  for (std::size_t i = 0; i < polygons.size(); ++i) {
+    const int p = polygons[i];
     const int n = m.polygon_size(p);
     if (n < 3) return polygon_name(p) + " has " + std::to_string(n) + " vertices (at least 3 required)";
     std::vector<int> key(m.polygon_loop(p), m.polygon_loop(p) + n);
@@ -25,7 +26,7 @@ std::string check_polygons(const VertexMesh &m)
       if (v < 0 || v >= m.num_vertices) return polygon_name(p) + " refers to vertex " + std::to_string(v) + " out of range";
     std::sort(key.begin(), key.end());
     if (std::adjacent_find(key.begin(), key.end()) != key.end()) return polygon_name(p) + " repeats a vertex";
-    keys[p] = {std::move(key), p};
+    keys[i] = {std::move(key), p};
   }
   std::sort(keys.begin(), keys.end());
   for (std::size_t i = 1; i < keys.size(); ++i)
@@ -84,11 +85,11 @@ std::string check_edges(const VertexMesh &m)
 
 // Every cell a closed oriented surface of sphere topology: each of its edges traversed once in
 // each direction by its (sign-oriented) loops, and V - E + F = 2.
-std::string check_cell_surfaces(const VertexMesh &m)
+std::string check_cell_surfaces(const VertexMesh &m, const std::vector<int> &cells)
 {
   std::vector<std::array<int, 2>> directed;
   std::vector<int> vertices;
-  for (int c = 0; c < m.num_cells(); ++c) {
+  for (int c : cells) {
     directed.clear();
     vertices.clear();
     for (int i = m.cell_offsets[c]; i < m.cell_offsets[c + 1]; ++i) {
@@ -117,11 +118,11 @@ std::string check_cell_surfaces(const VertexMesh &m)
   return {};
 }
 
-// No two cells share more than one polygon.
-std::string check_cell_pairs(const VertexMesh &m)
+// No two cells share more than one polygon (among the interior polygons listed).
+std::string check_cell_pairs(const VertexMesh &m, const std::vector<int> &polygons)
 {
   std::vector<std::array<int, 2>> pairs;
-  for (int p = 0; p < m.num_polygons(); ++p)
+  for (int p : polygons)
     if (!m.exterior[p]) pairs.push_back(sorted_pair(m.polygon_cells[p][0], m.polygon_cells[p][1]));
   std::sort(pairs.begin(), pairs.end());
   if (auto d = std::adjacent_find(pairs.begin(), pairs.end()); d != pairs.end())
@@ -161,29 +162,79 @@ void VertexMesh::build_incidence()
   exterior.assign(np, 0);
   for (int p = 0; p < np; ++p) exterior[p] = count[p] == 1;
 
-  edges.clear();
-  for (int p = 0; p < np; ++p) {
-    const int n = polygon_size(p), *loop = polygon_loop(p);
-    for (int k = 0; k < n; ++k) edges.push_back(sorted_pair(loop[k], loop[(k + 1) % n]));
-  }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  polygon_edges.resize(polygon_vertices.size());
-  for (int p = 0; p < np; ++p) {
-    const int n = polygon_size(p), *loop = polygon_loop(p);
-    for (int k = 0; k < n; ++k) {
-      const auto e = sorted_pair(loop[k], loop[(k + 1) % n]);
-      polygon_edges[polygon_offsets[p] + k] = static_cast<int>(std::lower_bound(edges.begin(), edges.end(), e) - edges.begin());
+  // Edges sorted by (a, b) without a global sort: bucket each side's larger end under its
+  // smaller one, then sort the (few) entries of each bucket.
+  std::vector<int> start(num_vertices + 1, 0);
+  polygon_edges.assign(polygon_vertices.size(), -1); // -1: a side with a vertex out of range
+  auto for_each_side = [&](auto visit) {
+    for (int p = 0; p < np; ++p) {
+      const int n = polygon_size(p), *loop = polygon_loop(p);
+      for (int k = 0; k < n; ++k) {
+        const auto e = sorted_pair(loop[k], loop[(k + 1) % n]);
+        if (e[0] >= 0 && e[1] < num_vertices) visit(polygon_offsets[p] + k, e);
+      }
     }
+  };
+  for_each_side([&](int, std::array<int, 2> e) { ++start[e[0] + 1]; });
+  for (int v = 0; v < num_vertices; ++v) start[v + 1] += start[v];
+  std::vector<int> bucket(start.back()), fill(start.begin(), start.end() - 1);
+  for_each_side([&](int, std::array<int, 2> e) { bucket[fill[e[0]]++] = e[1]; });
+  std::vector<int> first_edge(num_vertices + 1, 0), unique_end(num_vertices);
+  edges.clear();
+  for (int a = 0; a < num_vertices; ++a) {
+    const auto begin = bucket.begin() + start[a], end = bucket.begin() + start[a + 1];
+    std::sort(begin, end);
+    const auto last = std::unique(begin, end);
+    first_edge[a] = static_cast<int>(edges.size());
+    unique_end[a] = static_cast<int>(last - bucket.begin());
+    for (auto it = begin; it != last; ++it) edges.push_back({a, *it});
   }
+  for_each_side([&](int side, std::array<int, 2> e) {
+    const auto begin = bucket.begin() + start[e[0]];
+    polygon_edges[side] = first_edge[e[0]] + static_cast<int>(std::find(begin, bucket.begin() + unique_end[e[0]], e[1]) - begin);
+  });
 }
 
 std::string VertexMesh::validate() const
 {
+  std::vector<int> all_cells(num_cells()), all_polygons(num_polygons());
+  for (int c = 0; c < num_cells(); ++c) all_cells[c] = c;
+  for (int p = 0; p < num_polygons(); ++p) all_polygons[p] = p;
+  return validate_subset(all_cells, all_polygons);
+}
+
+std::string VertexMesh::validate_near(const std::vector<int> &vertices) const
+{
+  if (std::string error = check_polygon_cells(*this); !error.empty()) return error;
+  std::vector<std::uint8_t> marked(num_vertices, 0);
+  for (int v : vertices)
+    if (v >= 0 && v < num_vertices) marked[v] = 1;
+  std::vector<int> cells;
+  for (int p = 0; p < num_polygons(); ++p) {
+    const int *loop = polygon_loop(p);
+    if (std::none_of(loop, loop + polygon_size(p), [&](int v) { return v >= 0 && v < num_vertices && marked[v]; })) continue;
+    for (int c : polygon_cells[p])
+      if (c >= 0) cells.push_back(c);
+  }
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  std::vector<int> polygons;
+  for (int c : cells) polygons.insert(polygons.end(), cell_polygons.begin() + cell_offsets[c], cell_polygons.begin() + cell_offsets[c + 1]);
+  std::sort(polygons.begin(), polygons.end());
+  polygons.erase(std::unique(polygons.begin(), polygons.end()), polygons.end());
+  return validate_subset(cells, polygons);
+}
+
+std::string VertexMesh::validate_subset(const std::vector<int> &cells, const std::vector<int> &polygons) const
+{
   if (cell_signs.size() != cell_polygons.size()) return "cell_signs and cell_polygons differ in length";
-  for (auto check : {check_polygons, check_polygon_cells, check_edges, check_cell_surfaces, check_cell_pairs})
+  for (int p : polygons)
+    if (p < 0 || p >= num_polygons()) return "a cell refers to polygon " + std::to_string(p) + " out of range";
+  if (std::string error = check_polygons(*this, polygons); !error.empty()) return error;
+  for (auto check : {check_polygon_cells, check_edges})
     if (std::string error = check(*this); !error.empty()) return error;
-  return {};
+  if (std::string error = check_cell_surfaces(*this, cells); !error.empty()) return error;
+  return check_cell_pairs(*this, polygons);
 }
 
 } // namespace sf

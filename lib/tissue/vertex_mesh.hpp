@@ -48,6 +48,13 @@ struct VertexMesh {
   // Empty when the mesh is a valid set of closed, consistently oriented cells (see the .cpp);
   // otherwise a description of the first problem found.
   std::string validate() const;
+  // The same checks for what an edit at `vertices` can break: the cells with a polygon through
+  // one of them (surfaces, V - E + F, shared polygons, duplicate polygons among theirs), plus
+  // the linear whole-mesh consistency checks. A reconnection touches only such cells.
+  std::string validate_near(const std::vector<int> &vertices) const;
+
+private:
+  std::string validate_subset(const std::vector<int> &cells, const std::vector<int> &polygons) const;
 };
 
 } // namespace sf

@@ -4,7 +4,7 @@
 # ends exactly as an uninterrupted run.
 . "$(dirname "$0")/common.sh"
 COMPARE="/usr/bin/python3 $(dirname "$0")/compare_runs.py"
-COMPOSITE="-box_side 20 -cavity_count 1 -cavity_radius 3 -spheroids -linker_active -pretreat_time 1
+COMPOSITE="-box_side 20 -cavity_count 1 -cavity_radius 3 -spheroids -linker_active -spheroid_prerelax_time 0.5 -pretreat_time 1
            -pretreat_record_interval 0.5 -shear_gamma_max 0.015 -progress 0"
 
 "$RUN" $COMPOSITE -output "$WORK/full.h5" || fail "uninterrupted composite run failed"

@@ -29,7 +29,7 @@ check_complete() { /usr/bin/python3 -c "import h5py,sys; assert h5py.File(sys.ar
 for geometry in options/cavities-*.opts; do
   name=$(basename "$geometry" .opts)
   "$RUN" -options_file options/composite.opts -options_file "$geometry" -options_file options/spheroid-solid.opts \
-    -options_file options/linkers-passive.opts -pretreat_time 0 -shear_gamma_max 0 -progress 0 -output "$WORK/c-$name.h5" \
+    -options_file options/linkers-passive.opts -spheroid_prerelax_time 0 -pretreat_time 0 -shear_gamma_max 0 -progress 0 -output "$WORK/c-$name.h5" \
     >"$WORK/c-$name.log" 2>&1 || { fail "composite $name rejected:"; tail -3 "$WORK/c-$name.log"; continue; }
   check_complete "$WORK/c-$name.h5"
   "$RUN" -options_file options/intact.opts -options_file "$geometry" -shear_gamma_max 0 -progress 0 -output "$WORK/v-$name.h5" \
@@ -38,7 +38,7 @@ for geometry in options/cavities-*.opts; do
 done
 for slow in "" options/linkers-slow2x.opts options/linkers-slow4x.opts; do
   "$RUN" -options_file options/composite.opts -options_file options/cavities-1xR3.opts -options_file options/spheroid-fluid.opts \
-    -options_file options/linkers-active.opts ${slow:+-options_file "$slow"} -pretreat_time 0 -shear_gamma_max 0 -progress 0 \
+    -options_file options/linkers-active.opts ${slow:+-options_file "$slow"} -spheroid_prerelax_time 0 -pretreat_time 0 -shear_gamma_max 0 -progress 0 \
     -output "$WORK/active.h5" -resume 0 >"$WORK/active.log" 2>&1 || { fail "active composite ${slow} rejected:"; tail -3 "$WORK/active.log"; }
 done
 for wrapper in options/*-newton.opts; do
