@@ -1,6 +1,7 @@
 #include "observe/composite_file.hpp"
 
 #include "observe/h5.hpp"
+#include "observe/run_file.hpp"
 
 namespace sf {
 
@@ -67,6 +68,36 @@ void read_columns(const h5::File &f, const std::string &group, std::vector<Row> 
 
 std::vector<std::int64_t> widen(const std::vector<int> &v) { return {v.begin(), v.end()}; }
 std::vector<int> narrow(const std::vector<std::int64_t> &v) { return {v.begin(), v.end()}; }
+
+// Topology of `m` under `prefix` (a group that exists).
+void write_topology(h5::File &f, const std::string &prefix, const VertexMesh &m)
+{
+  f.attribute(prefix, "cells", static_cast<std::int64_t>(m.num_cells()));
+  f.attribute(prefix, "vertices", static_cast<std::int64_t>(m.num_vertices));
+  f.attribute(prefix, "next_polygon_id", m.next_polygon_id);
+  f.write(prefix + "/polygon_offsets", widen(m.polygon_offsets));
+  f.write(prefix + "/polygon_vertices", widen(m.polygon_vertices));
+  f.write(prefix + "/polygon_ids", m.polygon_ids);
+  f.write(prefix + "/cell_offsets", widen(m.cell_offsets));
+  f.write(prefix + "/cell_polygons", widen(m.cell_polygons));
+  f.write(prefix + "/cell_signs", std::vector<std::int64_t>(m.cell_signs.begin(), m.cell_signs.end()));
+}
+
+VertexMesh read_topology(const h5::File &f, const std::string &prefix)
+{
+  VertexMesh m;
+  m.num_vertices = static_cast<int>(f.read_attribute_int(prefix, "vertices"));
+  m.next_polygon_id = f.read_attribute_int(prefix, "next_polygon_id");
+  m.polygon_offsets = narrow(f.read_ints(prefix + "/polygon_offsets"));
+  m.polygon_vertices = narrow(f.read_ints(prefix + "/polygon_vertices"));
+  m.polygon_ids = f.read_ints(prefix + "/polygon_ids");
+  m.cell_offsets = narrow(f.read_ints(prefix + "/cell_offsets"));
+  m.cell_polygons = narrow(f.read_ints(prefix + "/cell_polygons"));
+  const auto signs = f.read_ints(prefix + "/cell_signs");
+  m.cell_signs.assign(signs.begin(), signs.end());
+  m.build_incidence();
+  return m;
+}
 } // namespace
 
 void write_composite(h5::File &f, const CompositeRecord &r)
@@ -81,18 +112,16 @@ void write_composite(h5::File &f, const CompositeRecord &r)
   write_columns(f, "/pretreatment", r.pretreatment, kSampleReals);
   write_columns(f, "/pretreatment", r.pretreatment, kSampleInts);
 
-  const VertexMesh &m = r.mesh;
   f.group("/tissue");
-  f.attribute("/tissue", "cells", static_cast<std::int64_t>(m.num_cells()));
-  f.attribute("/tissue", "vertices", static_cast<std::int64_t>(m.num_vertices));
-  f.attribute("/tissue", "next_polygon_id", m.next_polygon_id);
+  write_topology(f, "/tissue", r.mesh);
   f.attribute("/tissue", "linkers_at_zero", r.linkers_at_zero);
-  f.write("/tissue/polygon_offsets", widen(m.polygon_offsets));
-  f.write("/tissue/polygon_vertices", widen(m.polygon_vertices));
-  f.write("/tissue/polygon_ids", m.polygon_ids);
-  f.write("/tissue/cell_offsets", widen(m.cell_offsets));
-  f.write("/tissue/cell_polygons", widen(m.cell_polygons));
-  f.write("/tissue/cell_signs", std::vector<std::int64_t>(m.cell_signs.begin(), m.cell_signs.end()));
+  for (const TissueSnapshot &s : r.snapshots) {
+    const std::string g = snapshot_group(s.step) + "/tissue";
+    f.group(g);
+    write_topology(f, g, s.mesh);
+    f.write(snapshot_group(s.step) + "/linker_nodes", s.linker_nodes);
+    f.write(snapshot_group(s.step) + "/linker_polygons", s.linker_polygons);
+  }
   for (const auto &c : kCounts) f.attribute("/tissue", std::string("reconnections_") + c.name, static_cast<std::int64_t>(r.reconnections.*c.member));
 
   f.group("/linkers");
@@ -120,18 +149,13 @@ CompositeRecord read_composite(const h5::File &f)
   read_columns(f, "/pretreatment", r.pretreatment, kSampleReals);
   read_columns(f, "/pretreatment", r.pretreatment, kSampleInts);
 
-  VertexMesh &m = r.mesh;
-  m.num_vertices = static_cast<int>(f.read_attribute_int("/tissue", "vertices"));
-  m.next_polygon_id = f.read_attribute_int("/tissue", "next_polygon_id");
+  r.mesh = read_topology(f, "/tissue");
   r.linkers_at_zero = f.read_attribute_int("/tissue", "linkers_at_zero");
-  m.polygon_offsets = narrow(f.read_ints("/tissue/polygon_offsets"));
-  m.polygon_vertices = narrow(f.read_ints("/tissue/polygon_vertices"));
-  m.polygon_ids = f.read_ints("/tissue/polygon_ids");
-  m.cell_offsets = narrow(f.read_ints("/tissue/cell_offsets"));
-  m.cell_polygons = narrow(f.read_ints("/tissue/cell_polygons"));
-  const auto signs = f.read_ints("/tissue/cell_signs");
-  m.cell_signs.assign(signs.begin(), signs.end());
-  m.build_incidence();
+  if (f.exists("/snapshots/steps"))
+    for (std::int64_t step : f.read_ints("/snapshots/steps")) {
+      const std::string g = snapshot_group(step);
+      r.snapshots.push_back({step, read_topology(f, g + "/tissue"), f.read_ints(g + "/linker_nodes"), f.read_ints(g + "/linker_polygons")});
+    }
   for (const auto &c : kCounts) r.reconnections.*c.member = f.read_attribute_int("/tissue", std::string("reconnections_") + c.name);
 
   const auto nodes = f.read_ints("/linkers/fiber_node"), ids = f.read_ints("/linkers/polygon_id");

@@ -40,6 +40,13 @@ struct SavedLinker {
   double rest_length = 0;
 };
 
+// The tissue and linkers of a snapshot (the positions are in RunRecord::snapshots).
+struct TissueSnapshot {
+  std::int64_t step = 0;
+  VertexMesh mesh;
+  std::vector<std::int64_t> linker_nodes, linker_polygons; // fiber node and polygon index of each linker
+};
+
 struct CompositeRecord {
   std::vector<CompositeRow> rows;
   std::vector<PretreatSample> pretreatment;
@@ -51,6 +58,7 @@ struct CompositeRecord {
   VertexMesh mesh;                 // topology (incidence rebuilt on reading)
   std::vector<SavedLinker> linkers;
   ReconnectionCounts reconnections;
+  std::vector<TissueSnapshot> snapshots;
 };
 
 void write_composite(h5::File &f, const CompositeRecord &record);

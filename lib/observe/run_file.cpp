@@ -74,6 +74,13 @@ int free_fiber_nodes(const FiberScene &scene)
 }
 } // namespace
 
+std::string snapshot_group(std::int64_t step)
+{
+  char name[32];
+  std::snprintf(name, sizeof name, "/snapshots/step_%04lld", static_cast<long long>(step));
+  return name;
+}
+
 void write_run_file(const std::string &path, const RunRecord &run, const FiberScene &scene, const std::function<void(h5::File &)> &extra)
 {
   const std::string tmp = path + ".tmp";
@@ -141,6 +148,18 @@ void write_run_file(const std::string &path, const RunRecord &run, const FiberSc
     f.group("/configuration");
     f.write("/configuration/reference", run.reference, {run.reference.size() / 3, 3});
     f.write("/configuration/latest", run.configuration, {run.configuration.size() / 3, 3});
+    if (!run.snapshots.empty()) {
+      f.group("/snapshots");
+      std::vector<std::int64_t> steps;
+      for (const Snapshot &s : run.snapshots) {
+        const std::string g = snapshot_group(s.step);
+        f.group(g);
+        f.attribute(g, "gamma", s.gamma);
+        f.write(g + "/positions", s.positions, {s.positions.size() / 3, 3});
+        steps.push_back(s.step);
+      }
+      f.write("/snapshots/steps", steps);
+    }
     if (extra) extra(f);
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp + " to " + path);
@@ -181,6 +200,11 @@ RunRecord read_run_file(const std::string &path)
   if (f.exists("/linkers/rest_lengths")) run.linker_rest = f.read_doubles("/linkers/rest_lengths");
   run.reference = f.read_doubles("/configuration/reference");
   run.configuration = f.read_doubles("/configuration/latest");
+  if (f.exists("/snapshots/steps"))
+    for (std::int64_t step : f.read_ints("/snapshots/steps")) {
+      const std::string g = snapshot_group(step);
+      run.snapshots.push_back({step, f.read_attribute_double(g, "gamma"), f.read_doubles(g + "/positions")});
+    }
   return run;
 }
 

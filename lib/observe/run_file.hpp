@@ -30,6 +30,14 @@ struct StepRow {
   std::int64_t reason = 0; // TaoConvergedReason (> 0 converged)
 };
 
+// A relaxed configuration kept for visualisation (-snapshot_strains), in /snapshots/step_NNNN.
+struct Snapshot {
+  std::int64_t step = 0;
+  double gamma = 0;
+  std::vector<double> positions; // node-indexed, as /configuration/latest
+};
+std::string snapshot_group(std::int64_t step);
+
 struct RunRecord {
   std::string scene_name, options, solver;
   std::uint64_t seed = 0;
@@ -38,6 +46,7 @@ struct RunRecord {
   std::vector<double> reference;     // node-indexed relaxed gamma = 0 state
   std::vector<double> configuration; // node-indexed latest relaxed state
   std::vector<double> linker_rest;   // linker rest lengths of the latest state (toy control)
+  std::vector<Snapshot> snapshots;
   bool complete = false;
 };
 

@@ -327,6 +327,15 @@ PetscErrorCode run_composite_realization(const SceneSpec &spec, int index, const
     cr.restarts = counters.restarts;
     cr.contraction_updates = counters.contraction_updates;
     c.record.rows.push_back(cr);
+    if (snapshot_wanted(spec, gamma)) {
+      c.run.snapshots.push_back({static_cast<std::int64_t>(k), gamma, x});
+      TissueSnapshot snap{static_cast<std::int64_t>(k), c.scene.mesh, {}, {}};
+      for (const PolygonLinker &l : c.scene.linkers->linkers()) {
+        snap.linker_nodes.push_back(l.fiber_node);
+        snap.linker_polygons.push_back(l.polygon);
+      }
+      c.record.snapshots.push_back(std::move(snap));
+    }
     c.run.complete = k + 1 == strains.size();
     if (!stats.converged()) ++outcome->unconverged;
     if (spec.progress)

@@ -26,6 +26,13 @@ std::vector<double> shear_strains(const ShearSpec &shear)
   return g;
 }
 
+bool snapshot_wanted(const SceneSpec &spec, double gamma)
+{
+  for (double g : spec.snapshot_strains)
+    if (std::abs(g - gamma) < 1e-9) return true;
+  return false;
+}
+
 namespace {
 std::string all_options()
 {
@@ -131,6 +138,7 @@ PetscErrorCode run_shear_realization(const SceneSpec &spec, int index, const std
     row.reason = stats.reason;
     run.steps.push_back(row);
     run.configuration = energy.positions();
+    if (snapshot_wanted(spec, gamma)) run.snapshots.push_back({static_cast<std::int64_t>(k), gamma, run.configuration});
     run.complete = k + 1 == strains.size();
     if (!stats.converged()) ++outcome->unconverged;
 

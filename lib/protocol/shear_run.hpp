@@ -23,5 +23,7 @@ PetscErrorCode run_shear_realization(const SceneSpec &spec, int index, const std
 
 // Strains of the protocol: 0, dgamma, ..., up to gamma_max (inclusive within 1e-9).
 std::vector<double> shear_strains(const ShearSpec &shear);
+// Whether -snapshot_strains asks for the configuration at gamma.
+bool snapshot_wanted(const SceneSpec &spec, double gamma);
 
 } // namespace sf

@@ -78,6 +78,11 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscCall(get_string(PetscOptionsObject, "-output", "HDF5 output file (one per realisation: -rNNNN is appended when there are several)", &s->output));
   PetscCall(PetscOptionsBool("-resume", "Resume an unfinished output file and skip a finished one (false: start afresh)", "", resume, &resume, nullptr));
   PetscCall(PetscOptionsBool("-progress", "Print one line per strain step", "", progress, &progress, nullptr));
+  PetscReal snapshots[64];
+  PetscInt nsnap = 64;
+  PetscBool snap_set = PETSC_FALSE;
+  PetscCall(PetscOptionsRealArray("-snapshot_strains", "Keep the relaxed configuration (and, for composites, the tissue and linkers) at these strains, e.g. 0,0.1,0.5", "", snapshots, &nsnap, &snap_set));
+  if (snap_set) s->snapshot_strains.assign(snapshots, snapshots + nsnap);
   PetscCall(PetscOptionsInt("-abort_after_step", "Testing aid: end the process abruptly right after writing this step, as a kill would", "", abort_step, &abort_step, nullptr));
 
   PetscCall(PetscOptionsReal("-box_side", "Box side L (multiple of 4); fixed layers at z = +-(L/2 - 1)", "", s->network.L, &s->network.L, nullptr));
@@ -177,6 +182,11 @@ void validate_scene_spec(const SceneSpec &s)
   }
   require(s.shear.dgamma > 0, "-shear_dgamma", s.shear.dgamma, "must be positive");
   require(s.shear.gamma_max >= 0, "-shear_gamma_max", s.shear.gamma_max, "cannot be negative");
+  for (double g : s.snapshot_strains) {
+    const double k = g / s.shear.dgamma;
+    require(g >= 0 && g <= s.shear.gamma_max + 1e-9 && std::abs(k - std::round(k)) < 1e-6, "-snapshot_strains", g,
+            "each must be one of the protocol's strains 0, dgamma, ..., gamma_max");
+  }
   require(s.relax.check_interval >= 1, "-relax_check_interval", s.relax.check_interval, "must be at least 1");
   require(s.relax.energy_atol >= 0, "-relax_energy_atol", s.relax.energy_atol, "cannot be negative");
   require(s.relax.hessian_shift >= 0, "-hessian_shift", s.relax.hessian_shift, "cannot be negative");

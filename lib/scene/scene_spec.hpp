@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "interface/active_contraction.hpp"
 #include "tissue/cell_observables.hpp"
@@ -88,6 +89,7 @@ struct SceneSpec {
   bool resume = true;
   bool progress = true;
   int abort_after_step = -1; // testing aid: terminate abruptly after writing this step
+  std::vector<double> snapshot_strains; // relaxed configurations kept at these strains
   NetworkSpec network;
   CavitySpec cavities;
   ShearSpec shear;

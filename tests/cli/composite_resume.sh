@@ -5,7 +5,7 @@
 . "$(dirname "$0")/common.sh"
 COMPARE="/usr/bin/python3 $(dirname "$0")/compare_runs.py"
 COMPOSITE="-box_side 20 -cavity_count 1 -cavity_radius 3 -spheroids -linker_active -spheroid_prerelax_time 0.5 -pretreat_time 1
-           -pretreat_record_interval 0.5 -shear_gamma_max 0.015 -progress 0"
+           -pretreat_record_interval 0.5 -shear_gamma_max 0.015 -snapshot_strains 0,0.01 -progress 0"
 
 "$RUN" $COMPOSITE -output "$WORK/full.h5" || fail "uninterrupted composite run failed"
 "$RUN" $COMPOSITE -output "$WORK/again.h5" || fail "repeated composite run failed"
