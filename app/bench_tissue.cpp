@@ -1,12 +1,13 @@
 // Benchmark of the vertex-model hot paths on standalone Voronoi spheroids (prints figures;
 // never a test): energy + gradient of the three terms, and an overdamped forward-Euler step,
-// for R = 4.77 and R = 6. Options: -bench_evaluations N, -bench_steps N, -seed S.
+// for R = 4.77 and R = 6; then the overdamped step of the composite scenes 1 x R4.77 and 8 x R3. Options: -bench_evaluations N, -bench_steps N, -seed S.
 #include <petscsys.h>
 
 #include <memory>
 #include <vector>
 
 #include "core/rng.hpp"
+#include "scene/spheroid_scene.hpp"
 #include "solve/overdamped.hpp"
 #include "tissue/vertex_terms.hpp"
 #include "tissue/voronoi_tissue.hpp"
@@ -59,6 +60,25 @@ PetscErrorCode time_spheroid(double radius, PetscInt evaluations, PetscInt steps
   PetscFunctionReturn(0);
 }
 
+// The composite scene of the paper (1 x R4.77 or 8 x R3 in the 32^3 network, linkers assigned):
+// one overdamped step of E_VM + E_FB + E_LS, without reconnection sweeps.
+PetscErrorCode time_composite(int count, double radius, PetscInt steps, std::uint64_t seed)
+{
+  PetscFunctionBeginUser;
+  sf::SceneSpec spec;
+  spec.cavities = {count, radius};
+  spec.spheroids.enabled = true;
+  spec.spheroids.prerelax_time = 0;
+  sf::SpheroidScene scene = sf::build_spheroid_scene(spec, seed);
+  sf::OverdampedStats stats;
+  PetscCall(sf::advance_overdamped(scene.energy(), {0.005, 1.0}, steps, &stats));
+  PetscCall(PetscPrintf(PETSC_COMM_SELF,
+                        "composite %d x R%.2f: %d vertices + %d fiber nodes, %zu linkers: overdamped step %8.4f ms (%" PetscInt_FMT " steps)\n",
+                        count, radius, scene.mesh.num_vertices, scene.vertex_offset(), scene.linkers->linkers().size(),
+                        1e3 * stats.seconds / steps, steps));
+  PetscFunctionReturn(0);
+}
+
 } // namespace
 
 int main(int argc, char **argv)
@@ -69,6 +89,8 @@ int main(int argc, char **argv)
   PetscCall(PetscOptionsGetInt(nullptr, nullptr, "-bench_steps", &steps, nullptr));
   PetscCall(PetscOptionsGetInt(nullptr, nullptr, "-seed", &seed, nullptr));
   for (double radius : {4.77, 6.0}) PetscCall(time_spheroid(radius, evaluations, steps, static_cast<std::uint64_t>(seed)));
+  PetscCall(time_composite(1, 4.77, steps, static_cast<std::uint64_t>(seed)));
+  PetscCall(time_composite(8, 3.0, steps, static_cast<std::uint64_t>(seed)));
   PetscCall(PetscFinalize());
   return 0;
 }

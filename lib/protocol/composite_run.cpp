@@ -41,6 +41,7 @@ struct Composite {
   RunRecord run;
   CompositeRecord record;
   std::string path;
+  std::vector<double> lengths, rest; // contraction scratch
 
   const Box &box() const { return scene.fibers.network.box; }
 
@@ -55,6 +56,32 @@ struct Composite {
     *renewal = scene.renewal->renew(scene.mesh_positions(), *scene.linkers);
     renewal->vanished = vanished;
     return done;
+  }
+
+  // One active update of every linker's rest length (paused ones keep theirs); returns
+  // whether any was shortened.
+  bool contract_once()
+  {
+    PolygonLinkerTerm &term = *scene.linkers;
+    const std::size_t n = term.linkers().size();
+    lengths.resize(n);
+    rest.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      lengths[i] = term.length(box(), scene.energy().positions().data(), static_cast<int>(i));
+      rest[i] = term.linkers()[i].rest_length;
+    }
+    if (contract_rest_lengths(spec.linkers.contraction, lengths.data(), rest.data(), n) == 0) return false;
+    for (std::size_t i = 0; i < n; ++i) term.linkers()[i].rest_length = rest[i];
+    return true;
+  }
+
+  bool shortening_ongoing() const
+  {
+    if (!spec.linkers.active) return false;
+    const ContractionRule &rule = spec.linkers.contraction;
+    for (const PolygonLinker &l : scene.linkers->linkers())
+      if (l.rest_length > rule.aim + rule.stop_tolerance) return true;
+    return false;
   }
 
   // The linkers as saved: fiber node, polygon identity, rest length.
@@ -154,25 +181,31 @@ struct StageCounters {
   long new_assignments = 0, removed = 0, reconnections = 0, restarts = 0, contraction_updates = 0;
 };
 
-PetscErrorCode relax_stage(Composite &c, bool active, StageCounters *counters, RelaxStats *total)
+void accumulate(const RelaxStats &stats, RelaxStats *total)
+{
+  total->iterations += stats.iterations;
+  total->polish_iterations += stats.polish_iterations;
+  total->evaluations += stats.evaluations;
+  total->seconds += stats.seconds;
+  total->energy = stats.energy;
+  total->gnorm = stats.gnorm;
+  total->reason = stats.reason;
+}
+
+// FIRE (the paper's protocol): contraction at every iteration, renewal every
+// renewal_interval iterations and, while shortening goes on, a reconnection sweep every
+// fire_reconnect_interval iterations, which restarts the solve when it changes the topology.
+PetscErrorCode relax_stage_fire(Composite &c, StageCounters *counters, RelaxStats *total)
 {
   const SpheroidSpec &sph = c.spec.spheroids;
-  const ContractionRule &rule = c.spec.linkers.contraction;
-  std::vector<double> lengths, rest;
   long base = 0; // iterations of earlier solves of this stage (a reconnection restarts the solve)
   VertexMesh pending_mesh;
   std::vector<double> pending_x;
-  auto shortening_ongoing = [&]() {
-    if (!active) return false;
-    for (const PolygonLinker &l : c.scene.linkers->linkers())
-      if (l.rest_length > rule.aim + rule.stop_tolerance) return true;
-    return false;
-  };
   auto hook = [&](PetscInt its, Relaxer::HookOutcome *out) -> PetscErrorCode {
     PetscFunctionBeginUser;
     const long iteration = base + its;
     // Reconnections are tried on a copy: a change ends this solve, the protocol rebuilds.
-    if (its > 0 && iteration % sph.fire_reconnect_interval == 0 && shortening_ongoing()) {
+    if (its > 0 && iteration % sph.fire_reconnect_interval == 0 && c.shortening_ongoing()) {
       pending_mesh = c.scene.mesh;
       pending_x = c.scene.vertex_positions();
       if (c.reconnector.sweep(c.box(), pending_mesh, pending_x) > 0) {
@@ -180,23 +213,12 @@ PetscErrorCode relax_stage(Composite &c, bool active, StageCounters *counters, R
         PetscFunctionReturn(0);
       }
     }
-    PolygonLinkerTerm &term = *c.scene.linkers;
-    if (active) {
-      const std::size_t n = term.linkers().size();
-      lengths.resize(n);
-      rest.resize(n);
-      for (std::size_t i = 0; i < n; ++i) {
-        lengths[i] = term.length(c.box(), c.scene.energy().positions().data(), static_cast<int>(i));
-        rest[i] = term.linkers()[i].rest_length;
-      }
-      if (contract_rest_lengths(rule, lengths.data(), rest.data(), n) > 0) {
-        for (std::size_t i = 0; i < n; ++i) term.linkers()[i].rest_length = rest[i];
-        out->changed = true;
-        ++counters->contraction_updates;
-      }
+    if (c.spec.linkers.active && c.contract_once()) {
+      out->changed = true;
+      ++counters->contraction_updates;
     }
     if (its > 0 && iteration % sph.renewal_interval == 0) {
-      const RenewalCounts r = c.scene.renewal->renew(c.scene.mesh_positions(), term);
+      const RenewalCounts r = c.scene.renewal->renew(c.scene.mesh_positions(), *c.scene.linkers);
       counters->new_assignments += r.added;
       counters->removed += r.invalid;
       out->changed = out->changed || r.changed();
@@ -212,21 +234,51 @@ PetscErrorCode relax_stage(Composite &c, bool active, StageCounters *counters, R
     relaxer.set_iteration_hook(hook);
     RelaxStats stats;
     PetscCall(relaxer.relax(&stats));
-    total->iterations += stats.iterations;
-    total->evaluations += stats.evaluations;
-    total->seconds += stats.seconds;
-    total->energy = stats.energy;
-    total->gnorm = stats.gnorm;
-    total->reason = stats.reason;
+    accumulate(stats, total);
     base += stats.iterations;
     if (!stats.interrupted) break;
     // The sweep of the interrupted iteration: apply it, then check the linkers.
-    counters->reconnections += 1;
     ++counters->restarts;
     const int vanished = c.scene.replace_tissue(std::move(pending_mesh), pending_x);
     const RenewalCounts r = c.scene.renewal->renew(c.scene.mesh_positions(), *c.scene.linkers);
     counters->removed += vanished + r.invalid;
     counters->new_assignments += r.added;
+  }
+  PetscFunctionReturn(0);
+}
+
+// Any other TAO solver (docs/composite.md): solve with the objective fixed; then apply
+// updates_per_solve contraction updates, the linker check and, while shortening goes on, a
+// reconnection sweep; solve again until a round changes nothing.
+PetscErrorCode relax_stage_between_solves(Composite &c, StageCounters *counters, RelaxStats *total)
+{
+  const SpheroidSpec &sph = c.spec.spheroids;
+  PetscFunctionBeginUser;
+  *total = {};
+  for (;;) {
+    Relaxer relaxer(c.scene.energy(), c.spec.relax); // a new Hessian pattern for the current linkers
+    PetscCall(relaxer.setup());
+    RelaxStats stats;
+    PetscCall(relaxer.relax(&stats));
+    accumulate(stats, total);
+    if (!stats.converged()) break;
+    bool changed = false;
+    for (int u = 0; c.spec.linkers.active && u < sph.updates_per_solve && c.contract_once(); ++u) {
+      changed = true;
+      ++counters->contraction_updates;
+    }
+    if (c.shortening_ongoing()) {
+      std::vector<double> vx = c.scene.vertex_positions();
+      if (c.reconnector.sweep(c.box(), c.scene.mesh, vx) > 0) {
+        counters->removed += c.scene.replace_tissue(std::move(c.scene.mesh), vx);
+        changed = true;
+        ++counters->restarts;
+      }
+    }
+    const RenewalCounts r = c.scene.renewal->renew(c.scene.mesh_positions(), *c.scene.linkers);
+    counters->new_assignments += r.added;
+    counters->removed += r.invalid;
+    if (!changed && !r.changed()) break;
   }
   PetscFunctionReturn(0);
 }
@@ -241,7 +293,7 @@ PetscErrorCode run_composite_realization(const SceneSpec &spec, int index, const
   const std::uint64_t seed = realisation_seed(spec.seed, static_cast<std::uint64_t>(index));
   PetscLogDouble setup_start, setup_end;
   PetscCall(PetscTime(&setup_start));
-  Composite c{spec, build_spheroid_scene(spec, seed), Reconnector(spec.spheroids.reconnection), {}, {}, outcome->path};
+  Composite c{spec, build_spheroid_scene(spec, seed), Reconnector(spec.spheroids.reconnection), {}, {}, outcome->path, {}, {}};
   PetscCall(PetscTime(&setup_end));
   bool checked = false;
   auto check_options = [&]() -> PetscErrorCode {
@@ -267,17 +319,14 @@ PetscErrorCode run_composite_realization(const SceneSpec &spec, int index, const
   c.run.options = all_options();
   c.run.seed = seed;
   c.run.realization = index;
-  c.run.solver = "fire";
   {
-    // The protocol contracts and renews inside FIRE's iterations and restarts after a
-    // reconnection; other solvers would need it applied between solves (not built).
-    Relaxer probe(c.scene.energy(), spec.relax);
+    Relaxer probe(c.scene.energy(), spec.relax); // reads the solver options before any output
     PetscCall(probe.setup());
     TaoType type;
     PetscCall(TaoGetType(probe.tao(), &type));
-    if (std::string(type) != "fire")
-      throw InputError(std::string("-spheroids runs the paper's per-iteration contraction and renewal protocol, which needs -tao_type fire, not ") + type);
+    c.run.solver = type;
   }
+  const bool per_iteration = c.run.solver == "fire";
 
   PetscCall(pretreat(c, check_options, &checked));
   const std::vector<double> strains = shear_strains(spec.shear);
@@ -291,7 +340,8 @@ PetscErrorCode run_composite_realization(const SceneSpec &spec, int index, const
     StageCounters counters;
     RelaxStats stats;
     const long reconnections_before = c.reconnector.counts().i_to_h + c.reconnector.counts().h_to_i;
-    PetscCall(relax_stage(c, spec.linkers.active, &counters, &stats));
+    if (per_iteration) PetscCall(relax_stage_fire(c, &counters, &stats));
+    else PetscCall(relax_stage_between_solves(c, &counters, &stats));
     const std::vector<double> &x = c.scene.energy().positions();
     if (k == 0) {
       c.run.reference.assign(x.begin(), x.begin() + 3 * nf); // U_NA and displacements: fiber nodes

@@ -50,6 +50,7 @@ void validate_spheroids(const SceneSpec &s)
   require(sph.reconnection.threshold > 0, "-reconnect_threshold", sph.reconnection.threshold, "must be positive");
   require(sph.fire_reconnect_interval >= 1, "-fire_reconnect_interval", sph.fire_reconnect_interval, "must be at least 1");
   require(sph.renewal_interval >= 1, "-linker_renewal_interval", sph.renewal_interval, "must be at least 1");
+  require(sph.updates_per_solve >= 1, "-linker_updates_per_solve", sph.updates_per_solve, "must be at least 1");
   require(sph.linker_reach > 0, "-linker_reach", sph.linker_reach, "must be positive");
   require(sph.linker_target >= 0, "-linker_target", sph.linker_target, "cannot be negative");
 }
@@ -68,7 +69,7 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   SpheroidSpec &sph = s->spheroids;
   PetscBool spheroids = sph.enabled ? PETSC_TRUE : PETSC_FALSE;
   PetscInt rec_interval = sph.reconnect_interval, fire_rec = sph.fire_reconnect_interval, renewal = sph.renewal_interval;
-  PetscInt target = sph.linker_target;
+  PetscInt target = sph.linker_target, per_solve = sph.updates_per_solve;
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, nullptr, "spherofiber scene options", "spherofiber");
   PetscCall(get_string(PetscOptionsObject, "-scene_name", "Name recorded in the output", &s->name));
@@ -136,6 +137,7 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscCall(PetscOptionsReal("-reconnect_threshold", "Edges (and triangles with a side) shorter than this reconnect", "", sph.reconnection.threshold, &sph.reconnection.threshold, nullptr));
   PetscCall(PetscOptionsInt("-fire_reconnect_interval", "FIRE iterations between reconnection sweeps while active shortening goes on", "", fire_rec, &fire_rec, nullptr));
   PetscCall(PetscOptionsInt("-linker_renewal_interval", "FIRE iterations between linker validity checks and re-pairing", "", renewal, &renewal, nullptr));
+  PetscCall(PetscOptionsInt("-linker_updates_per_solve", "Solvers other than FIRE: contraction updates applied between two solves", "", per_solve, &per_solve, nullptr));
   PetscCall(PetscOptionsReal("-linker_reach", "A boundary fiber node proposes exterior polygons whose centroid is within this distance", "", sph.linker_reach, &sph.linker_reach, nullptr));
   PetscCall(PetscOptionsInt("-linker_target", "Target linker number N_LS^tar (0: 80 per R = 4.77 spheroid surface area)", "", target, &target, nullptr));
   PetscOptionsEnd();
@@ -144,6 +146,7 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   sph.fire_reconnect_interval = static_cast<int>(fire_rec);
   sph.renewal_interval = static_cast<int>(renewal);
   sph.linker_target = static_cast<int>(target);
+  sph.updates_per_solve = static_cast<int>(per_solve);
 
   require(seed >= 0, "-seed", seed, "must be non-negative");
   s->seed = static_cast<std::uint64_t>(seed);

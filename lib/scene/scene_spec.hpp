@@ -76,6 +76,7 @@ struct SpheroidSpec {
   ReconnectionSpec reconnection;
   int fire_reconnect_interval = 1000; // FIRE iterations between sweeps while shortening goes on
   int renewal_interval = 100;         // FIRE iterations between linker validity checks
+  int updates_per_solve = 100;        // other solvers: contraction updates between solves
   double linker_reach = 2.0;          // a node proposes polygons within this distance
   int linker_target = 0;              // N_LS^tar; 0: round(80 sum R^2 / 4.77^2)
 };
