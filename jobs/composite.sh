@@ -2,7 +2,9 @@
 # Composite scenes against their matched controls (paper, Figs. "single spheroid response",
 # radius and number scans): for one geometry and spheroid state, M realisations each of the
 # voided control, the passive-linker composite and the active composite. The same realisation
-# index gives the same network and cavities in all three (and in intact.opts).
+# index gives the same network and cavities in all three (and in intact.opts). The active run
+# starts from the passive run's pretreated state (-pretreated_from): the pretreatment (rest
+# lengths fixed) is the same for both and is done once.
 # Usage: jobs/composite.sh [geometry=1xR4.77] [state=solid] [M=4] [workers=2] [gamma_max=0.5] [extra options...]
 #   geometry: 1xR3 1xR3.78 1xR4.77 1xR6 2xR3 4xR3 8xR3 (options/cavities-*.opts); state: solid | fluid
 # Extra options go to every composite run, e.g. -linker_aim_length 0.1 (prestress scan) or
@@ -24,21 +26,25 @@ out=runs/composite-$geometry-$state
 mkdir -p "$out"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 run out geometry state gamma_max
 
+output_of() { printf '%s/%s-r%04d.h5' "$out" "$1" "$2"; }
 one_run() { # condition index
-  local output
-  output=$(printf '%s/%s-r%04d.h5' "$out" "$1" "$2")
   local common=(-options_file "options/cavities-$geometry.opts" -first_realization "$2" -realizations 1
-                -shear_gamma_max "$gamma_max" -output "$output" -scene_name "$1-$geometry-$state")
+                -shear_gamma_max "$gamma_max" -output "$(output_of "$1" "$2")" -scene_name "$1-$geometry-$state")
   if [ "$1" = voided ]; then
     mpiexec -n 1 "$run" -options_file options/intact.opts "${common[@]}" >> "$out/$1-r$2.log" 2>&1
-  else
-    # shellcheck disable=SC2086 # $extra is a list of options
-    mpiexec -n 1 "$run" -options_file options/composite.opts "${common[@]}" -options_file "options/spheroid-$state.opts" \
-      -options_file "options/linkers-$1.opts" $extra >> "$out/$1-r$2.log" 2>&1
+    return
   fi
+  local from=()
+  [ "$1" = active ] && from=(-pretreated_from "$(output_of passive "$2")")
+  # shellcheck disable=SC2086 # $extra is a list of options
+  mpiexec -n 1 "$run" -options_file options/composite.opts "${common[@]}" -options_file "options/spheroid-$state.opts" \
+    -options_file "options/linkers-$1.opts" "${from[@]}" $extra >> "$out/$1-r$2.log" 2>&1
 }
-export -f one_run
+one_task() { # pair|voided index
+  if [ "$1" = voided ]; then one_run voided "$2"; else one_run passive "$2" && one_run active "$2"; fi
+}
+export -f output_of one_run one_task
 for ((i = 0; i < m; ++i)); do
-  for condition in active passive voided; do echo "$condition $i"; done
-done | xargs -P "$workers" -L 1 bash -c 'one_run "$0" "$1" && echo "done: $0 realisation $1"'
+  for task in pair voided; do echo "$task $i"; done
+done | xargs -P "$workers" -L 1 bash -c 'one_task "$0" "$1" && echo "done: $0 realisation $1"'
 /usr/bin/python3 analysis/composite.py "$out"

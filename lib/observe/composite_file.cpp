@@ -98,6 +98,40 @@ VertexMesh read_topology(const h5::File &f, const std::string &prefix)
   m.build_incidence();
   return m;
 }
+void write_counts(h5::File &f, const std::string &group, const ReconnectionCounts &counts)
+{
+  for (const auto &c : kCounts) f.attribute(group, std::string("reconnections_") + c.name, static_cast<std::int64_t>(counts.*c.member));
+}
+
+ReconnectionCounts read_counts(const h5::File &f, const std::string &group)
+{
+  ReconnectionCounts counts;
+  for (const auto &c : kCounts) counts.*c.member = f.read_attribute_int(group, std::string("reconnections_") + c.name);
+  return counts;
+}
+
+void write_linkers(h5::File &f, const std::string &prefix, const std::vector<SavedLinker> &linkers)
+{
+  std::vector<std::int64_t> nodes, ids;
+  std::vector<double> rest;
+  for (const SavedLinker &l : linkers) {
+    nodes.push_back(l.fiber_node);
+    ids.push_back(l.polygon_id);
+    rest.push_back(l.rest_length);
+  }
+  f.write(prefix + "/fiber_node", nodes);
+  f.write(prefix + "/polygon_id", ids);
+  f.write(prefix + "/rest_length", rest);
+}
+
+std::vector<SavedLinker> read_linkers(const h5::File &f, const std::string &prefix)
+{
+  const auto nodes = f.read_ints(prefix + "/fiber_node"), ids = f.read_ints(prefix + "/polygon_id");
+  const auto rest = f.read_doubles(prefix + "/rest_length");
+  std::vector<SavedLinker> linkers;
+  for (std::size_t i = 0; i < nodes.size(); ++i) linkers.push_back({nodes[i], ids.at(i), rest.at(i)});
+  return linkers;
+}
 } // namespace
 
 void write_composite(h5::File &f, const CompositeRecord &r)
@@ -122,19 +156,19 @@ void write_composite(h5::File &f, const CompositeRecord &r)
     f.write(snapshot_group(s.step) + "/linker_nodes", s.linker_nodes);
     f.write(snapshot_group(s.step) + "/linker_polygons", s.linker_polygons);
   }
-  for (const auto &c : kCounts) f.attribute("/tissue", std::string("reconnections_") + c.name, static_cast<std::int64_t>(r.reconnections.*c.member));
-
+  write_counts(f, "/tissue", r.reconnections);
   f.group("/linkers");
-  std::vector<std::int64_t> nodes, ids;
-  std::vector<double> rest;
-  for (const SavedLinker &l : r.linkers) {
-    nodes.push_back(l.fiber_node);
-    ids.push_back(l.polygon_id);
-    rest.push_back(l.rest_length);
+  write_linkers(f, "/linkers", r.linkers);
+  if (r.pretreated) {
+    const PretreatedState &p = *r.pretreated;
+    f.group("/pretreated");
+    f.write("/pretreated/positions", p.positions, {p.positions.size() / 3, 3});
+    f.group("/pretreated/tissue");
+    write_topology(f, "/pretreated/tissue", p.mesh);
+    write_counts(f, "/pretreated/tissue", p.reconnections);
+    f.group("/pretreated/linkers");
+    write_linkers(f, "/pretreated/linkers", p.linkers);
   }
-  f.write("/linkers/fiber_node", nodes);
-  f.write("/linkers/polygon_id", ids);
-  f.write("/linkers/rest_length", rest);
 }
 
 CompositeRecord read_composite(const h5::File &f)
@@ -156,11 +190,11 @@ CompositeRecord read_composite(const h5::File &f)
       const std::string g = snapshot_group(step);
       r.snapshots.push_back({step, read_topology(f, g + "/tissue"), f.read_ints(g + "/linker_nodes"), f.read_ints(g + "/linker_polygons")});
     }
-  for (const auto &c : kCounts) r.reconnections.*c.member = f.read_attribute_int("/tissue", std::string("reconnections_") + c.name);
-
-  const auto nodes = f.read_ints("/linkers/fiber_node"), ids = f.read_ints("/linkers/polygon_id");
-  const auto rest = f.read_doubles("/linkers/rest_length");
-  for (std::size_t i = 0; i < nodes.size(); ++i) r.linkers.push_back({nodes[i], ids.at(i), rest.at(i)});
+  r.reconnections = read_counts(f, "/tissue");
+  r.linkers = read_linkers(f, "/linkers");
+  if (f.exists("/pretreated"))
+    r.pretreated = PretreatedState{f.read_doubles("/pretreated/positions"), read_topology(f, "/pretreated/tissue"),
+                                   read_linkers(f, "/pretreated/linkers"), read_counts(f, "/pretreated/tissue")};
   return r;
 }
 

@@ -4,6 +4,7 @@
 // a killed run resumes from its own output. Layout in docs/composite.md.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "tissue/reconnection.hpp"
@@ -47,6 +48,15 @@ struct TissueSnapshot {
   std::vector<std::int64_t> linker_nodes, linker_polygons; // fiber node and polygon index of each linker
 };
 
+// The state at the end of the pretreatment, kept so that other runs (active and passive
+// linkers, the prestress and contraction scans) can start from it (-pretreated_from).
+struct PretreatedState {
+  std::vector<double> positions; // all nodes
+  VertexMesh mesh;
+  std::vector<SavedLinker> linkers;
+  ReconnectionCounts reconnections;
+};
+
 struct CompositeRecord {
   std::vector<CompositeRow> rows;
   std::vector<PretreatSample> pretreatment;
@@ -59,6 +69,7 @@ struct CompositeRecord {
   std::vector<SavedLinker> linkers;
   ReconnectionCounts reconnections;
   std::vector<TissueSnapshot> snapshots;
+  std::optional<PretreatedState> pretreated;
 };
 
 void write_composite(h5::File &f, const CompositeRecord &record);

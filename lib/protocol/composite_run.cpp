@@ -101,6 +101,34 @@ struct Composite {
     write_run_file(path, run, scene.fibers, [this](h5::File &f) { write_composite(f, record); });
   }
 
+  void keep_pretreated_state()
+  {
+    save_state();
+    record.pretreated = PretreatedState{run.configuration, record.mesh, record.linkers, record.reconnections};
+  }
+
+  // Starts from another run's pretreated state (same realisation, same pretreatment).
+  void start_from_pretreated(const std::string &source, std::uint64_t seed)
+  {
+    const RunRecord other = read_run_file(source);
+    const CompositeRecord from = read_composite(h5::File::open_read(source));
+    const SpheroidSpec &sph = spec.spheroids;
+    if (other.seed != seed || !from.pretreated || from.pretreat_steps != std::lround(sph.pretreat_time / sph.dt))
+      throw InputError("-pretreated_from " + source + ": not the finished pretreatment of this realisation (seed " + std::to_string(seed) +
+                       ", " + std::to_string(std::lround(sph.pretreat_time / sph.dt)) + " steps)");
+    const PretreatedState &p = *from.pretreated;
+    run.configuration = p.positions;
+    record.mesh = p.mesh;
+    record.linkers = p.linkers;
+    record.reconnections = p.reconnections;
+    record.pretreatment = from.pretreatment;
+    record.pretreat_steps = from.pretreat_steps;
+    record.pretreat_step_seconds = from.pretreat_step_seconds;
+    record.pretreat_sweep_seconds = from.pretreat_sweep_seconds;
+    record.pretreated = p;
+    restore();
+  }
+
   // Puts a saved state back: positions, topology, linkers and counters.
   void restore()
   {
@@ -164,6 +192,7 @@ PetscErrorCode pretreat(Composite &c, const std::function<PetscErrorCode()> &che
     s.new_assignments = new_assignments;
     c.record.pretreatment.push_back(s);
     c.record.pretreat_steps = step;
+    if (step == total) c.keep_pretreated_state();
     PetscCall(PetscTime(&now));
     if (c.spec.progress)
       PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%s] pretreatment t %7.2f/%g  E_VM %.6e  E_FB %.6e  linkers %3" PetscInt64_FMT "/%d  new %" PetscInt64_FMT "  I->H %" PetscInt64_FMT "  H->I %" PetscInt64_FMT "  %.1fs (%.2f ms/step)\n",
@@ -173,6 +202,7 @@ PetscErrorCode pretreat(Composite &c, const std::function<PetscErrorCode()> &che
     *checked = true;
     c.write();
   }
+  if (!c.record.pretreated) c.keep_pretreated_state(); // no pretreatment at all
   PetscFunctionReturn(0);
 }
 
@@ -314,6 +344,11 @@ PetscErrorCode run_composite_realization(const SceneSpec &spec, int index, const
     outcome->resumed_steps = static_cast<int>(c.run.steps.size());
   } else {
     c.record.prerelax_seconds = setup_end - setup_start;
+    if (!spec.spheroids.pretreated_from.empty()) {
+      SceneSpec source = spec;
+      source.output = spec.spheroids.pretreated_from;
+      c.start_from_pretreated(realization_output(source, index), seed);
+    }
   }
   c.run.scene_name = spec.name;
   c.run.options = all_options();

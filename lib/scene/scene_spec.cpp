@@ -139,6 +139,7 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscCall(PetscOptionsInt("-linker_renewal_interval", "FIRE iterations between linker validity checks and re-pairing", "", renewal, &renewal, nullptr));
   PetscCall(PetscOptionsInt("-linker_updates_per_solve", "Solvers other than FIRE: contraction updates applied between two solves", "", per_solve, &per_solve, nullptr));
   PetscCall(PetscOptionsReal("-linker_reach", "A boundary fiber node proposes exterior polygons whose centroid is within this distance", "", sph.linker_reach, &sph.linker_reach, nullptr));
+  PetscCall(get_string(PetscOptionsObject, "-pretreated_from", "Skip the pretreatment: start from the pretreated state kept in this composite run's file (same seed and realisation; the -rNNNN suffix is added as for -output)", &sph.pretreated_from));
   PetscCall(PetscOptionsInt("-linker_target", "Target linker number N_LS^tar (0: 80 per R = 4.77 spheroid surface area)", "", target, &target, nullptr));
   PetscOptionsEnd();
   sph.enabled = spheroids;

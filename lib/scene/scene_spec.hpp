@@ -79,6 +79,7 @@ struct SpheroidSpec {
   int updates_per_solve = 100;        // other solvers: contraction updates between solves
   double linker_reach = 2.0;          // a node proposes polygons within this distance
   int linker_target = 0;              // N_LS^tar; 0: round(80 sum R^2 / 4.77^2)
+  std::string pretreated_from;        // start from this run's pretreated state (same realisation)
 };
 
 struct SceneSpec {

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The composite protocol (spheroid, network, dynamic linkers) is reproducible, and a run killed
 # during the shear stage resumes from its own output (tissue topology, linkers, counters) and
-# ends exactly as an uninterrupted run.
+# ends exactly as an uninterrupted run. A run started from another run's pretreated state
+# (-pretreated_from) continues exactly as that run did.
 . "$(dirname "$0")/common.sh"
 COMPARE="/usr/bin/python3 $(dirname "$0")/compare_runs.py"
 COMPOSITE="-box_side 20 -cavity_count 1 -cavity_radius 3 -spheroids -linker_active -spheroid_prerelax_time 0.5 -pretreat_time 1
@@ -20,7 +21,31 @@ assert f['tissue/polygon_ids'].shape[0] == f['tissue/polygon_offsets'].shape[0] 
 "$RUN" $COMPOSITE -output "$WORK/killed.h5" -abort_after_step 1
 [ $? -ne 0 ] || fail "the simulated kill did not end the process with an error status"
 /usr/bin/python3 -c "import h5py,sys; f=h5py.File(sys.argv[1]); assert f.attrs['complete']==0 and len(f['steps/gamma'])==2" "$WORK/killed.h5" \
-  || fail "killed run did not leave 2 finished steps in an unfinished file"
+  || fail "killed run did not leave 2 
+"$RUN" $COMPOSITE -output "$WORK/branch.h5" -pretreated_from "$WORK/full.h5" >"$WORK/branch.log" 2>&1 || fail "run from a pretreated state failed"
+$COMPARE "$WORK/full.h5" "$WORK/branch.h5" || fail "the run from the pretreated state differs from the run that made it"
+"$RUN" $COMPOSITE -linker_active 0 -output "$WORK/passive.h5" -pretreated_from "$WORK/full.h5" >"$WORK/passive.log" 2>&1 \
+  || fail "passive run from a pretreated state failed"
+"$RUN" $COMPOSITE -seed 9 -output "$WORK/other-seed.h5" -pretreated_from "$WORK/full.h5" >"$WORK/other-seed.log" 2>&1
+[ $? -ne 0 ] && grep -q "not the finished pretreatment of this realisation" "$WORK/other-seed.log" && [ ! -e "$WORK/other-seed.h5" ] \
+  || fail "a pretreated state of another seed was accepted"
+finished steps in an un
+"$RUN" $COMPOSITE -output "$WORK/branch.h5" -pretreated_from "$WORK/full.h5" >"$WORK/branch.log" 2>&1 || fail "run from a pretreated state failed"
+$COMPARE "$WORK/full.h5" "$WORK/branch.h5" || fail "the run from the pretreated state differs from the run that made it"
+"$RUN" $COMPOSITE -linker_active 0 -output "$WORK/passive.h5" -pretreated_from "$WORK/full.h5" >"$WORK/passive.log" 2>&1 \
+  || fail "passive run from a pretreated state failed"
+"$RUN" $COMPOSITE -seed 9 -output "$WORK/other-seed.h5" -pretreated_from "$WORK/full.h5" >"$WORK/other-seed.log" 2>&1
+[ $? -ne 0 ] && grep -q "not the finished pretreatment of this realisation" "$WORK/other-seed.log" && [ ! -e "$WORK/other-seed.h5" ] \
+  || fail "a pretreated state of another seed was accepted"
+finished file"
 "$RUN" $COMPOSITE -output "$WORK/killed.h5" >"$WORK/resume.log" 2>&1 || fail "resumed composite run failed"
 $COMPARE "$WORK/full.h5" "$WORK/killed.h5" || fail "resumed composite run differs from the uninterrupted one"
+
+"$RUN" $COMPOSITE -output "$WORK/branch.h5" -pretreated_from "$WORK/full.h5" >"$WORK/branch.log" 2>&1 || fail "run from a pretreated state failed"
+$COMPARE "$WORK/full.h5" "$WORK/branch.h5" || fail "the run from the pretreated state differs from the run that made it"
+"$RUN" $COMPOSITE -linker_active 0 -output "$WORK/passive.h5" -pretreated_from "$WORK/full.h5" >"$WORK/passive.log" 2>&1 \
+  || fail "passive run from a pretreated state failed"
+"$RUN" $COMPOSITE -seed 9 -output "$WORK/other-seed.h5" -pretreated_from "$WORK/full.h5" >"$WORK/other-seed.log" 2>&1
+[ $? -ne 0 ] && grep -q "not the finished pretreatment of this realisation" "$WORK/other-seed.log" && [ ! -e "$WORK/other-seed.h5" ] \
+  || fail "a pretreated state of another seed was accepted"
 finish
