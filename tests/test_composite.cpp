@@ -2,10 +2,17 @@
 // is dropped and its node reassigned; polygon identities survive index renaming; the composite
 // scene carries the vertex-model and linker terms over fiber nodes and vertices while an intact
 // scene carries only the fiber terms over free fiber nodes; the initial linkers obey every
-// assignment constraint and are force free.
+// assignment constraint and are force free; the composite Hessian (fiber, vertex-model and
+// linker terms, fixed nodes excluded) matches finite differences of the gradient, also after the
+// linker set changed and a new matrix took the old one's place.
 #include <gtest/gtest.h>
 
+#include <petscmat.h>
+
+#include <cmath>
 #include <set>
+
+#include "core/rng.hpp"
 
 #include "interface/linker_renewal.hpp"
 #include "reconnection_fixtures.hpp"
@@ -172,6 +179,64 @@ TEST(Composite, InitialLinkersObeyTheAssignmentRules)
     EXPECT_EQ(l.polygon_id, s.mesh.polygon_ids[l.polygon]);
   }
   EXPECT_NEAR(s.linkers->energy(s.fibers.network.box, m.x), 0.0, 1e-14) << "new linkers are force free";
+}
+
+// ||H v - (g(x + h v) - g(x - h v)) / 2h|| / ||H v|| for a random direction v over the DOFs.
+PetscErrorCode directional_hessian_error(Energy &energy, Mat H, double *error)
+{
+  Vec x, v, xp, gp, gm, hv;
+  PetscReal f;
+  PetscFunctionBeginUser;
+  PetscCall(energy.create_vector(&x));
+  for (Vec *w : {&v, &xp, &gp, &gm, &hv}) PetscCall(VecDuplicate(x, w));
+  PetscCall(energy.gather(x));
+  PetscInt n;
+  PetscScalar *a;
+  PetscCall(VecGetLocalSize(v, &n));
+  PetscCall(VecGetArray(v, &a));
+  Rng rng(11, 2);
+  for (PetscInt i = 0; i < n; ++i) a[i] = rng.uniform(-1, 1);
+  PetscCall(VecRestoreArray(v, &a));
+  PetscCall(energy.hessian(x, H));
+  PetscCall(MatMult(H, v, hv));
+  // Central differences: the error falls as h^2 (1.6e-4, 1.6e-6, 1.6e-8 for h = 1e-5, 1e-6,
+  // 1e-7: the short reconnection-scale edges have large third derivatives); a wrong block
+  // would leave an O(1e-2) error.
+  const double h = 1e-7;
+  PetscCall(VecWAXPY(xp, h, v, x));
+  PetscCall(energy.objective_gradient(xp, &f, gp));
+  PetscCall(VecWAXPY(xp, -h, v, x));
+  PetscCall(energy.objective_gradient(xp, &f, gm));
+  PetscCall(VecAXPY(gp, -1.0, gm));
+  PetscCall(VecScale(gp, 0.5 / h));
+  PetscReal norm_hv, norm_diff;
+  PetscCall(VecNorm(hv, NORM_2, &norm_hv));
+  PetscCall(VecAXPY(gp, -1.0, hv));
+  PetscCall(VecNorm(gp, NORM_2, &norm_diff));
+  *error = norm_diff / norm_hv;
+  PetscCall(energy.scatter(x));
+  for (Vec *w : {&x, &v, &xp, &gp, &gm, &hv}) PetscCall(VecDestroy(w));
+  PetscFunctionReturn(0);
+}
+
+TEST(Composite, HessianMatchesFiniteDifferencesAlsoAfterTheLinkersChange)
+{
+  SpheroidScene s = build_spheroid_scene(small_spec(true), 4);
+  for (auto &l : s.linkers->linkers()) l.rest_length *= 0.5; // loaded linkers
+  Mat H;
+  double error = 1;
+  ASSERT_EQ(s.energy().create_hessian(&H), 0);
+  ASSERT_EQ(directional_hessian_error(s.energy(), H, &error), 0);
+  EXPECT_LT(error, 1e-6) << error;
+  ASSERT_EQ(MatDestroy(&H), 0);
+
+  // Drop half of the linkers and assemble into a new matrix (often at the freed one's address).
+  const std::size_t before = s.linkers->linkers().size();
+  for (std::size_t i = 0; i < before / 2; ++i) s.linkers->remove(0);
+  ASSERT_EQ(s.energy().create_hessian(&H), 0);
+  ASSERT_EQ(directional_hessian_error(s.energy(), H, &error), 0);
+  EXPECT_LT(error, 1e-6) << error;
+  ASSERT_EQ(MatDestroy(&H), 0);
 }
 
 } // namespace

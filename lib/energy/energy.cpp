@@ -115,6 +115,7 @@ PetscErrorCode Energy::hessian(Vec X, Mat H)
 PetscErrorCode Energy::create_hessian(Mat *H) const
 {
   PetscFunctionBeginUser;
+  sink_.forget();
   const int n = layout_.num_blocks();
   std::vector<std::array<int, 2>> pairs;
   for (const auto &t : terms_) t->coupled_nodes(pairs);

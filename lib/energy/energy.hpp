@@ -54,7 +54,7 @@ private:
   std::vector<std::unique_ptr<Term>> terms_;
   DofLayout layout_;
   std::vector<double> x_, g_;
-  HessianSink sink_;
+  mutable HessianSink sink_; // records the emission order of the last Hessian created
   double hessian_shift_ = 0;
   std::string context_ = "set-up";
   long evaluations_ = 0;

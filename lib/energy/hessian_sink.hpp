@@ -27,6 +27,10 @@ public:
     if (row >= 0 && col >= 0 && !error_) error_ = MatSetValuesBlocked(matrix_, 1, &row, 1, &col, block, ADD_VALUES);
   }
 
+  // A new matrix or a changed set of terms: the next assembly records the order afresh (a
+  // freed Mat's address can be reused by the next one, so identity alone cannot tell).
+  void forget() { matrix_ = nullptr; }
+
   // Assembles H from scratch (recording) or in place (fast path), calling fill(sink).
   template <class Fill> PetscErrorCode assemble(Mat H, const int *dof, Fill &&fill)
   {

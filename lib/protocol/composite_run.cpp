@@ -321,6 +321,13 @@ PetscErrorCode run_composite_realization(const SceneSpec &spec, int index, const
   PetscFunctionBeginUser;
   outcome->path = realization_output(spec, index);
   const std::uint64_t seed = realisation_seed(spec.seed, static_cast<std::uint64_t>(index));
+  std::string pretreated_source;
+  if (!spec.spheroids.pretreated_from.empty()) {
+    SceneSpec source = spec;
+    source.output = spec.spheroids.pretreated_from;
+    pretreated_source = realization_output(source, index);
+    h5::File::open_read(pretreated_source); // unreadable: stop before the (long) set-up
+  }
   PetscLogDouble setup_start, setup_end;
   PetscCall(PetscTime(&setup_start));
   Composite c{spec, build_spheroid_scene(spec, seed), Reconnector(spec.spheroids.reconnection), {}, {}, outcome->path, {}, {}};
@@ -344,11 +351,7 @@ PetscErrorCode run_composite_realization(const SceneSpec &spec, int index, const
     outcome->resumed_steps = static_cast<int>(c.run.steps.size());
   } else {
     c.record.prerelax_seconds = setup_end - setup_start;
-    if (!spec.spheroids.pretreated_from.empty()) {
-      SceneSpec source = spec;
-      source.output = spec.spheroids.pretreated_from;
-      c.start_from_pretreated(realization_output(source, index), seed);
-    }
+    if (!pretreated_source.empty()) c.start_from_pretreated(pretreated_source, seed);
   }
   c.run.scene_name = spec.name;
   c.run.options = all_options();

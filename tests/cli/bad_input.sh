@@ -41,7 +41,7 @@ expect_rejected spheroids_alone "-spheroids = true" -spheroids
 expect_rejected spheroids_and_inclusion "choose one" -cavity_count 1 -cavity_radius 2.5 -spheroids -inclusion_type rigid
 expect_rejected pretreat_time "-pretreat_time = 0.0123" -cavity_count 1 -cavity_radius 2.5 -spheroids -pretreat_time 0.0123
 expect_rejected spheroid_s0 "-spheroid_s0 = -5" -cavity_count 1 -cavity_radius 2.5 -spheroids -spheroid_s0 -5
-expect_rejected spheroid_newton "needs -tao_type fire" -cavity_count 1 -cavity_radius 2.5 -spheroids -pretreat_time 0 -tao_type nls
+expect_rejected pretreated_from "cannot open" -cavity_count 1 -cavity_radius 2.5 -spheroids -pretreat_time 0 -pretreated_from "$WORK/missing.h5"
 expect_rejected snapshot_strain "-snapshot_strains = 0.0123" -snapshot_strains 0,0.0123
 expect_rejected force_tolerance "-relax_force_sq_atol = -1" -relax_force_sq_atol -1
 finish
