@@ -26,7 +26,9 @@ out=runs/composite-$geometry-$state
 mkdir -p "$out"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 run out geometry state gamma_max
 
-output_of() { printf '%s/%s-r%04d.h5' "$out" "$1" "$2"; }
+# The -output (and -pretreated_from) argument that names condition $1, realisation $2 as
+# $out/$1-rNNNN.h5: the program adds the suffix itself except for realisation 0 of a single run.
+output_of() { if [ "$2" -eq 0 ]; then echo "$out/$1-r0000.h5"; else echo "$out/$1.h5"; fi; }
 one_run() { # condition index
   local common=(-options_file "options/cavities-$geometry.opts" -first_realization "$2" -realizations 1
                 -shear_gamma_max "$gamma_max" -output "$(output_of "$1" "$2")" -scene_name "$1-$geometry-$state")

@@ -48,6 +48,7 @@ void validate_spheroids(const SceneSpec &s)
           "-pretreat_record_interval", sph.record_interval, "must be a positive multiple of -pretreat_dt");
   require(sph.reconnect_interval >= 1, "-pretreat_reconnect_interval", sph.reconnect_interval, "must be at least 1");
   require(sph.reconnection.threshold > 0, "-reconnect_threshold", sph.reconnection.threshold, "must be positive");
+  require(sph.reconnection.new_length_factor > 1, "-reconnect_new_length_factor", sph.reconnection.new_length_factor, "must exceed 1");
   require(sph.fire_reconnect_interval >= 1, "-fire_reconnect_interval", sph.fire_reconnect_interval, "must be at least 1");
   require(sph.renewal_interval >= 1, "-linker_renewal_interval", sph.renewal_interval, "must be at least 1");
   require(sph.updates_per_solve >= 1, "-linker_updates_per_solve", sph.updates_per_solve, "must be at least 1");
@@ -135,6 +136,7 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscCall(PetscOptionsReal("-pretreat_record_interval", "Time between pretreatment samples and progress lines (t0)", "", sph.record_interval, &sph.record_interval, nullptr));
   PetscCall(PetscOptionsInt("-pretreat_reconnect_interval", "Overdamped steps between reconnection sweeps", "", rec_interval, &rec_interval, nullptr));
   PetscCall(PetscOptionsReal("-reconnect_threshold", "Edges (and triangles with a side) shorter than this reconnect", "", sph.reconnection.threshold, &sph.reconnection.threshold, nullptr));
+  PetscCall(PetscOptionsReal("-reconnect_new_length_factor", "New edges and triangle sides get this factor times the threshold (> 1)", "", sph.reconnection.new_length_factor, &sph.reconnection.new_length_factor, nullptr));
   PetscCall(PetscOptionsInt("-fire_reconnect_interval", "FIRE iterations between reconnection sweeps while active shortening goes on", "", fire_rec, &fire_rec, nullptr));
   PetscCall(PetscOptionsInt("-linker_renewal_interval", "FIRE iterations between linker validity checks and re-pairing", "", renewal, &renewal, nullptr));
   PetscCall(PetscOptionsInt("-linker_updates_per_solve", "Solvers other than FIRE: contraction updates applied between two solves", "", per_solve, &per_solve, nullptr));
