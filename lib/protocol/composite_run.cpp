@@ -231,9 +231,18 @@ PetscErrorCode relax_stage_fire(Composite &c, StageCounters *counters, RelaxStat
   long base = 0; // iterations of earlier solves of this stage (a reconnection restarts the solve)
   VertexMesh pending_mesh;
   std::vector<double> pending_x;
+  bool capped = false;
   auto hook = [&](PetscInt its, Relaxer::HookOutcome *out) -> PetscErrorCode {
     PetscFunctionBeginUser;
     const long iteration = base + its;
+    if (iteration >= sph.stage_max_iterations) { // restarts reset TAO's own cap: this one holds
+      capped = out->interrupt = true;
+      PetscFunctionReturn(0);
+    }
+    if (its > 0 && iteration % sph.progress_interval == 0 && c.spec.progress)
+      PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%s]   ... %ld iterations  E_FB %.8e  linkers %zu  restarts %ld  contraction updates %ld\n",
+                            c.path.c_str(), iteration, c.scene.energy().group_energy(TermGroup::Fiber), c.scene.linkers->linkers().size(),
+                            counters->restarts, counters->contraction_updates));
     // Reconnections are tried on a copy: a change ends this solve, the protocol rebuilds.
     if (its > 0 && iteration % sph.fire_reconnect_interval == 0 && c.shortening_ongoing()) {
       pending_mesh = c.scene.mesh;
@@ -266,6 +275,10 @@ PetscErrorCode relax_stage_fire(Composite &c, StageCounters *counters, RelaxStat
     PetscCall(relaxer.relax(&stats));
     accumulate(stats, total);
     base += stats.iterations;
+    if (capped) {
+      total->reason = TAO_DIVERGED_MAXITS;
+      break;
+    }
     if (!stats.interrupted) break;
     // The sweep of the interrupted iteration: apply it, then check the linkers.
     ++counters->restarts;

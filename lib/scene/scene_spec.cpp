@@ -51,6 +51,8 @@ void validate_spheroids(const SceneSpec &s)
   require(sph.reconnection.new_length_factor > 1, "-reconnect_new_length_factor", sph.reconnection.new_length_factor, "must exceed 1");
   require(sph.fire_reconnect_interval >= 1, "-fire_reconnect_interval", sph.fire_reconnect_interval, "must be at least 1");
   require(sph.renewal_interval >= 1, "-linker_renewal_interval", sph.renewal_interval, "must be at least 1");
+  require(sph.stage_max_iterations >= 1, "-stage_max_iterations", sph.stage_max_iterations, "must be at least 1");
+  require(sph.progress_interval >= 1, "-stage_progress_interval", sph.progress_interval, "must be at least 1");
   require(sph.updates_per_solve >= 1, "-linker_updates_per_solve", sph.updates_per_solve, "must be at least 1");
   require(sph.linker_reach > 0, "-linker_reach", sph.linker_reach, "must be positive");
   require(sph.linker_target >= 0, "-linker_target", sph.linker_target, "cannot be negative");
@@ -71,6 +73,7 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscBool spheroids = sph.enabled ? PETSC_TRUE : PETSC_FALSE;
   PetscInt rec_interval = sph.reconnect_interval, fire_rec = sph.fire_reconnect_interval, renewal = sph.renewal_interval;
   PetscInt target = sph.linker_target, per_solve = sph.updates_per_solve;
+  PetscInt stage_max = static_cast<PetscInt>(sph.stage_max_iterations), progress_every = sph.progress_interval;
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, nullptr, "spherofiber scene options", "spherofiber");
   PetscCall(get_string(PetscOptionsObject, "-scene_name", "Name recorded in the output", &s->name));
@@ -139,6 +142,8 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscCall(PetscOptionsReal("-reconnect_new_length_factor", "New edges and triangle sides get this factor times the threshold (> 1)", "", sph.reconnection.new_length_factor, &sph.reconnection.new_length_factor, nullptr));
   PetscCall(PetscOptionsInt("-fire_reconnect_interval", "FIRE iterations between reconnection sweeps while active shortening goes on", "", fire_rec, &fire_rec, nullptr));
   PetscCall(PetscOptionsInt("-linker_renewal_interval", "FIRE iterations between linker validity checks and re-pairing", "", renewal, &renewal, nullptr));
+  PetscCall(PetscOptionsInt("-stage_max_iterations", "FIRE iterations one composite stage may take over all its restarts (then it ends unconverged)", "", stage_max, &stage_max, nullptr));
+  PetscCall(PetscOptionsInt("-stage_progress_interval", "FIRE iterations between progress lines within a composite stage", "", progress_every, &progress_every, nullptr));
   PetscCall(PetscOptionsInt("-linker_updates_per_solve", "Solvers other than FIRE: contraction updates applied between two solves", "", per_solve, &per_solve, nullptr));
   PetscCall(PetscOptionsReal("-linker_reach", "A boundary fiber node proposes exterior polygons whose centroid is within this distance", "", sph.linker_reach, &sph.linker_reach, nullptr));
   PetscCall(get_string(PetscOptionsObject, "-pretreated_from", "Skip the pretreatment: start from the pretreated state kept in this composite run's file (same seed and realisation; the -rNNNN suffix is added as for -output)", &sph.pretreated_from));
@@ -150,6 +155,8 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   sph.renewal_interval = static_cast<int>(renewal);
   sph.linker_target = static_cast<int>(target);
   sph.updates_per_solve = static_cast<int>(per_solve);
+  sph.stage_max_iterations = static_cast<long>(stage_max);
+  sph.progress_interval = static_cast<int>(progress_every);
 
   require(seed >= 0, "-seed", seed, "must be non-negative");
   s->seed = static_cast<std::uint64_t>(seed);

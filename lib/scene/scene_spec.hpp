@@ -75,6 +75,8 @@ struct SpheroidSpec {
   int reconnect_interval = 10;    // overdamped steps between reconnection sweeps
   ReconnectionSpec reconnection;
   int fire_reconnect_interval = 1000; // FIRE iterations between sweeps while shortening goes on
+  long stage_max_iterations = 2000000; // FIRE iterations of one stage, over its restarts
+  int progress_interval = 10000;      // FIRE iterations between progress lines within a stage
   int renewal_interval = 100;         // FIRE iterations between linker validity checks
   int updates_per_solve = 100;        // other solvers: contraction updates between solves
   double linker_reach = 2.0;          // a node proposes polygons within this distance
