@@ -177,9 +177,11 @@ CompositeRecord read_composite(const h5::File &f)
   read_columns(f, "/steps", r.rows, kRowReals);
   read_columns(f, "/steps", r.rows, kRowInts);
   r.pretreat_steps = f.read_attribute_int("/pretreatment", "steps_done");
-  r.pretreat_step_seconds = f.read_attribute_double("/pretreatment", "step_seconds");
-  r.pretreat_sweep_seconds = f.read_attribute_double("/pretreatment", "sweep_seconds");
-  r.prerelax_seconds = f.read_attribute_double("/pretreatment", "setup_seconds");
+  // Timings are informative only: files written before they were recorded resume without them.
+  auto timing = [&](const char *name) { return f.has_attribute("/pretreatment", name) ? f.read_attribute_double("/pretreatment", name) : 0.0; };
+  r.pretreat_step_seconds = timing("step_seconds");
+  r.pretreat_sweep_seconds = timing("sweep_seconds");
+  r.prerelax_seconds = timing("setup_seconds");
   read_columns(f, "/pretreatment", r.pretreatment, kSampleReals);
   read_columns(f, "/pretreatment", r.pretreatment, kSampleInts);
 

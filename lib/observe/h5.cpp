@@ -95,6 +95,11 @@ void File::attribute(const std::string &object, const std::string &name, const s
 
 bool File::exists(const std::string &name) const { return H5Lexists(id_, name.c_str(), H5P_DEFAULT) > 0; }
 
+bool File::has_attribute(const std::string &object, const std::string &name) const
+{
+  return H5Aexists_by_name(id_, object.c_str(), name.c_str(), H5P_DEFAULT) > 0;
+}
+
 template <class T> static std::vector<T> read_dataset(const File &f, hid_t type, const std::string &name)
 {
   Handle set{H5Dopen2(f.id(), name.c_str(), H5P_DEFAULT), H5Dclose};

@@ -27,6 +27,7 @@ public:
   void attribute(const std::string &object, const std::string &name, const std::string &v);
 
   bool exists(const std::string &name) const;
+  bool has_attribute(const std::string &object, const std::string &name) const;
   std::vector<double> read_doubles(const std::string &name) const;
   std::vector<std::int64_t> read_ints(const std::string &name) const;
   double read_attribute_double(const std::string &object, const std::string &name) const;
