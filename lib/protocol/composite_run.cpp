@@ -46,16 +46,15 @@ struct Composite {
   const Box &box() const { return scene.fibers.network.box; }
 
   // One reconnection sweep on the scene's mesh; rebuilds the energy when it changed and then
-  // checks the linkers (validity, re-pairing). Returns the reconnections done.
-  int reconnect_and_renew(RenewalCounts *renewal)
+  // checks the linkers (validity, re-pairing). Returns whether the topology changed.
+  bool reconnect_and_renew(RenewalCounts *renewal)
   {
     std::vector<double> vx = scene.vertex_positions();
-    const int done = reconnector.sweep(box(), scene.mesh, vx);
-    int vanished = 0;
-    if (done > 0) vanished = scene.replace_tissue(std::move(scene.mesh), vx);
+    const bool changed = reconnector.sweep(box(), scene.mesh, vx) > 0;
+    const int vanished = changed ? scene.replace_tissue(std::move(scene.mesh), vx) : 0;
     *renewal = scene.renewal->renew(scene.mesh_positions(), *scene.linkers);
     renewal->vanished = vanished;
-    return done;
+    return changed;
   }
 
   // One active update of every linker's rest length (paused ones keep theirs); returns
@@ -208,7 +207,7 @@ PetscErrorCode pretreat(Composite &c, const std::function<PetscErrorCode()> &che
 
 // What happens inside one FIRE relaxation besides the solver's own steps.
 struct StageCounters {
-  long new_assignments = 0, removed = 0, reconnections = 0, restarts = 0, contraction_updates = 0;
+  long new_assignments = 0, removed = 0, restarts = 0, contraction_updates = 0;
 };
 
 void accumulate(const RelaxStats &stats, RelaxStats *total)
@@ -310,17 +309,14 @@ PetscErrorCode relax_stage_between_solves(Composite &c, StageCounters *counters,
       changed = true;
       ++counters->contraction_updates;
     }
-    if (c.shortening_ongoing()) {
-      std::vector<double> vx = c.scene.vertex_positions();
-      if (c.reconnector.sweep(c.box(), c.scene.mesh, vx) > 0) {
-        counters->removed += c.scene.replace_tissue(std::move(c.scene.mesh), vx);
-        changed = true;
-        ++counters->restarts;
-      }
+    RenewalCounts r;
+    if (!c.shortening_ongoing()) r = c.scene.renewal->renew(c.scene.mesh_positions(), *c.scene.linkers);
+    else if (c.reconnect_and_renew(&r)) {
+      changed = true;
+      ++counters->restarts;
     }
-    const RenewalCounts r = c.scene.renewal->renew(c.scene.mesh_positions(), *c.scene.linkers);
     counters->new_assignments += r.added;
-    counters->removed += r.invalid;
+    counters->removed += r.vanished + r.invalid;
     if (!changed && !r.changed()) break;
   }
   PetscFunctionReturn(0);
