@@ -239,9 +239,9 @@ PetscErrorCode relax_stage_fire(Composite &c, StageCounters *counters, RelaxStat
       PetscFunctionReturn(0);
     }
     if (its > 0 && iteration % sph.progress_interval == 0 && c.spec.progress)
-      PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%s]   ... %ld iterations  E_FB %.8e  linkers %zu  restarts %ld  contraction updates %ld\n",
+      PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%s]   ... %ld iterations  E_FB %.8e  linkers %zu (new %ld, removed %ld)  restarts %ld  contraction updates %ld\n",
                             c.path.c_str(), iteration, c.scene.energy().group_energy(TermGroup::Fiber), c.scene.linkers->linkers().size(),
-                            counters->restarts, counters->contraction_updates));
+                            counters->new_assignments, counters->removed, counters->restarts, counters->contraction_updates));
     // Reconnections are tried on a copy: a change ends this solve, the protocol rebuilds.
     if (its > 0 && iteration % sph.fire_reconnect_interval == 0 && c.shortening_ongoing()) {
       pending_mesh = c.scene.mesh;
