@@ -201,7 +201,9 @@ PetscErrorCode pretreat(Composite &c, const std::function<PetscErrorCode()> &che
     *checked = true;
     c.write();
   }
-  if (!c.record.pretreated) c.keep_pretreated_state(); // no pretreatment at all
+  // No pretreatment at all, or a file from before /pretreated was kept: the state before the
+  // first relaxation is the pretreated one (never a later state).
+  if (!c.record.pretreated && c.run.steps.empty()) c.keep_pretreated_state();
   PetscFunctionReturn(0);
 }
 
