@@ -9,6 +9,7 @@
 #include "core/rng.hpp"
 #include "interface/linker_assignment.hpp"
 #include "interface/polygon_linker_term.hpp"
+#include "observe/linker_observables.hpp"
 #include "term_checks.hpp"
 #include "tissue/voronoi_tissue.hpp"
 
@@ -38,6 +39,26 @@ TEST(Linkers, EquilateralPullByHand)
     EXPECT_NEAR(g[3 * v], 0.0, 1e-15);
   }
   EXPECT_NEAR(g[11], 3.0 * 0.5, 1e-15);
+}
+
+TEST(Linkers, LinkerForceObservableByHand)
+{
+  // Two linkers on one triangle (centroid at the origin), nodes at heights 2 and 3 with rest
+  // lengths 1.5 and 2: forces K (0.5) and K (1), so S_L = K^2 (0.25 + 1) and
+  // F_L = sqrt(S_L / (3 * 80)) with N_ref = 80 whatever the number of linkers.
+  const double r = 1.0 / std::sqrt(3.0), k = 2.0;
+  std::vector<double> x = {r, 0, 0, -0.5 * r, 0.5, 0, -0.5 * r, -0.5, 0, 0, 0, 2, 0, 0, 3};
+  PolygonLinkerTerm term(k);
+  term.add(kBox, x.data(), 3, 0, {0, 1, 2});
+  term.add(kBox, x.data(), 4, 0, {0, 1, 2});
+  term.linkers()[0].rest_length = 1.5;
+  term.linkers()[1].rest_length = 2.0;
+  const LinkerObservables o = measure_linkers(term, kBox, x.data());
+  EXPECT_EQ(o.count, 2);
+  EXPECT_NEAR(o.force, std::sqrt(k * k * 1.25 / 240.0), 1e-15);
+  EXPECT_NEAR(o.energy, 0.5 * k * (0.25 + 1.0), 1e-14);
+  EXPECT_NEAR(o.length_mean, 2.5, 1e-15);
+  EXPECT_NEAR(o.rest_mean, 1.75, 1e-15);
 }
 
 struct Attached {

@@ -13,10 +13,20 @@ COMPOSITE="-box_side 20 -cavity_count 1 -cavity_radius 3 -spheroids -linker_acti
 $COMPARE "$WORK/full.h5" "$WORK/again.h5" || fail "same seed, different numbers"
 /usr/bin/python3 -c "
 import h5py, sys
+import numpy as np
 f = h5py.File(sys.argv[1])
 assert f['steps/restarts'][()].sum() > 0, 'no reconnection during the FIRE stages: the test would not exercise them'
 assert f['tissue/polygon_ids'].shape[0] == f['tissue/polygon_offsets'].shape[0] - 1
-" "$WORK/full.h5" || fail "the composite run did not record reconnections and its tissue"
+# The turnover columns recomputed from their definitions (paper, Eqs. linker_update_activity,
+# normalized_linker_turnover): M_k = ceil(its / 1000), A_L = new / M_k, N_new sums the shear
+# stages (gamma > 0), chi_L = N_new / N_LS(0).
+s = f['steps']
+new, its = s['new_assignments'][()], s['iterations'][()]
+m = np.maximum(1, -(-its // 1000))
+assert (s['logged_intervals'][()] == m).all() and np.allclose(s['A_L'][()], new / m, rtol=0, atol=1e-15)
+n_new = np.concatenate([[0], np.cumsum(new[1:])])
+assert (s['N_new'][()] == n_new).all() and np.allclose(s['chi_L'][()], n_new / s['N_LS'][0], rtol=0, atol=1e-15)
+" "$WORK/full.h5" || fail "the composite run did not record reconnections, its tissue or consistent turnover columns"
 
 "$RUN" $COMPOSITE -output "$WORK/killed.h5" -abort_after_step 1
 [ $? -ne 0 ] || fail "the simulated kill did not end the process with an error status"
