@@ -24,7 +24,8 @@ struct CompositeRow {
   double activity = 0;                           // A_L = new assignments / logged intervals
   double chi = 0;                                // chi_L = N_new(0, gamma) / N_LS(0)
   std::int64_t linkers = 0, target = 0;
-  std::int64_t new_assignments = 0, removed = 0; // in this stage
+  std::int64_t new_assignments = 0;              // in this stage
+  std::int64_t vanished = 0, invalid = 0;        // linkers removed in this stage: polygon gone / invalid
   std::int64_t intervals = 0;                    // logged intervals M_k (per check interval)
   std::int64_t cumulative_new = 0;               // N_new(0, gamma): shear stages only
   std::int64_t reconnections = 0, restarts = 0;  // in this stage; restarts: solves resumed after one

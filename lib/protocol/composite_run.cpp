@@ -209,7 +209,13 @@ PetscErrorCode pretreat(Composite &c, const std::function<PetscErrorCode()> &che
 
 // What happens inside one FIRE relaxation besides the solver's own steps.
 struct StageCounters {
-  long new_assignments = 0, removed = 0, restarts = 0, contraction_updates = 0;
+  long new_assignments = 0, vanished = 0, invalid = 0, restarts = 0, contraction_updates = 0; // vanished: polygon gone in a reconnection
+  void count(const RenewalCounts &r)
+  {
+    new_assignments += r.added;
+    vanished += r.vanished;
+    invalid += r.invalid;
+  }
 };
 
 void accumulate(const RelaxStats &stats, RelaxStats *total)
@@ -241,9 +247,9 @@ PetscErrorCode relax_stage_fire(Composite &c, StageCounters *counters, RelaxStat
       PetscFunctionReturn(0);
     }
     if (its > 0 && iteration % sph.progress_interval == 0 && c.spec.progress)
-      PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%s]   ... %ld iterations  E_FB %.8e  linkers %zu (new %ld, removed %ld)  restarts %ld  contraction updates %ld\n",
+      PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%s]   ... %ld iterations  E_FB %.8e  linkers %zu (new %ld, removed %ld vanished + %ld invalid)  restarts %ld  contraction updates %ld\n",
                             c.path.c_str(), iteration, c.scene.energy().group_energy(TermGroup::Fiber), c.scene.linkers->linkers().size(),
-                            counters->new_assignments, counters->removed, counters->restarts, counters->contraction_updates));
+                            counters->new_assignments, counters->vanished, counters->invalid, counters->restarts, counters->contraction_updates));
     // Reconnections are tried on a copy: a change ends this solve, the protocol rebuilds.
     if (its > 0 && iteration % sph.fire_reconnect_interval == 0 && c.shortening_ongoing()) {
       pending_mesh = c.scene.mesh;
@@ -259,8 +265,7 @@ PetscErrorCode relax_stage_fire(Composite &c, StageCounters *counters, RelaxStat
     }
     if (its > 0 && iteration % sph.renewal_interval == 0) {
       const RenewalCounts r = c.scene.renewal->renew(c.scene.mesh_positions(), *c.scene.linkers);
-      counters->new_assignments += r.added;
-      counters->removed += r.invalid;
+      counters->count(r);
       out->changed = out->changed || r.changed();
     }
     PetscFunctionReturn(0);
@@ -284,9 +289,9 @@ PetscErrorCode relax_stage_fire(Composite &c, StageCounters *counters, RelaxStat
     // The sweep of the interrupted iteration: apply it, then check the linkers.
     ++counters->restarts;
     const int vanished = c.scene.replace_tissue(std::move(pending_mesh), pending_x);
-    const RenewalCounts r = c.scene.renewal->renew(c.scene.mesh_positions(), *c.scene.linkers);
-    counters->removed += vanished + r.invalid;
-    counters->new_assignments += r.added;
+    RenewalCounts r = c.scene.renewal->renew(c.scene.mesh_positions(), *c.scene.linkers);
+    r.vanished = vanished;
+    counters->count(r);
   }
   PetscFunctionReturn(0);
 }
@@ -317,8 +322,7 @@ PetscErrorCode relax_stage_between_solves(Composite &c, StageCounters *counters,
       changed = true;
       ++counters->restarts;
     }
-    counters->new_assignments += r.added;
-    counters->removed += r.vanished + r.invalid;
+    counters->count(r);
     if (!changed && !r.changed()) break;
   }
   PetscFunctionReturn(0);
@@ -417,7 +421,8 @@ PetscErrorCode run_composite_realization(const SceneSpec &spec, int index, const
     cr.linkers = lo.count;
     cr.target = c.scene.renewal->target();
     cr.new_assignments = counters.new_assignments;
-    cr.removed = counters.removed;
+    cr.vanished = counters.vanished;
+    cr.invalid = counters.invalid;
     cr.intervals = std::max<std::int64_t>(1, (stats.iterations + spec.relax.check_interval - 1) / spec.relax.check_interval);
     cr.activity = static_cast<double>(cr.new_assignments) / cr.intervals;
     cr.cumulative_new = (k == 0 ? 0 : c.record.rows.back().cumulative_new + cr.new_assignments);

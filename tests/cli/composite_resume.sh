@@ -26,6 +26,9 @@ m = np.maximum(1, -(-its // 1000))
 assert (s['logged_intervals'][()] == m).all() and np.allclose(s['A_L'][()], new / m, rtol=0, atol=1e-15)
 n_new = np.concatenate([[0], np.cumsum(new[1:])])
 assert (s['N_new'][()] == n_new).all() and np.allclose(s['chi_L'][()], n_new / s['N_LS'][0], rtol=0, atol=1e-15)
+# Linker bookkeeping: each stage's count is the last one plus new minus removed.
+n = s['N_LS'][()]
+assert (n[1:] == n[:-1] + new[1:] - s['removed_vanished'][1:] - s['removed_invalid'][1:]).all()
 " "$WORK/full.h5" || fail "the composite run did not record reconnections, its tissue or consistent turnover columns"
 
 "$RUN" $COMPOSITE -output "$WORK/killed.h5" -abort_after_step 1
