@@ -34,23 +34,7 @@ assert (n[1:] == n[:-1] + new[1:] - s['removed_vanished'][1:] - s['removed_inval
 "$RUN" $COMPOSITE -output "$WORK/killed.h5" -abort_after_step 1
 [ $? -ne 0 ] || fail "the simulated kill did not end the process with an error status"
 /usr/bin/python3 -c "import h5py,sys; f=h5py.File(sys.argv[1]); assert f.attrs['complete']==0 and len(f['steps/gamma'])==2" "$WORK/killed.h5" \
-  || fail "killed run did not leave 2 
-"$RUN" $COMPOSITE -output "$WORK/branch.h5" -pretreated_from "$WORK/full.h5" >"$WORK/branch.log" 2>&1 || fail "run from a pretreated state failed"
-$COMPARE "$WORK/full.h5" "$WORK/branch.h5" || fail "the run from the pretreated state differs from the run that made it"
-"$RUN" $COMPOSITE -linker_active 0 -output "$WORK/passive.h5" -pretreated_from "$WORK/full.h5" >"$WORK/passive.log" 2>&1 \
-  || fail "passive run from a pretreated state failed"
-"$RUN" $COMPOSITE -seed 9 -output "$WORK/other-seed.h5" -pretreated_from "$WORK/full.h5" >"$WORK/other-seed.log" 2>&1
-[ $? -ne 0 ] && grep -q "not the finished pretreatment of this realisation" "$WORK/other-seed.log" && [ ! -e "$WORK/other-seed.h5" ] \
-  || fail "a pretreated state of another seed was accepted"
-finished steps in an un
-"$RUN" $COMPOSITE -output "$WORK/branch.h5" -pretreated_from "$WORK/full.h5" >"$WORK/branch.log" 2>&1 || fail "run from a pretreated state failed"
-$COMPARE "$WORK/full.h5" "$WORK/branch.h5" || fail "the run from the pretreated state differs from the run that made it"
-"$RUN" $COMPOSITE -linker_active 0 -output "$WORK/passive.h5" -pretreated_from "$WORK/full.h5" >"$WORK/passive.log" 2>&1 \
-  || fail "passive run from a pretreated state failed"
-"$RUN" $COMPOSITE -seed 9 -output "$WORK/other-seed.h5" -pretreated_from "$WORK/full.h5" >"$WORK/other-seed.log" 2>&1
-[ $? -ne 0 ] && grep -q "not the finished pretreatment of this realisation" "$WORK/other-seed.log" && [ ! -e "$WORK/other-seed.h5" ] \
-  || fail "a pretreated state of another seed was accepted"
-finished file"
+  || fail "killed run did not leave 2 finished steps in an unfinished file"
 "$RUN" $COMPOSITE -output "$WORK/killed.h5" >"$WORK/resume.log" 2>&1 || fail "resumed composite run failed"
 $COMPARE "$WORK/full.h5" "$WORK/killed.h5" || fail "resumed composite run differs from the uninterrupted one"
 
