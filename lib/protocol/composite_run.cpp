@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
-#include <unordered_map>
 
 #include "core/error.hpp"
 #include "core/rng.hpp"
@@ -23,15 +22,6 @@
 namespace sf {
 
 namespace {
-
-std::string all_options()
-{
-  char *text = nullptr;
-  if (PetscOptionsGetAll(nullptr, &text)) return "";
-  std::string s = text ? text : "";
-  PetscFree(text);
-  return s;
-}
 
 // Everything of one realisation that evolves: the scene, the reconnector and the records.
 struct Composite {
@@ -135,18 +125,12 @@ struct Composite {
     if (3 * static_cast<std::size_t>(nf + record.mesh.num_vertices) != run.configuration.size())
       throw std::runtime_error("output file " + path + " belongs to a different run (network or tissue differ): remove it or pass -resume false");
     std::copy_n(run.configuration.begin(), 3 * nf, scene.energy().positions().begin());
-    scene.mesh = record.mesh;
-    scene.replace_tissue(std::move(scene.mesh), std::vector<double>(run.configuration.begin() + 3 * nf, run.configuration.end()));
-    std::unordered_map<std::int64_t, int> index_of_id;
-    for (int p = 0; p < scene.mesh.num_polygons(); ++p) index_of_id.emplace(scene.mesh.polygon_ids[p], p);
+    // The saved linkers by polygon id; replace_tissue points them at their polygons.
     auto &linkers = scene.linkers->linkers();
     linkers.clear();
-    const MeshPositions m = scene.mesh_positions();
-    for (const SavedLinker &s : record.linkers) {
-      const auto it = index_of_id.find(s.polygon_id);
-      if (it == index_of_id.end()) throw std::runtime_error("output file " + path + ": a saved linker refers to a polygon the saved tissue lacks");
-      linkers.push_back({static_cast<int>(s.fiber_node), it->second, polygon_nodes(m, it->second), s.rest_length, s.polygon_id});
-    }
+    for (const SavedLinker &s : record.linkers) linkers.push_back({static_cast<int>(s.fiber_node), -1, {}, s.rest_length, s.polygon_id});
+    if (scene.replace_tissue(record.mesh, std::vector<double>(run.configuration.begin() + 3 * nf, run.configuration.end())) > 0)
+      throw std::runtime_error("output file " + path + ": a saved linker refers to a polygon the saved tissue lacks");
     reconnector.restore_counts(record.reconnections);
   }
 };
@@ -400,15 +384,7 @@ PetscErrorCode run_composite_realization(const SceneSpec &spec, int index, const
       c.run.reference.assign(x.begin(), x.begin() + 3 * nf); // U_NA and displacements: fiber nodes
       c.record.linkers_at_zero = static_cast<std::int64_t>(c.scene.linkers->linkers().size());
     }
-    StepRow row;
-    row.gamma = gamma;
-    row.fiber = measure_fiber(c.scene.fibers, x, c.run.reference, gamma);
-    row.e_total = stats.energy;
-    row.gnorm = stats.gnorm;
-    row.seconds = stats.seconds;
-    row.iterations = stats.iterations;
-    row.evaluations = stats.evaluations;
-    row.reason = stats.reason;
+    const StepRow row = step_row(gamma, measure_fiber(c.scene.fibers, x, c.run.reference, gamma), stats);
     c.run.steps.push_back(row);
 
     const LinkerObservables lo = measure_linkers(*c.scene.linkers, c.box(), x.data());

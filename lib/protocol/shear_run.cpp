@@ -33,7 +33,21 @@ bool snapshot_wanted(const SceneSpec &spec, double gamma)
   return false;
 }
 
-namespace {
+StepRow step_row(double gamma, const FiberObservables &fiber, const RelaxStats &stats)
+{
+  StepRow row;
+  row.gamma = gamma;
+  row.fiber = fiber;
+  row.e_total = stats.energy;
+  row.gnorm = stats.gnorm;
+  row.seconds = stats.seconds;
+  row.iterations = stats.iterations;
+  row.polish_iterations = stats.polish_iterations;
+  row.evaluations = stats.evaluations;
+  row.reason = stats.reason;
+  return row;
+}
+
 std::string all_options()
 {
   char *text = nullptr;
@@ -42,6 +56,8 @@ std::string all_options()
   PetscFree(text);
   return s;
 }
+
+namespace {
 
 // An unfinished file must belong to the same run: same seed and the same network.
 void check_resumable(const RunRecord &run, const FiberScene &scene, std::uint64_t seed, const std::string &path)
@@ -124,18 +140,9 @@ PetscErrorCode run_shear_realization(const SceneSpec &spec, int index, const std
     PetscCall(relaxer.relax(&stats));
     if (k == 0) run.reference = energy.positions();
     if (scene.linkers) run.linker_rest = scene.linkers->rest_lengths();
-    StepRow row;
-    row.gamma = gamma;
-    row.fiber = measure_fiber(scene, energy.positions(), run.reference, gamma);
+    StepRow row = step_row(gamma, measure_fiber(scene, energy.positions(), run.reference, gamma), stats);
     row.attached = measure_attachments(scene, energy.positions());
     row.contraction_updates = stats.hook_changes;
-    row.e_total = stats.energy;
-    row.gnorm = stats.gnorm;
-    row.seconds = stats.seconds;
-    row.iterations = stats.iterations;
-    row.polish_iterations = stats.polish_iterations;
-    row.evaluations = stats.evaluations;
-    row.reason = stats.reason;
     run.steps.push_back(row);
     run.configuration = energy.positions();
     if (snapshot_wanted(spec, gamma)) run.snapshots.push_back({static_cast<std::int64_t>(k), gamma, run.configuration});

@@ -5,7 +5,9 @@
 #include <functional>
 #include <string>
 
+#include "observe/run_file.hpp"
 #include "scene/scene_spec.hpp"
+#include "solve/relaxer.hpp"
 
 namespace sf {
 
@@ -23,6 +25,10 @@ PetscErrorCode run_shear_realization(const SceneSpec &spec, int index, const std
 
 // Strains of the protocol: 0, dgamma, ..., up to gamma_max (inclusive within 1e-9).
 std::vector<double> shear_strains(const ShearSpec &shear);
+// The table row of a relaxed state: its strain, fiber observables and solver statistics.
+StepRow step_row(double gamma, const FiberObservables &fiber, const RelaxStats &stats);
+// Every option of the run as one text (recorded in the output file).
+std::string all_options();
 // Whether -snapshot_strains asks for the configuration at gamma.
 bool snapshot_wanted(const SceneSpec &spec, double gamma);
 
