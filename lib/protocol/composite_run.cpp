@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
 #include <sstream>
 #include <stdexcept>
 
@@ -320,6 +319,9 @@ PetscErrorCode run_composite_realization(const SceneSpec &spec, int index, const
   PetscFunctionBeginUser;
   outcome->path = realization_output(spec, index);
   const std::uint64_t seed = realisation_seed(spec.seed, static_cast<std::uint64_t>(index));
+  RunRecord existing;
+  bool resuming;
+  if (read_existing_output(spec, outcome, &existing, &resuming)) PetscFunctionReturn(0); // before the long set-up
   std::string pretreated_source;
   if (!spec.spheroids.pretreated_from.empty()) {
     SceneSpec source = spec;
@@ -329,7 +331,7 @@ PetscErrorCode run_composite_realization(const SceneSpec &spec, int index, const
   }
   PetscLogDouble setup_start, setup_end;
   PetscCall(PetscTime(&setup_start));
-  Composite c{spec, build_spheroid_scene(spec, seed), Reconnector(spec.spheroids.reconnection), {}, {}, outcome->path, {}, {}};
+  Composite c{spec, build_spheroid_scene(spec, seed), Reconnector(spec.spheroids.reconnection), std::move(existing), {}, outcome->path, {}, {}};
   PetscCall(PetscTime(&setup_end));
   bool checked = false;
   auto check_options = [&]() -> PetscErrorCode {
@@ -338,12 +340,7 @@ PetscErrorCode run_composite_realization(const SceneSpec &spec, int index, const
     checked = true;
     PetscFunctionReturn(0);
   };
-  if (spec.resume && std::filesystem::exists(outcome->path)) {
-    c.run = read_run_file(outcome->path);
-    if (c.run.complete) {
-      outcome->skipped = true;
-      PetscFunctionReturn(0);
-    }
+  if (resuming) {
     if (c.run.seed != seed) throw std::runtime_error("output file " + outcome->path + " belongs to a different seed: remove it or pass -resume false");
     c.record = read_composite(h5::File::open_read(outcome->path));
     c.restore();

@@ -33,6 +33,14 @@ bool snapshot_wanted(const SceneSpec &spec, double gamma)
   return false;
 }
 
+bool read_existing_output(const SceneSpec &spec, RealizationOutcome *outcome, RunRecord *run, bool *found)
+{
+  *found = spec.resume && std::filesystem::exists(outcome->path);
+  if (*found) *run = read_run_file(outcome->path);
+  outcome->skipped = *found && run->complete;
+  return outcome->skipped;
+}
+
 StepRow step_row(double gamma, const FiberObservables &fiber, const RelaxStats &stats)
 {
   StepRow row;
@@ -90,13 +98,8 @@ PetscErrorCode run_shear_realization(const SceneSpec &spec, int index, const std
   outcome->path = realization_output(spec, index);
   const std::uint64_t seed = realisation_seed(spec.seed, static_cast<std::uint64_t>(index));
   RunRecord run;
-  if (spec.resume && std::filesystem::exists(outcome->path)) {
-    run = read_run_file(outcome->path);
-    if (run.complete) {
-      outcome->skipped = true;
-      PetscFunctionReturn(0);
-    }
-  }
+  bool found;
+  if (read_existing_output(spec, outcome, &run, &found)) PetscFunctionReturn(0);
 
   FiberScene scene = build_fiber_scene(spec, seed);
   Energy &energy = *scene.energy;

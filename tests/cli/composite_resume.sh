@@ -37,6 +37,8 @@ assert (n[1:] == n[:-1] + new[1:] - s['removed_vanished'][1:] - s['removed_inval
   || fail "killed run did not leave 2 finished steps in an unfinished file"
 "$RUN" $COMPOSITE -output "$WORK/killed.h5" >"$WORK/resume.log" 2>&1 || fail "resumed composite run failed"
 $COMPARE "$WORK/full.h5" "$WORK/killed.h5" || fail "resumed composite run differs from the uninterrupted one"
+"$RUN" $COMPOSITE -output "$WORK/full.h5" >"$WORK/skip.log" 2>&1 || fail "rerun of a finished composite file failed"
+grep -q "already complete" "$WORK/skip.log" || fail "a finished composite file was not skipped"
 
 "$RUN" $COMPOSITE -output "$WORK/branch.h5" -pretreated_from "$WORK/full.h5" >"$WORK/branch.log" 2>&1 || fail "run from a pretreated state failed"
 $COMPARE "$WORK/full.h5" "$WORK/branch.h5" || fail "the run from the pretreated state differs from the run that made it"
