@@ -13,7 +13,7 @@
 #include "network/ordering.hpp"
 #include "protocol/shear_run.hpp"
 #include "scene/fiber_scene.hpp"
-#include "solve/fire.hpp"
+#include "solve/solver_types.hpp"
 #include "solve/relaxer.hpp"
 
 namespace {
@@ -119,7 +119,7 @@ PetscErrorCode time_fire_iterations(const sf::SceneSpec &spec, PetscInt iteratio
 int main(int argc, char **argv)
 {
   PetscCall(PetscInitialize(&argc, &argv, nullptr, "spherofiber network benchmark\n"));
-  PetscCall(sf::RegisterFireTao());
+  PetscCall(sf::RegisterSolverTypes());
   PetscInt evaluations = 2000, fire_iterations = 5000;
   PetscCall(PetscOptionsGetInt(nullptr, nullptr, "-bench_evaluations", &evaluations, nullptr));
   PetscCall(PetscOptionsGetInt(nullptr, nullptr, "-bench_fire_iterations", &fire_iterations, nullptr));

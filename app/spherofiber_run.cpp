@@ -10,7 +10,7 @@
 #include "core/error.hpp"
 #include "protocol/composite_run.hpp"
 #include "protocol/shear_run.hpp"
-#include "solve/fire.hpp"
+#include "solve/solver_types.hpp"
 #include "solve/relaxer.hpp"
 
 static const char help[] =
@@ -54,7 +54,7 @@ static PetscErrorCode run()
   PetscFunctionBeginUser;
   PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
   PetscCallMPI(MPI_Comm_size(PETSC_COMM_WORLD, &size));
-  PetscCall(sf::RegisterFireTao());
+  PetscCall(sf::RegisterSolverTypes());
   sf::SceneSpec spec;
   PetscCall(sf::parse_scene_spec(PETSC_COMM_WORLD, &spec));
   PetscBool help_requested;

@@ -23,7 +23,8 @@ struct IntColumn {
   std::int64_t StepRow::*member;
 };
 constexpr RealColumn kRealColumns[] = {{"gamma", &StepRow::gamma},   {"E_total", &StepRow::e_total},
-                                       {"gnorm", &StepRow::gnorm},   {"wall_seconds", &StepRow::seconds}};
+                                       {"gnorm", &StepRow::gnorm},   {"wall_seconds", &StepRow::seconds},
+                                       {"curvature_bound", &StepRow::curvature_bound}};
 constexpr FiberColumn kFiberColumns[] = {{"E_FB", &FiberObservables::e_fb},         {"E_stretch", &FiberObservables::e_stretch},
                                          {"E_bend", &FiberObservables::e_bend},     {"sigma", &FiberObservables::sigma},
                                          {"T_FB", &FiberObservables::tension},      {"U_NA", &FiberObservables::nonaffinity}};

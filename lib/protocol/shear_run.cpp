@@ -49,11 +49,20 @@ StepRow step_row(double gamma, const FiberObservables &fiber, const RelaxStats &
   row.e_total = stats.energy;
   row.gnorm = stats.gnorm;
   row.seconds = stats.seconds;
+  row.curvature_bound = stats.curvature_bound;
   row.iterations = stats.iterations;
   row.polish_iterations = stats.polish_iterations;
   row.evaluations = stats.evaluations;
   row.reason = stats.reason;
   return row;
+}
+
+static std::string certificate_text(const RelaxStats &stats) // for the progress line
+{
+  if (std::isnan(stats.curvature_bound)) return "";
+  char text[48];
+  std::snprintf(text, sizeof text, "  lambda_min > -%.0e", stats.curvature_bound);
+  return text;
 }
 
 std::string all_options()
@@ -155,9 +164,10 @@ PetscErrorCode run_shear_realization(const SceneSpec &spec, int index, const std
     if (spec.progress)
       PetscCall(PetscPrintf(PETSC_COMM_SELF,
                             "[%s] step %3zu/%zu  gamma %.4f  E_FB %.10e  sigma %+.4e  its %7" PetscInt_FMT
-                            "  |g| %.2e  %-20s %.2fs\n",
+                            "  |g| %.2e  %-20s %.2fs%s\n",
                             outcome->path.c_str(), k, strains.size() - 1, gamma, row.fiber.e_fb, row.fiber.sigma,
-                            stats.iterations, stats.gnorm, stats.reason_name().c_str(), stats.seconds));
+                            stats.iterations, stats.gnorm, stats.reason_name().c_str(), stats.seconds,
+                            certificate_text(stats).c_str()));
     // Nothing is written before a solve that did real work has read the solver options
     // (a start that is already converged, such as the unstrained lattice, reads few), so a
     // misspelled option leaves no file behind.

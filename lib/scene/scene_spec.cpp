@@ -112,6 +112,9 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscBool polish = s->relax.polish ? PETSC_TRUE : PETSC_FALSE;
   PetscCall(PetscOptionsBool("-relax_polish", "After the first solver, polish with a second one configured by -polish_tao_* (default nls, gatol 1e-8)", "", polish, &polish, nullptr));
   s->relax.polish = polish;
+  PetscBool certify = s->relax.certify ? PETSC_TRUE : PETSC_FALSE;
+  PetscCall(PetscOptionsBool("-relax_certify", "After each solve, find the smallest eps in 1e-10, 1e-9, ... with H + eps I positive definite (CHOLMOD): lambda_min(H) > -eps, column curvature_bound", "", certify, &certify, nullptr));
+  s->relax.certify = certify;
   PetscCall(PetscOptionsReal("-relax_force_sq_atol", "Force criterion: sum of squared force components over free nodes below this", "", s->relax.force_sq_atol, &s->relax.force_sq_atol, nullptr));
   PetscCall(PetscOptionsInt("-relax_min_iterations", "No stopping rule is tested before this many iterations", "", min_its, &min_its, nullptr));
 

@@ -46,6 +46,7 @@ struct RelaxSpec {
   bool polish = false;        // run a second solver (-polish_tao_*) after the first
   double force_sq_atol = 1e-10; // force criterion: sum of squared forces below this
   int min_iterations = 0;     // no criterion is tested before this many iterations
+  bool certify = false;       // after each solve, bound lambda_min of the Hessian (a minimum?)
 };
 
 // Fixed-topology spring-network inclusion filling each cavity (toy control).

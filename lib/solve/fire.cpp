@@ -4,7 +4,7 @@
 // test and update hook once per iteration); the private TAO struct pins PETSc 3.18.
 #include "solve/fire.hpp"
 
-#include <petsc/private/taoimpl.h>
+#include "solve/tao_type_support.hpp"
 
 namespace sf {
 namespace {
@@ -115,16 +115,6 @@ PetscErrorCode MixingPass(Vec g, Vec v, Vec dx, PetscReal dt, PetscReal alpha, P
   PetscFunctionReturn(0);
 }
 
-// Records an iterate: convergence history, monitors, then the convergence test.
-PetscErrorCode Report(Tao tao, PetscReal f, PetscReal gnorm, PetscReal step)
-{
-  PetscFunctionBegin;
-  PetscCall(TaoLogConvergenceHistory(tao, f, gnorm, 0.0, tao->ksp_its));
-  PetscCall(TaoMonitor(tao, tao->niter, f, gnorm, 0.0, step));
-  PetscUseTypeMethod(tao, convergencetest, tao->cnvP);
-  PetscFunctionReturn(0);
-}
-
 PetscErrorCode TaoSolve_FIRE(Tao tao)
 {
   TaoFire *fire = static_cast<TaoFire *>(tao->data);
@@ -140,7 +130,7 @@ PetscErrorCode TaoSolve_FIRE(Tao tao)
 
   tao->reason = TAO_CONTINUE_ITERATING;
   PetscCall(Evaluate(tao, v, &f, &gnorm, &gv));
-  if (tao->reason == TAO_CONTINUE_ITERATING) PetscCall(Report(tao, f, gnorm, 0.0));
+  if (tao->reason == TAO_CONTINUE_ITERATING) PetscCall(ReportIterate(tao, f, gnorm, 0.0));
 
   while (tao->reason == TAO_CONTINUE_ITERATING) {
     // The hook may change the objective (or stop the solve): re-evaluate so F matches it.
@@ -195,7 +185,7 @@ PetscErrorCode TaoSolve_FIRE(Tao tao)
 
     PetscCall(Evaluate(tao, v, &f, &gnorm, &gv));
     ++tao->niter;
-    if (tao->reason == TAO_CONTINUE_ITERATING) PetscCall(Report(tao, f, gnorm, step));
+    if (tao->reason == TAO_CONTINUE_ITERATING) PetscCall(ReportIterate(tao, f, gnorm, step));
   }
   fire->stats.final_dt = dt;
   PetscFunctionReturn(0);
@@ -303,13 +293,7 @@ PetscErrorCode TaoCreate_FIRE(Tao tao)
   tao->ops->view           = TaoView_FIRE;
   tao->ops->destroy        = TaoDestroy_FIRE;
 
-  // FIRE takes many cheap iterations and is meant to stop on gatol: override TAO's
-  // defaults unless the user already chose values.
-  if (!tao->max_it_changed) tao->max_it = 1000000;
-  if (!tao->max_funcs_changed) tao->max_funcs = -1;
-  if (!tao->gatol_changed) tao->gatol = 1e-8;
-  if (!tao->grtol_changed) tao->grtol = 0.0;
-  if (!tao->gttol_changed) tao->gttol = 0.0;
+  SetGradientSolverDefaults(tao, 1000000); // many cheap iterations
   PetscFunctionReturn(0);
 }
 

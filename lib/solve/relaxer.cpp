@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "solve/fire.hpp"
+#include "solve/solver_types.hpp"
 
 namespace sf {
 
@@ -37,7 +38,7 @@ PetscErrorCode Relaxer::attach_hessian_if_used(Tao tao)
   PetscBool second_order;
   PetscFunctionBeginUser;
   PetscCall(PetscObjectTypeCompareAny((PetscObject)tao, &second_order, TAONLS, TAONTR, TAONTL, TAOBNLS, TAOBNTR, TAOBNTL,
-                                      TAOTRON, ""));
+                                      TAOTRON, "snewton", ""));
   if (!second_order) PetscFunctionReturn(0);
   if (!hessian_) {
     energy_.set_hessian_shift(spec_.hessian_shift);
@@ -50,7 +51,7 @@ PetscErrorCode Relaxer::attach_hessian_if_used(Tao tao)
 PetscErrorCode Relaxer::setup()
 {
   PetscFunctionBeginUser;
-  PetscCall(RegisterFireTao());
+  PetscCall(RegisterSolverTypes());
   PetscCall(energy_.create_vector(&x_));
   PetscCall(VecDuplicate(x_, &g_));
   PetscCall(create_tao(nullptr, "fire", &tao_));
@@ -176,6 +177,22 @@ PetscErrorCode Relaxer::relax(RelaxStats *stats)
   stats->energy = f;
   stats->evaluations = energy_.evaluations() - evals0;
   stats->seconds = t1 - t0;
+  if (spec_.certify) PetscCall(certify(stats));
+  PetscFunctionReturn(0);
+}
+
+// The Hessian at the solution, shifted by the smallest eps in 1e-10, 1e-9, ..., 1 that makes it
+// positive definite: lambda_min(H) > -eps. Not part of the solve's wall time.
+PetscErrorCode Relaxer::certify(RelaxStats *stats)
+{
+  PetscReal bound;
+  PetscFunctionBeginUser;
+  if (!hessian_) PetscCall(energy_.create_hessian(&hessian_));
+  energy_.set_hessian_shift(0); // the bound is for the energy's own Hessian
+  PetscCall(energy_.hessian(x_, hessian_));
+  energy_.set_hessian_shift(spec_.hessian_shift);
+  PetscCall(CurvatureBound(certificate_, hessian_, 1e-10, &bound));
+  stats->curvature_bound = bound;
   PetscFunctionReturn(0);
 }
 

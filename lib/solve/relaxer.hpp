@@ -4,10 +4,12 @@
 #include <petsctao.h>
 
 #include <functional>
+#include <limits>
 #include <string>
 
 #include "energy/energy.hpp"
 #include "scene/scene_spec.hpp"
+#include "solve/shifted_cholesky.hpp"
 
 namespace sf {
 
@@ -17,6 +19,7 @@ struct RelaxStats {
   long evaluations = 0;       // energy evaluations in this solve (objective or gradient)
   double energy = 0;          // total objective at the solution
   double gnorm = 0;           // ||grad E|| at the solution
+  double curvature_bound = std::numeric_limits<double>::quiet_NaN(); // lambda_min(H) > -bound (-relax_certify)
   long hook_changes = 0;      // iterations in which the iteration hook changed the objective
   bool interrupted = false;   // the hook stopped the solve (not converged, not failed)
   TaoConvergedReason reason = TAO_CONTINUE_ITERATING;
@@ -58,12 +61,14 @@ private:
   PetscErrorCode stop_test(Tao tao, PetscInt its, bool *met);
   PetscErrorCode create_tao(const char *prefix, const char *default_type, Tao *tao);
   PetscErrorCode attach_hessian_if_used(Tao tao);
+  PetscErrorCode certify(RelaxStats *stats);
 
   Energy &energy_;
   RelaxSpec spec_;
   Tao tao_ = nullptr, polish_ = nullptr;
   Vec x_ = nullptr, g_ = nullptr;
   Mat hessian_ = nullptr;
+  ShiftedCholesky certificate_;
   double previous_fiber_energy_ = 0;
   IterationHook hook_;
   bool hook_changed_ = false; // in the current iteration
