@@ -1,0 +1,71 @@
+#!/usr/bin/python3
+"""Table of the stability runs of jobs/stability.sh (one .h5, .log and .status per run).
+
+usage: analysis/stability.py RUN_DIR TIMEOUT_SECONDS     (prints Markdown)
+"""
+import glob
+import os
+import sys
+
+import h5py
+import numpy as np
+
+REASONS = {3: "CONVERGED_GATOL", 6: "CONVERGED_USER", -2: "DIVERGED_MAXITS", -4: "DIVERGED_NAN",
+           -6: "DIVERGED_LS_FAILURE", -8: "DIVERGED_USER", 8: "CONVERGED_STEPTOL", 4: "CONVERGED_GRTOL"}
+
+
+def diagnosis(run_dir, name, status, timeout):
+    """Why a run ended early: timeout, the error message of the log, or nothing."""
+    if status == 137:
+        return f"killed after {timeout} s: no result in time (see log)"
+    if status == 0:
+        return ""
+    with open(os.path.join(run_dir, name + ".log"), errors="replace") as f:
+        lines = [l.strip() for l in f if "error" in l.lower() or "non-finite" in l.lower()]
+    return lines[0][:160] if lines else f"exit status {status}"
+
+
+def row(run_dir, name, timeout):
+    with open(os.path.join(run_dir, name + ".status")) as f:
+        status = int(f.read().strip() or 1)
+    path = os.path.join(run_dir, name + ".h5")
+    steps = done = conv = its = 0
+    wall, gmax, reasons = 0.0, float("nan"), set()
+    if os.path.exists(path):
+        with h5py.File(path, "r") as f:
+            s = f["steps"]
+            gamma = s["gamma"][()]
+            sel = gamma > 0
+            done = int(sel.sum())
+            conv = int((s["reason"][()][sel] > 0).sum())
+            its = int(s["iterations"][()][sel].sum())
+            wall = float(s["wall_seconds"][()][sel].sum())
+            gmax = float(np.max(s["gnorm"][()][sel])) if done else float("nan")
+            reasons = {REASONS.get(int(r), str(int(r))) for r in s["reason"][()][sel] if r <= 0}
+            opts = f.attrs["options"]
+            opts = opts.decode() if isinstance(opts, bytes) else opts
+            dg = float(opts.split("-shear_dgamma")[1].split()[0]) if "-shear_dgamma" in opts else 0.005
+            gmx = [float(t.split()[0]) for t in opts.split("-shear_gamma_max")[1:]][-1]
+            steps = int(round(gmx / dg))
+    verdict = "converged" if status == 0 and steps and conv == done == steps else "not converged"
+    why = diagnosis(run_dir, name, status, timeout)
+    if not why and reasons:
+        why = "steps ended with " + ", ".join(sorted(reasons))
+    return (f"| {name} | {verdict} | {done}/{steps} | {conv} | {its} | {wall:.1f} | {gmax:.1e} | {why or '–'} |")
+
+
+def main():
+    run_dir, timeout = sys.argv[1], sys.argv[2]
+    names = sorted(os.path.basename(p)[:-7] for p in glob.glob(os.path.join(run_dir, "*.status")))
+    print("# Stability on stiff and extreme network cases\n")
+    print(f"Regenerate with `jobs/stability.sh` (intact network L = 16, seed 1, γ to 0.05 unless the case says "
+          f"otherwise; FIRE at the paper's criterion and the shifted-Newton preset, gatol 1e-8 with at most 2000 "
+          f"iterations per increment; every run killed after {timeout} s at the latest).\n")
+    print("| case-solver | result | increments done | converged | iterations | solve s | largest final ‖∇E‖ | diagnosis |")
+    print("|---|---|---|---|---|---|---|---|")
+    for n in names:
+        print(row(run_dir, n, timeout))
+
+
+if __name__ == "__main__":
+    main()
