@@ -35,7 +35,7 @@ def row(run_dir, name, timeout):
         with h5py.File(path, "r") as f:
             s = f["steps"]
             gamma = s["gamma"][()]
-            sel = gamma > 0
+            sel = gamma >= 0  # every relaxed state, gamma = 0 included (the composites' contraction)
             done = int(sel.sum())
             conv = int((s["reason"][()][sel] > 0).sum())
             its = int(s["iterations"][()][sel].sum())
@@ -46,7 +46,7 @@ def row(run_dir, name, timeout):
             opts = opts.decode() if isinstance(opts, bytes) else opts
             dg = float(opts.split("-shear_dgamma")[1].split()[0]) if "-shear_dgamma" in opts else 0.005
             gmx = [float(t.split()[0]) for t in opts.split("-shear_gamma_max")[1:]][-1]
-            steps = int(round(gmx / dg))
+            steps = int(round(gmx / dg)) + 1
     verdict = "converged" if status == 0 and steps and conv == done == steps else "not converged"
     why = diagnosis(run_dir, name, status, timeout)
     if not why and reasons:
@@ -58,10 +58,12 @@ def main():
     run_dir, timeout = sys.argv[1], sys.argv[2]
     names = sorted(os.path.basename(p)[:-7] for p in glob.glob(os.path.join(run_dir, "*.status")))
     print("# Stability on stiff and extreme network cases\n")
-    print(f"Regenerate with `jobs/stability.sh` (intact network L = 16, seed 1, γ to 0.05 unless the case says "
-          f"otherwise; FIRE at the paper's criterion and the shifted-Newton preset, gatol 1e-8 with at most 2000 "
-          f"iterations per increment; every run killed after {timeout} s at the latest).\n")
-    print("| case-solver | result | increments done | converged | iterations | solve s | largest final ‖∇E‖ | diagnosis |")
+    print(f"Regenerate with `jobs/stability.sh`. FIRE at the paper's criterion and the shifted-Newton preset "
+          f"(gatol 1e-8). Network cases: intact network L = 16, seed 1, γ to 0.05 unless the case says otherwise, "
+          f"at most 2000 Newton iterations per increment. Composite cases: 1 × R4.77 solid-like active unless the case "
+          f"says otherwise, 10 t0 of pre-relaxation and pretreatment, γ to 0.01, at most 50 Newton iterations per "
+          f"solve. Every run killed after {timeout} s at the latest. States: relaxed states including γ = 0.\n")
+    print("| case-solver | result | states done | converged | iterations | solve s | largest final ‖∇E‖ | diagnosis |")
     print("|---|---|---|---|---|---|---|---|")
     for n in names:
         print(row(run_dir, n, timeout))

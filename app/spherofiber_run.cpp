@@ -18,7 +18,8 @@ static const char help[] =
   "control: a spring-network inclusion joined by permanent, optionally contracting linkers) and of\n"
   "the composite (-spheroids: vertex-model spheroids in the cavities, dynamic linkers, pretreatment).\n"
   "Usage: mpiexec -n N spherofiber-run -options_file options/intact.opts [-option value ...]\n"
-  "Solver: -tao_type fire (default) | nls | ntr | bnls | bqnls | lmvm | bncg, with -tao_* options.\n"
+  "Solver: -tao_type fire (default) | snewton | nls | ntr | bnls | bqnls | lmvm | bncg, with -tao_*\n"
+  "options; -relax_certify bounds the lowest Hessian eigenvalue of every relaxed state.\n"
   "Every option not used by the run is an error.\n\n";
 
 // Options that are read only when a sparse factorisation is set up, which a run may never

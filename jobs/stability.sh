@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# Stability of the relaxation on stiff and extreme fiber-network cases (issue: solver study):
-# each case on the intact L = 16 network (seed 1) with FIRE at the paper's criterion and with
-# the shifted-Newton preset (gatol 1e-8, at most 2000 iterations per increment). Every run is
-# bounded (timeout, iteration caps); the table says for each whether every increment converged,
-# the iterations and time, and where it failed, why (TAO reason, error message or timeout).
+# Stability of the relaxation on stiff and extreme cases (solver study): each case with FIRE at
+# the paper's criterion and with the shifted-Newton preset (gatol 1e-8). Network cases: the
+# intact L = 16 network (seed 1) to gamma = 0.05, at most 2000 Newton iterations per increment.
+# Composite cases: 1 x R4.77 solid-like active (seed 1) with 10 t0 of pre-relaxation and of
+# pretreatment (shortened from 100 and 600 t0 to keep the job bounded), gamma to 0.01, at most
+# 50 Newton iterations per solve (between-solves protocol). Every run is bounded (iteration
+# caps, timeout); the table says for each whether every state converged, the iterations and
+# time, and where it failed, why (TAO reason, error message or timeout).
 # Writes docs/stability.md. Resumable: finished runs are skipped.
 # Usage: jobs/stability.sh [output-dir=runs/stability] [timeout-seconds=1800]
 set -euo pipefail
@@ -12,28 +15,40 @@ cd "$top"
 out=${1:-runs/stability}
 limit=${2:-1800}
 mkdir -p "$out"
-# case name and its options (on top of intact.opts -box_side 16 -shear_gamma_max 0.05)
+net="-options_file options/intact.opts -box_side 16 -shear_gamma_max 0.05"
+composite="-options_file options/composite.opts -options_file options/spheroid-solid.opts -options_file options/linkers-active.opts
+  -spheroid_prerelax_time 10 -pretreat_time 10 -shear_gamma_max 0.01"
+r477="-options_file options/cavities-1xR4.77.opts"
+# case name | its options | the Newton preset's extra cap
 cases=(
-  "kb-1e-1|-network_kb 1e-1"
-  "kb-1e-3|-network_kb 1e-3"
-  "kb-1e-5|-network_kb 1e-5"
-  "kb-0|-network_kb 0"
-  "p-0.6|-network_p 0.6"
-  "p-1.0|-network_p 1.0"
-  "ks-1e3|-network_ks 1e3"
-  "dgamma-0.05|-shear_dgamma 0.05 -shear_gamma_max 0.1"
-  "gamma-max-1.0|-shear_gamma_max 1.0"
+  "kb-1e-1|$net -network_kb 1e-1|"
+  "kb-1e-3|$net -network_kb 1e-3|"
+  "kb-1e-5|$net -network_kb 1e-5|"
+  "kb-0|$net -network_kb 0|"
+  "p-0.6|$net -network_p 0.6|"
+  "p-1.0|$net -network_p 1.0|"
+  "ks-1e3|$net -network_ks 1e3|"
+  "dgamma-0.05|$net -shear_dgamma 0.05 -shear_gamma_max 0.1|"
+  "gamma-max-1.0|$net -shear_gamma_max 1.0|"
+  "composite-kv-1e3|$composite $r477 -spheroid_kv 1e3|-tao_max_it 50"
+  "composite-aim-0.01|$composite $r477 -linker_aim_length 0.01|-tao_max_it 50"
+  "composite-q-0.9|$composite $r477 -linker_q 0.9|-tao_max_it 50"
+  "composite-s0-6.5|$composite $r477 -spheroid_s0 6.5|-tao_max_it 50"
+  "composite-R6|$composite -options_file options/cavities-1xR6.opts|-tao_max_it 50"
+  "composite-8xR3-packed|$composite -options_file options/cavities-8xR3-packed.opts|-tao_max_it 50"
 )
-solvers=("fire|" "snewton|-options_file options/solver-snewton.opts")
 for c in "${cases[@]}"; do
-  for s in "${solvers[@]}"; do
-    name="${c%%|*}-${s%%|*}"
+  IFS='|' read -r case options cap <<<"$c"
+  for solver in fire snewton; do
+    name="$case-$solver"
     [ -f "$out/$name.status" ] && continue
+    preset=""
+    [ "$solver" = snewton ] && preset="-options_file options/solver-snewton.opts $cap"
     echo "== $name"
     set +e
     # shellcheck disable=SC2086
-    timeout -s KILL "$limit" build/app/spherofiber-run -options_file options/intact.opts -box_side 16 -shear_gamma_max 0.05 \
-      ${c#*|} ${s#*|} -output "$out/$name.h5" -resume 0 >"$out/$name.log" 2>&1
+    timeout -s KILL "$limit" build/app/spherofiber-run $options $preset -output "$out/$name.h5" -resume 0 \
+      >"$out/$name.log" 2>&1
     echo $? >"$out/$name.status"
     set -e
   done

@@ -561,6 +561,25 @@ TEST(Cavities, RejectsImpossibleRequests)
   EXPECT_NE(m250.find("could not place"), std::string::npos) << "'" << m250 << "'";
 }
 
+TEST(Cavities, PackedGridIsTheClosestTheRulesAllow)
+{
+  const Box box; // L = 32, fixed layers at z = +-15
+  const std::vector<Cavity> cav = place_cavities(box, 8, 3.0, 1, true);
+  ASSERT_EQ(cav.size(), 8u);
+  // 2 x 2 x 2 grid of spacing 6 (1 + 1e-3) = 6.006 centred at the origin: centres at +-3.003.
+  for (const Cavity &c : cav) {
+    for (double v : {c.centre.x, c.centre.y, c.centre.z}) EXPECT_NEAR(std::fabs(v), 3.003, 1e-12);
+    EXPECT_EQ(c.radius, 3.0);
+  }
+  double closest = 1e9;
+  for (std::size_t i = 0; i < cav.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j) closest = std::min(closest, min_image_distance(box, cav[i].centre, cav[j].centre));
+  EXPECT_NEAR(closest, 6.006, 1e-12);
+  EXPECT_NE(input_error_message([&] { place_cavities(box, 9, 3.0, 1, true); }).find("cube number"), std::string::npos);
+  // 27 cavities of R = 4: the grid reaches z = +-8.008, closer than 2R = 8 to z = +-15.
+  EXPECT_NE(input_error_message([&] { place_cavities(box, 27, 4.0, 1, true); }).find("fixed layers"), std::string::npos);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Orderings and relabelling.
 

@@ -9,7 +9,32 @@ namespace sf {
 
 double distance_to_centre(const Box &box, Vec3 r, const Cavity &c) { return norm(box.delta(c.centre, r)); }
 
-std::vector<Cavity> place_cavities(const Box &box, int count, double radius, std::uint64_t seed)
+namespace {
+
+// k^3 cavities on a cubic grid of spacing 2R (1 + 1e-3) centred at the origin.
+std::vector<Cavity> packed_cavities(const Box &box, int count, double radius)
+{
+  int k = 1;
+  while (k * k * k < count) ++k;
+  const double spacing = 2.0 * radius * (1.0 + 1e-3), half = 0.5 * (k - 1) * spacing;
+  std::ostringstream why;
+  if (k * k * k != count) why << "packed cavities need a cube number (1, 8, 27, ...), not " << count;
+  else if (half > 0.5 * box.H - 2.0 * radius)
+    why << count << " packed cavities of radius " << radius << " reach z = +-" << half
+        << ", closer than 2R to the fixed layers at z = +-" << 0.5 * box.H;
+  else if (box.L - 2.0 * half <= 2.0 * radius)
+    why << count << " packed cavities of radius " << radius << " overlap their periodic images in a box of side " << box.L;
+  if (!why.str().empty()) throw InputError(why.str());
+  std::vector<Cavity> cavities;
+  for (int i = 0; i < k; ++i)
+    for (int j = 0; j < k; ++j)
+      for (int l = 0; l < k; ++l) cavities.push_back({{i * spacing - half, j * spacing - half, l * spacing - half}, radius});
+  return cavities;
+}
+
+} // namespace
+
+std::vector<Cavity> place_cavities(const Box &box, int count, double radius, std::uint64_t seed, bool packed)
 {
   std::ostringstream why;
   if (count < 0) why << "cavity count " << count << " is negative";
@@ -21,6 +46,7 @@ std::vector<Cavity> place_cavities(const Box &box, int count, double radius, std
 
   std::vector<Cavity> cavities;
   if (count == 0) return cavities;
+  if (packed) return packed_cavities(box, count, radius);
   if (count == 1) return {Cavity{{0, 0, 0}, radius}};
 
   Rng rng = make_rng(seed, Stream::Cavities);

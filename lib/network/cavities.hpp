@@ -13,9 +13,11 @@ struct Cavity {
 };
 
 // One cavity is centred in the box; several are placed at random with minimum-image centre
-// distances > 2R and every centre at least 2R from the fixed layers. Throws InputError when
-// the radius cannot fit or no placement is found within the attempt budget.
-std::vector<Cavity> place_cavities(const Box &box, int count, double radius, std::uint64_t seed);
+// distances > 2R and every centre at least 2R from the fixed layers. packed: count = k^3
+// cavities on a cubic grid centred in the box, spacing 2R (1 + 1e-3), the closest these rules
+// allow. Throws InputError when the radius cannot fit or no placement is found within the
+// attempt budget (or the packed grid breaks a rule).
+std::vector<Cavity> place_cavities(const Box &box, int count, double radius, std::uint64_t seed, bool packed = false);
 
 // A bond cut by carving: the surviving node (index after carving) and the lattice site of
 // the removed end (where an inclusion node can take its place).

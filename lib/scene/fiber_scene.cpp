@@ -71,7 +71,7 @@ CarvedNetwork build_carved_network(const SceneSpec &spec, std::uint64_t seed)
   CarvedNetwork c{spec.network.read_lammps.empty() ? build_fcc_network({spec.network.L, spec.network.p, seed})
                                                    : read_lammps_data(spec.network.read_lammps),
                   {}, {}};
-  c.cavities = place_cavities(c.network.box, spec.cavities.count, spec.cavities.radius, seed);
+  c.cavities = place_cavities(c.network.box, spec.cavities.count, spec.cavities.radius, seed, spec.cavities.packed);
   c.carving = carve_cavities(c.network, c.cavities);
   const std::vector<int> order = node_ordering(c.network, parse_node_ordering(spec.network.ordering), seed);
   c.network.renumber(order);

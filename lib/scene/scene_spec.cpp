@@ -100,6 +100,9 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
 
   PetscCall(PetscOptionsInt("-cavity_count", "Number of spherical cavities N_s (0: intact network; 1: centred)", "", count, &count, nullptr));
   PetscCall(PetscOptionsReal("-cavity_radius", "Cavity radius R", "", s->cavities.radius, &s->cavities.radius, nullptr));
+  PetscBool packed = s->cavities.packed ? PETSC_TRUE : PETSC_FALSE;
+  PetscCall(PetscOptionsBool("-cavity_packed", "Place -cavity_count = k^3 cavities on a cubic grid centred in the box, centre spacing 2R (1 + 1e-3): close packed", "", packed, &packed, nullptr));
+  s->cavities.packed = packed;
 
   PetscCall(PetscOptionsReal("-shear_dgamma", "Shear strain increment (> 0)", "", s->shear.dgamma, &s->shear.dgamma, nullptr));
   PetscCall(PetscOptionsReal("-shear_gamma_max", "Final shear strain (>= 0)", "", s->shear.gamma_max, &s->shear.gamma_max, nullptr));

@@ -30,6 +30,7 @@ struct NetworkSpec {
 struct CavitySpec {
   int count = 0;
   double radius = 4.77;
+  bool packed = false; // k^3 cavities on a touching cubic grid instead of random placement
 };
 
 struct ShearSpec {
