@@ -14,15 +14,23 @@ REASONS = {3: "CONVERGED_GATOL", 6: "CONVERGED_USER", -2: "DIVERGED_MAXITS", -4:
            -6: "DIVERGED_LS_FAILURE", -8: "DIVERGED_USER", 8: "CONVERGED_STEPTOL", 4: "CONVERGED_GRTOL"}
 
 
-def diagnosis(run_dir, name, status, timeout):
+def diagnosis(run_dir, name, status, timeout, done, conv):
     """Why a run ended early: timeout, the error message of the log, or nothing."""
     if status == 137:
-        return f"killed after {timeout} s: no result in time (see log)"
+        if done and conv == done:
+            return f"stopped by the job's {timeout} s limit after {done} states, every one converged"
+        return f"stopped by the job's {timeout} s limit after {done} states ({conv} converged)"
     if status == 0:
         return ""
     with open(os.path.join(run_dir, name + ".log"), errors="replace") as f:
-        lines = [l.strip() for l in f if "error" in l.lower() or "non-finite" in l.lower()]
-    return lines[0][:160] if lines else f"exit status {status}"
+        lines = [l.strip() for l in f]
+    # The most specific message first: a non-finite value (names term and context), our own
+    # error line, then PETSc's message line.
+    for key in ("non-finite", "spherofiber-run: error", "ERROR: "):
+        found = [l for l in lines if key in l and "------" not in l and "#" not in l and "See https" not in l]
+        if found:
+            return found[0].replace("[0]PETSC ERROR: ", "")[:200]
+    return f"exit status {status}"
 
 
 def row(run_dir, name, timeout):
@@ -48,7 +56,7 @@ def row(run_dir, name, timeout):
             gmx = [float(t.split()[0]) for t in opts.split("-shear_gamma_max")[1:]][-1]
             steps = int(round(gmx / dg)) + 1
     verdict = "converged" if status == 0 and steps and conv == done == steps else "not converged"
-    why = diagnosis(run_dir, name, status, timeout)
+    why = diagnosis(run_dir, name, status, timeout, done, conv)
     if not why and reasons:
         why = "steps ended with " + ", ".join(sorted(reasons))
     return (f"| {name} | {verdict} | {done}/{steps} | {conv} | {its} | {wall:.1f} | {gmax:.1e} | {why or '–'} |")
@@ -61,8 +69,8 @@ def main():
     print(f"Regenerate with `jobs/stability.sh`. FIRE at the paper's criterion and the shifted-Newton preset "
           f"(gatol 1e-8). Network cases: intact network L = 16, seed 1, γ to 0.05 unless the case says otherwise, "
           f"at most 2000 Newton iterations per increment. Composite cases: 1 × R4.77 solid-like active unless the case "
-          f"says otherwise, 10 t0 of pre-relaxation and pretreatment, γ to 0.01, at most 50 Newton iterations per "
-          f"solve. Every run killed after {timeout} s at the latest. States: relaxed states including γ = 0.\n")
+          f"says otherwise, 10 t0 of pre-relaxation and pretreatment, γ to 0.01, at most 20 Newton iterations per "
+          f"solve and 1e5 FIRE iterations per stage. Every run killed after {timeout} s at the latest. States: relaxed states including γ = 0.\n")
     print("| case-solver | result | states done | converged | iterations | solve s | largest final ‖∇E‖ | diagnosis |")
     print("|---|---|---|---|---|---|---|---|")
     for n in names:

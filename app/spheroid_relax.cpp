@@ -1,6 +1,7 @@
 // spherofiber-spheroid: overdamped dynamics of one standalone vertex-model spheroid (no fiber
 // network) with cellular reconnections; writes the time series to HDF5 and prints progress.
 #include <petscsys.h>
+#include <petscts.h>
 
 #include <cmath>
 #include <exception>
@@ -29,6 +30,7 @@ struct Options {
   sf::ReconnectionSpec reconnection;
   int interval = 10;
   bool progress = true;
+  bool use_ts = false; // -spheroid_integrator_ts
   std::string output;
 };
 
@@ -43,7 +45,7 @@ template <class T> void require(bool ok, const char *option, T value, const char
 PetscErrorCode parse(Options *o)
 {
   PetscInt seed = static_cast<PetscInt>(o->seed), interval = o->interval;
-  PetscBool progress = o->progress ? PETSC_TRUE : PETSC_FALSE, set = PETSC_FALSE;
+  PetscBool progress = o->progress ? PETSC_TRUE : PETSC_FALSE, set = PETSC_FALSE, use_ts = o->use_ts ? PETSC_TRUE : PETSC_FALSE;
   char output[PETSC_MAX_PATH_LEN] = "";
   sf::ReconnectionSpec &r = o->reconnection;
   PetscFunctionBeginUser;
@@ -54,7 +56,8 @@ PetscErrorCode parse(Options *o)
   PetscCall(PetscOptionsReal("-spheroid_ka", "Area stiffness K_A", "", o->k_a, &o->k_a, nullptr));
   PetscCall(PetscOptionsReal("-spheroid_gamma", "Boundary-face tension Gamma", "", o->gamma, &o->gamma, nullptr));
   PetscCall(PetscOptionsReal("-spheroid_time", "Simulated time (t0)", "", o->time, &o->time, nullptr));
-  PetscCall(PetscOptionsReal("-spheroid_dt", "Overdamped forward-Euler time step (t0)", "", o->dt, &o->dt, nullptr));
+  PetscCall(PetscOptionsReal("-spheroid_dt", "Overdamped forward-Euler time step (t0); with -spheroid_integrator ts the first step of each stretch between sweeps", "", o->dt, &o->dt, nullptr));
+  PetscCall(PetscOptionsBool("-spheroid_integrator_ts", "Integrate with a PETSc TS (-overdamped_ts_*, error control) instead of forward Euler", "", use_ts, &use_ts, nullptr));
   PetscCall(PetscOptionsReal("-spheroid_record_interval", "Time between recorded samples (t0, a multiple of dt)", "", o->record, &o->record, nullptr));
   PetscCall(PetscOptionsInt("-seed", "Seed of the Voronoi tissue", "", seed, &seed, nullptr));
   PetscCall(PetscOptionsReal("-reconnect_threshold", "Edges (and triangles with a side) shorter than this reconnect", "", r.threshold, &r.threshold, nullptr));
@@ -67,6 +70,7 @@ PetscErrorCode parse(Options *o)
   o->seed = static_cast<std::uint64_t>(seed);
   o->interval = static_cast<int>(interval);
   o->progress = progress;
+  o->use_ts = use_ts;
   o->output = output;
   PetscFunctionReturn(0);
 }
@@ -118,9 +122,11 @@ PetscErrorCode time_evaluation(sf::Energy &energy, double *seconds)
 }
 
 void write_output(const Options &o, const std::vector<sf::TissueSample> &series, const sf::TissueDynamicsStats &stats,
-                  const sf::Reconnector &reconnector, const sf::SurfaceMergeStats &merge, double evaluation_seconds)
+                  const sf::Reconnector &reconnector, const sf::SurfaceMergeStats &merge, double evaluation_seconds,
+                  const std::vector<double> &final_positions)
 {
   sf::h5::File file = sf::h5::File::create(o.output);
+  file.write("/final_positions", final_positions, {final_positions.size() / 3, 3}); // vertex-indexed
   file.group("/series");
   auto column = [&](const char *name, auto get) {
     std::vector<double> v;
@@ -147,7 +153,7 @@ void write_output(const Options &o, const std::vector<sf::TissueSample> &series,
   for (const auto &[name, value] : real_attributes) file.attribute("/", name, value);
   const std::pair<const char *, long> int_attributes[] = {
     {"seed", static_cast<long>(o.seed)}, {"reconnect_interval", o.interval}, {"cells", series.back().cells}, {"steps", stats.steps},
-    {"sweeps", stats.sweeps}, {"rebuilds", stats.rebuilds}, {"merged_patches", merge.patches}, {"kept_two_edge_vertices", merge.kept_two_edge_vertices}};
+    {"sweeps", stats.sweeps}, {"ts_integrator", o.use_ts ? 1L : 0L}, {"rebuilds", stats.rebuilds}, {"merged_patches", merge.patches}, {"kept_two_edge_vertices", merge.kept_two_edge_vertices}};
   for (const auto &[name, value] : int_attributes) file.attribute("/", name, static_cast<std::int64_t>(value));
   std::string reasons;
   for (const auto &r : reconnector.rejections()) reasons += std::to_string(r.count) + " x " + r.reason + "\n";
@@ -163,11 +169,20 @@ PetscErrorCode run()
   PetscCall(PetscOptionsHasHelp(nullptr, &help_requested));
   if (help_requested) PetscFunctionReturn(0);
   validate(o);
+  if (o.use_ts) { // reads (and checks) the -overdamped_ts_* options before the unused-option test
+    TS ts;
+    PetscCall(TSCreate(PETSC_COMM_SELF, &ts));
+    PetscCall(TSSetOptionsPrefix(ts, "overdamped_"));
+    PetscCall(TSSetType(ts, TSRK)); // the integrator's default type
+    PetscCall(TSSetFromOptions(ts));
+    PetscCall(TSDestroy(&ts));
+  }
   PetscCall(check_unused_options());
 
   sf::TissueDynamicsSpec spec;
   spec.mechanics = {o.k_v, o.k_a, o.s0, o.gamma, 1.0};
   spec.overdamped.dt = o.dt;
+  spec.overdamped.use_ts = o.use_ts;
   spec.total_time = o.time;
   spec.record_interval = o.record;
   spec.reconnect_interval = o.interval;
@@ -193,7 +208,7 @@ PetscErrorCode run()
   sf::TissueDynamicsStats stats;
   PetscCall(sf::evolve_tissue(box, spec, tissue.mesh, tissue.positions, reconnector, print, &series, &stats));
   if (std::string error = tissue.mesh.validate(); !error.empty()) throw std::logic_error("final mesh invalid: " + error);
-  write_output(o, series, stats, reconnector, merge, evaluation_seconds);
+  write_output(o, series, stats, reconnector, merge, evaluation_seconds, tissue.positions);
   PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%s] done: %ld steps (%.3f ms each), %ld sweeps (%.1f s in total, validation %.1f s), max energy rise in a step %g\n",
                         o.output.c_str(), stats.steps, 1e3 * stats.step_seconds / std::max(1L, stats.steps), stats.sweeps, stats.sweep_seconds,
                         reconnector.validate_seconds(), stats.max_energy_increase));

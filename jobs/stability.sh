@@ -4,11 +4,12 @@
 # intact L = 16 network (seed 1) to gamma = 0.05, at most 2000 Newton iterations per increment.
 # Composite cases: 1 x R4.77 solid-like active (seed 1) with 10 t0 of pre-relaxation and of
 # pretreatment (shortened from 100 and 600 t0 to keep the job bounded), gamma to 0.01, at most
-# 50 Newton iterations per solve (between-solves protocol). Every run is bounded (iteration
+# 20 Newton iterations per solve (between-solves protocol) and 1e5 FIRE iterations per stage. Every run is bounded (iteration
 # caps, timeout); the table says for each whether every state converged, the iterations and
 # time, and where it failed, why (TAO reason, error message or timeout).
 # Writes docs/stability.md. Resumable: finished runs are skipped.
-# Usage: jobs/stability.sh [output-dir=runs/stability] [timeout-seconds=1800]
+# Usage: [SOLVERS="fire snewton"] jobs/stability.sh [output-dir=runs/stability] [timeout-seconds=1800]
+# Instances with the same output directory may run side by side (each case runs once).
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 cd "$top"
@@ -16,8 +17,9 @@ out=${1:-runs/stability}
 limit=${2:-1800}
 mkdir -p "$out"
 net="-options_file options/intact.opts -box_side 16 -shear_gamma_max 0.05"
-composite="-options_file options/composite.opts -options_file options/spheroid-solid.opts -options_file options/linkers-active.opts
-  -spheroid_prerelax_time 10 -pretreat_time 10 -shear_gamma_max 0.01"
+composite="-options_file options/composite.opts -options_file options/spheroid-solid.opts"
+composite+=" -options_file options/linkers-active.opts -spheroid_prerelax_time 10 -pretreat_time 10 -shear_gamma_max 0.01"
+composite+=" -stage_max_iterations 100000" # a stage whose linkers keep turning over ends with a reason
 r477="-options_file options/cavities-1xR4.77.opts"
 # case name | its options | the Newton preset's extra cap
 cases=(
@@ -30,18 +32,20 @@ cases=(
   "ks-1e3|$net -network_ks 1e3|"
   "dgamma-0.05|$net -shear_dgamma 0.05 -shear_gamma_max 0.1|"
   "gamma-max-1.0|$net -shear_gamma_max 1.0|"
-  "composite-kv-1e3|$composite $r477 -spheroid_kv 1e3|-tao_max_it 50"
-  "composite-aim-0.01|$composite $r477 -linker_aim_length 0.01|-tao_max_it 50"
-  "composite-q-0.9|$composite $r477 -linker_q 0.9|-tao_max_it 50"
-  "composite-s0-6.5|$composite $r477 -spheroid_s0 6.5|-tao_max_it 50"
-  "composite-R6|$composite -options_file options/cavities-1xR6.opts|-tao_max_it 50"
-  "composite-8xR3-packed|$composite -options_file options/cavities-8xR3-packed.opts|-tao_max_it 50"
+  "composite-kv-1e3|$composite $r477 -spheroid_kv 1e3|-tao_max_it 20"
+  "composite-aim-0.01|$composite $r477 -linker_aim_length 0.01|-tao_max_it 20"
+  "composite-q-0.9|$composite $r477 -linker_q 0.9|-tao_max_it 20"
+  "composite-s0-6.5|$composite $r477 -spheroid_s0 6.5|-tao_max_it 20"
+  "composite-R6|$composite -options_file options/cavities-1xR6.opts|-tao_max_it 20"
+  "composite-8xR3-packed|$composite -options_file options/cavities-8xR3-packed.opts|-tao_max_it 20"
 )
 for c in "${cases[@]}"; do
   IFS='|' read -r case options cap <<<"$c"
-  for solver in fire snewton; do
+  for solver in ${SOLVERS:-fire snewton}; do
     name="$case-$solver"
-    [ -f "$out/$name.status" ] && continue
+    # finished, or being run by another instance of this job
+    [ -f "$out/$name.status" ] || [ -f "$out/$name.lock" ] && continue
+    touch "$out/$name.lock"
     preset=""
     [ "$solver" = snewton ] && preset="-options_file options/solver-snewton.opts $cap"
     echo "== $name"
@@ -50,6 +54,7 @@ for c in "${cases[@]}"; do
     timeout -s KILL "$limit" build/app/spherofiber-run $options $preset -output "$out/$name.h5" -resume 0 \
       >"$out/$name.log" 2>&1
     echo $? >"$out/$name.status"
+    rm -f "$out/$name.lock"
     set -e
   done
 done

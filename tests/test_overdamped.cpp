@@ -41,6 +41,28 @@ TEST(Overdamped, SingleSpringFollowsTheEulerRecursion)
   EXPECT_NEAR(stats.energy_end, (discrete - 1.0) * (discrete - 1.0), 1e-15);
 }
 
+// The TS path integrates the same flow with error control: at tight tolerances it lands on
+// the continuous solution 1 + 0.5 exp(-k t), explicitly (Runge-Kutta) and with the Jacobian
+// -mu H (Rosenbrock-W).
+TEST(Overdamped, TimeSteppersMatchTheExponentialRelaxation)
+{
+  for (const char *options : {"-overdamped_ts_type rk -overdamped_ts_rk_type 5dp", "-overdamped_ts_type rosw"}) {
+    ASSERT_EQ(PetscOptionsClear(nullptr), 0);
+    ASSERT_EQ(PetscOptionsInsertString(nullptr, options), 0);
+    ASSERT_EQ(PetscOptionsInsertString(nullptr, "-overdamped_ts_adapt_type basic -overdamped_ts_rtol 1e-10 -overdamped_ts_atol 1e-10"), 0);
+    auto energy = single_spring(1.5);
+    OverdampedStats stats;
+    OverdampedSpec spec{0.005, 1.0};
+    spec.use_ts = true;
+    ASSERT_EQ(advance_overdamped(*energy, spec, 1000, &stats), 0) << options; // t = 5
+    const double exact = 1.0 + 0.5 * std::exp(-2.0 * 5.0);
+    EXPECT_NEAR(energy->positions()[3], exact, 1e-8) << options;
+    EXPECT_LE(stats.max_increase, 0.0) << options;
+    EXPECT_GT(stats.steps, 0) << options;
+    ASSERT_EQ(PetscOptionsClear(nullptr), 0);
+  }
+}
+
 TEST(Overdamped, EnergyNeverIncreasesOnAShearedNetwork)
 {
   SceneSpec spec;

@@ -293,6 +293,10 @@ PetscErrorCode relax_stage_between_solves(Composite &c, StageCounters *counters,
     RelaxStats stats;
     PetscCall(relaxer.relax(&stats));
     accumulate(stats, total);
+    if (c.spec.progress)
+      PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%s]   ... solve: %" PetscInt_FMT " iterations  |g| %.2e  %s  E_FB %.8e  linkers %zu  contraction updates %ld  %.1fs\n",
+                            c.path.c_str(), stats.iterations, stats.gnorm, stats.reason_name().c_str(), c.scene.energy().group_energy(TermGroup::Fiber),
+                            c.scene.linkers->linkers().size(), counters->contraction_updates, stats.seconds));
     if (!stats.converged()) break;
     bool changed = false;
     for (int u = 0; c.spec.linkers.active && u < sph.updates_per_solve && c.contract_once(); ++u) {

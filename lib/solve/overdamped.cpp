@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "solve/overdamped_ts.hpp"
 
 namespace sf {
 
@@ -11,6 +12,7 @@ PetscErrorCode advance_overdamped(Energy &energy, const OverdampedSpec &spec, lo
 {
   if (!(spec.dt > 0)) throw InputError("overdamped time step dt = " + std::to_string(spec.dt) + " must be positive");
   if (!(spec.mu > 0)) throw InputError("overdamped mobility mu = " + std::to_string(spec.mu) + " must be positive");
+  if (spec.use_ts) return advance_overdamped_ts(energy, spec.mu, spec.dt, steps * spec.dt, stats);
   Vec x, g;
   PetscLogDouble t0, t1;
   PetscFunctionBeginUser;

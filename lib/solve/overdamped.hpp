@@ -13,8 +13,9 @@
 namespace sf {
 
 struct OverdampedSpec {
-  double dt = 0.005; // time step (t0)
-  double mu = 1.0;   // mobility
+  double dt = 0.005;   // time step (t0); with use_ts the initial step of each call
+  double mu = 1.0;     // mobility
+  bool use_ts = false; // integrate with a PETSc TS (-overdamped_ts_*, solve/overdamped_ts) instead
 };
 
 struct OverdampedStats {
@@ -24,7 +25,9 @@ struct OverdampedStats {
   double seconds = 0;
 };
 
-// Advances `steps` forward-Euler steps from energy.positions() and leaves the result there.
+// Advances `steps` forward-Euler steps from energy.positions() and leaves the result there;
+// with spec.use_ts, integrates the same time span steps * dt with the TS instead (stats.steps
+// then counts the TS's steps).
 PetscErrorCode advance_overdamped(Energy &energy, const OverdampedSpec &spec, long steps, OverdampedStats *stats);
 
 } // namespace sf

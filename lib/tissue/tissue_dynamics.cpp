@@ -69,6 +69,7 @@ PetscErrorCode evolve_tissue(const Box &box, const TissueDynamicsSpec &spec, Ver
   for (long step = 0; step < total;) {
     const long chunk = std::min({spec.reconnect_interval - step % spec.reconnect_interval, record - step % record, total - step});
     OverdampedStats od;
+    energy->set_context("overdamped tissue dynamics, steps from t = " + std::to_string(step * spec.overdamped.dt));
     PetscCall(advance_overdamped(*energy, spec.overdamped, chunk, &od));
     stats->max_energy_increase = std::max(stats->max_energy_increase, od.max_increase);
     stats->step_seconds += od.seconds;
