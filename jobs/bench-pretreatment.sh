@@ -3,7 +3,7 @@
 # (dt = 0.005) against PETSc TS with error control — adaptive Runge-Kutta 3(2) (explicit) and
 # Rosenbrock-W (linearly implicit, Jacobian -H) — on a standalone R = 3 solid-like spheroid
 # (seed 1) over 2 t0 from its Voronoi cut, without reconnections and with them (a sweep every
-# 10 steps of 0.005). Error of the final state against a reference: without reconnections the
+# 0.05 t0 whatever the step). Error of the final state against a reference: without reconnections the
 # Richardson extrapolation 2 x(dt/32) - x(dt/16) of forward Euler (O(dt^2)); with them the
 # trajectories branch at each reconnection, so only energies and event counts are compared,
 # against Euler at dt/32. Writes docs/pretreatment-integrators.md. Benchmark, not a test.
@@ -20,10 +20,12 @@ run() { # name, options...
     -output "$out/$name.h5" "$@" >"$out/$name.log" 2>&1 || echo "$name failed: $(grep -m1 -i error "$out/$name.log")"
 }
 for topo in fixed reconnecting; do
-  interval=10
+  interval=10 # sweeps every 10 x 0.005 = 0.05 t0, for every integrator
   [ "$topo" = fixed ] && interval=1000000000
   for dt in 0.01 0.005 0.0025 0.00125 0.0003125 0.00015625; do
-    run "$topo-euler-$dt" -reconnect_interval "$interval" -spheroid_dt "$dt"
+    steps=$interval
+    [ "$topo" = reconnecting ] && steps=$(/usr/bin/python3 -c "print(round(0.05 / $dt))")
+    run "$topo-euler-$dt" -reconnect_interval "$steps" -spheroid_dt "$dt"
   done
   for tol in 1e-3 1e-4 1e-5 1e-6; do
     run "$topo-rk3bs-$tol" -reconnect_interval "$interval" -spheroid_integrator_ts -overdamped_ts_type rk \

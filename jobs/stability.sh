@@ -4,9 +4,10 @@
 # intact L = 16 network (seed 1) to gamma = 0.05, at most 2000 Newton iterations per increment.
 # Composite cases: 1 x R4.77 solid-like active (seed 1) with 10 t0 of pre-relaxation and of
 # pretreatment (shortened from 100 and 600 t0 to keep the job bounded), gamma to 0.01, at most
-# 20 Newton iterations per solve (between-solves protocol) and 1e5 FIRE iterations per stage. Every run is bounded (iteration
-# caps, timeout); the table says for each whether every state converged, the iterations and
-# time, and where it failed, why (TAO reason, error message or timeout).
+# 20 Newton iterations per solve (between-solves protocol) and 1e5 FIRE iterations per stage.
+# Every run is bounded (iteration caps, timeout); the table says for each whether every state
+# converged, the iterations and time, and where it failed, why (TAO reason, error message or
+# timeout).
 # Writes docs/stability.md. Resumable: finished runs are skipped.
 # Usage: [SOLVERS="fire snewton"] jobs/stability.sh [output-dir=runs/stability] [timeout-seconds=1800]
 # Instances with the same output directory may run side by side (each case runs once).
