@@ -53,7 +53,6 @@ public:
   };
   using IterationHook = std::function<PetscErrorCode(PetscInt iteration, HookOutcome *outcome)>;
   void set_iteration_hook(IterationHook hook) { hook_ = std::move(hook); }
-  bool uses_hessian() const { return hessian_ != nullptr; }
 
 private:
   static PetscErrorCode convergence_test(Tao tao, void *ctx);
