@@ -1,7 +1,6 @@
 // spherofiber-spheroid: overdamped dynamics of one standalone vertex-model spheroid (no fiber
 // network) with cellular reconnections; writes the time series to HDF5 and prints progress.
 #include <petscsys.h>
-#include <petscts.h>
 
 #include <cmath>
 #include <exception>
@@ -11,6 +10,7 @@
 #include "core/app_main.hpp"
 #include "core/error.hpp"
 #include "observe/h5.hpp"
+#include "solve/overdamped_ts.hpp"
 #include "tissue/reconnection_surface.hpp"
 #include "tissue/tissue_dynamics.hpp"
 #include "tissue/voronoi_tissue.hpp"
@@ -56,7 +56,7 @@ PetscErrorCode parse(Options *o)
   PetscCall(PetscOptionsReal("-spheroid_ka", "Area stiffness K_A", "", o->k_a, &o->k_a, nullptr));
   PetscCall(PetscOptionsReal("-spheroid_gamma", "Boundary-face tension Gamma", "", o->gamma, &o->gamma, nullptr));
   PetscCall(PetscOptionsReal("-spheroid_time", "Simulated time (t0)", "", o->time, &o->time, nullptr));
-  PetscCall(PetscOptionsReal("-spheroid_dt", "Overdamped forward-Euler time step (t0); with -spheroid_integrator ts the first step of each stretch between sweeps", "", o->dt, &o->dt, nullptr));
+  PetscCall(PetscOptionsReal("-spheroid_dt", "Overdamped forward-Euler time step (t0); with -spheroid_integrator_ts the first step of each stretch between sweeps", "", o->dt, &o->dt, nullptr));
   PetscCall(PetscOptionsBool("-spheroid_integrator_ts", "Integrate with a PETSc TS (-overdamped_ts_*, error control) instead of forward Euler", "", use_ts, &use_ts, nullptr));
   PetscCall(PetscOptionsReal("-spheroid_record_interval", "Time between recorded samples (t0, a multiple of dt)", "", o->record, &o->record, nullptr));
   PetscCall(PetscOptionsInt("-seed", "Seed of the Voronoi tissue", "", seed, &seed, nullptr));
@@ -171,9 +171,7 @@ PetscErrorCode run()
   validate(o);
   if (o.use_ts) { // reads (and checks) the -overdamped_ts_* options before the unused-option test
     TS ts;
-    PetscCall(TSCreate(PETSC_COMM_SELF, &ts));
-    PetscCall(TSSetOptionsPrefix(ts, "overdamped_"));
-    PetscCall(TSSetType(ts, TSRK)); // the integrator's default type
+    PetscCall(sf::create_overdamped_ts(&ts));
     PetscCall(TSSetFromOptions(ts));
     PetscCall(TSDestroy(&ts));
   }

@@ -5,6 +5,7 @@
 // always leaves a consistent file to resume from.
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -24,7 +25,7 @@ struct StepRow {
   double e_total = 0;
   double gnorm = 0;
   double seconds = 0;
-  double curvature_bound = 0;         // lambda_min(H) > -curvature_bound (NaN: not certified)
+  double curvature_bound = std::numeric_limits<double>::quiet_NaN(); // lambda_min(H) > -bound; NaN: not certified
   std::int64_t iterations = 0;        // first solver
   std::int64_t polish_iterations = 0; // second solver (-relax_polish), else 0
   std::int64_t evaluations = 0;

@@ -1,7 +1,5 @@
 #include "solve/overdamped_ts.hpp"
 
-#include <petscts.h>
-
 #include <algorithm>
 
 namespace sf {
@@ -54,6 +52,16 @@ PetscErrorCode AfterStep(TS ts)
 
 } // namespace
 
+PetscErrorCode create_overdamped_ts(TS *ts)
+{
+  PetscFunctionBeginUser;
+  PetscCall(TSCreate(PETSC_COMM_SELF, ts));
+  PetscCall(TSSetOptionsPrefix(*ts, "overdamped_"));
+  PetscCall(TSSetProblemType(*ts, TS_NONLINEAR));
+  PetscCall(TSSetType(*ts, TSRK));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode advance_overdamped_ts(Energy &energy, double mu, double dt, double duration, OverdampedStats *stats)
 {
   TS ts;
@@ -69,10 +77,7 @@ PetscErrorCode advance_overdamped_ts(Energy &energy, double mu, double dt, doubl
   PetscCall(energy.gather(x));
   PetscCall(energy.objective_gradient(x, &flow.last_energy, flow.g));
   *stats = OverdampedStats{0, flow.last_energy, flow.last_energy, 0.0, 0.0};
-  PetscCall(TSCreate(PETSC_COMM_SELF, &ts));
-  PetscCall(TSSetOptionsPrefix(ts, "overdamped_"));
-  PetscCall(TSSetProblemType(ts, TS_NONLINEAR));
-  PetscCall(TSSetType(ts, TSRK));
+  PetscCall(create_overdamped_ts(&ts));
   PetscCall(TSSetApplicationContext(ts, &flow));
   PetscCall(TSSetRHSFunction(ts, nullptr, Velocity, &flow));
   PetscCall(TSSetPostStep(ts, AfterStep));
