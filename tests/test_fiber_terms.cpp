@@ -707,8 +707,8 @@ PetscErrorCode capture_error(MPI_Comm, int, const char *, const char *, PetscErr
 }
 
 struct NanOutcome {
-  PetscErrorCode rc_return = 0, rc_objective = 0, rc_captured = 0;
-  CapturedError captured;
+  PetscErrorCode rc_return = 0, rc_objective = 0, rc_captured = 0, rc_hessian = 0;
+  CapturedError captured, captured_hessian;
 };
 
 PetscErrorCode evaluate_with_nan(Energy &energy, int nan_dof, NanOutcome *out)
@@ -782,12 +782,19 @@ PetscErrorCode evaluate_coincident_bond(NanOutcome *out)
   PetscCall(PetscPopErrorHandler());
   // The objective alone is finite and must succeed.
   out->rc_objective = energy->objective(X, &f);
+  // The Hessian of a zero-length bond is 0/0 too: the assembly names the term.
+  Mat H;
+  PetscCall(energy->create_hessian(&H));
+  PetscCall(PetscPushErrorHandler(capture_error, &out->captured_hessian));
+  out->rc_hessian = energy->hessian(X, H);
+  PetscCall(PetscPopErrorHandler());
+  PetscCall(MatDestroy(&H));
   PetscCall(VecDestroy(&X));
   PetscCall(VecDestroy(&G));
   PetscFunctionReturn(0);
 }
 
-TEST(FiberTerms, NonFiniteGradientWithFiniteEnergyIsAnError)
+TEST(FiberTerms, NonFiniteGradientOrHessianWithFiniteEnergyIsAnError)
 {
   NanOutcome out;
   ASSERT_EQ(evaluate_coincident_bond(&out), 0);
@@ -797,6 +804,10 @@ TEST(FiberTerms, NonFiniteGradientWithFiniteEnergyIsAnError)
   EXPECT_NE(m.find("gradient"), std::string::npos) << m;
   EXPECT_NE(m.find("FiberStretch"), std::string::npos) << m;
   EXPECT_NE(m.find("coincident nodes"), std::string::npos) << m;
+  EXPECT_NE(out.rc_hessian, 0);
+  const std::string &h = out.captured_hessian.message;
+  EXPECT_NE(h.find("non-finite Hessian in term FiberStretch"), std::string::npos) << h;
+  EXPECT_NE(h.find("coincident nodes"), std::string::npos) << h;
 }
 
 } // namespace

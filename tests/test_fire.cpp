@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 #include <petsctao.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <vector>
 
@@ -18,6 +20,7 @@ struct Problem {
   std::vector<PetscReal> k, c;
   PetscInt evals = 0;
   PetscInt nan_from = -1;        // from this evaluation on, return NaN (-1: never)
+  PetscReal cone = 0.0;          // adds cone |x_0..2 - c_0..2|: a kink at the minimum of node 0
   std::vector<PetscReal> last_x; // previous evaluation point
   PetscReal max_move = 0.0;      // largest per-node (triple) move between evaluation points
 };
@@ -46,6 +49,12 @@ PetscErrorCode FormFunctionGradient(Tao, Vec X, PetscReal *f, Vec G, void *ctx)
       *f += 0.5 * p->k[i] * (x[i] - p->c[i]) * (x[i] - p->c[i]);
       g[i] = p->k[i] * (x[i] - p->c[i]);
     }
+  }
+  if (p->cone > 0) { // the subgradient 0 at the tip
+    const PetscReal d[3] = {x[0] - p->c[0], x[1] - p->c[1], x[2] - p->c[2]};
+    const PetscReal r = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    *f += p->cone * r;
+    for (int j = 0; j < 3 && r > 0; ++j) g[j] += p->cone * d[j] / r;
   }
   if (!p->last_x.empty()) {
     for (PetscInt i = 0; i < n; i += 3) {
@@ -135,6 +144,50 @@ TEST(Fire, MinimisesAnisotropicQuadratic)
   ASSERT_EQ(SolveQuadratic(&p, &out), 0);
   EXPECT_EQ(out.reason, TAO_CONVERGED_GATOL);
   for (size_t i = 0; i < p.c.size(); ++i) EXPECT_NEAR(out.x[i], p.c[i], 1e-9) << "entry " << i;
+}
+
+// The quadratic with a cone on node 0 from x = 0, at most 20000 iterations; |grad f| stays ~1
+// at the kink, so the solve ends at the cap or by the uphill-step limit.
+PetscErrorCode SolveKinked(PetscBool local_power, Outcome *out)
+{
+  Problem p = Quadratic(30);
+  Vec x;
+  Tao tao = nullptr;
+
+  PetscFunctionBegin;
+  p.cone = 1.0;
+  PetscCall(CreateFire(&p, std::vector<PetscReal>(30, 0.0), &x, &tao));
+  PetscCall(PetscOptionsSetValue(nullptr, "-tao_fire_local_power", local_power ? "1" : "0"));
+  PetscCall(TaoSetFromOptions(tao));
+  PetscCall(PetscOptionsClearValue(nullptr, "-tao_fire_local_power"));
+  PetscCall(TaoSetTolerances(tao, 1e-10, PETSC_DEFAULT, PETSC_DEFAULT));
+  PetscCall(TaoSetMaximumIterations(tao, 20000));
+  PetscCall(TaoSolve(tao));
+  PetscCall(Finish(&tao, &x, out));
+  PetscFunctionReturn(0);
+}
+
+// Largest distance of the smooth entries (all but node 0) from their minimum.
+PetscReal SmoothError(const Outcome &out)
+{
+  const Problem p = Quadratic(30);
+  PetscReal worst = 0;
+  for (size_t i = 3; i < p.c.size(); ++i) worst = std::max(worst, std::abs(out.x[i] - p.c[i]));
+  return worst;
+}
+
+TEST(Fire, LocalPowerTestRelaxesPastAKink)
+{
+  Outcome global, local;
+  ASSERT_EQ(SolveKinked(PETSC_FALSE, &global), 0);
+  ASSERT_EQ(SolveKinked(PETSC_TRUE, &local), 0);
+  // The global power test restarts the whole system at every overshoot of the kinked node.
+  std::cout << "kinked quadratic: global power error " << SmoothError(global) << " after " << global.iterations
+            << " iterations, local " << SmoothError(local) << " after " << local.iterations << "\n";
+  EXPECT_GT(SmoothError(global), 1e-3);
+  EXPECT_LT(SmoothError(local), 1e-8);
+  EXPECT_GT(local.stats.node_restarts, 0);
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(local.x[j], Quadratic(30).c[j], 1e-3);
 }
 
 PetscErrorCode SolveRosenbrock(PetscInt max_it, Outcome *out)

@@ -14,6 +14,7 @@
 #include "core/rng.hpp"
 #include "term_checks.hpp"
 #include "energy/energy.hpp"
+#include "tissue/fan_kernels.hpp"
 #include "tissue/mesh_geometry.hpp"
 #include "tissue/vertex_terms.hpp"
 #include "tissue/voronoi_tissue.hpp"
@@ -172,6 +173,30 @@ TEST(TissueTermsPeriodic, TermEnergiesEqualSumsOfMeasuredCells)
   EXPECT_NEAR(terms[0]->energy(kBox, t.x.data()), ev, 1e-12 * ev);
   EXPECT_NEAR(terms[1]->energy(kBox, t.x.data()), ea, 1e-12 * ea);
   EXPECT_NEAR(terms[2]->energy(kBox, t.x.data()), eg, 1e-12 * eg);
+}
+
+} // namespace
+
+namespace {
+
+// A unit square whose second vertex is doubled: the fan triangle (c, u1, u2) has zero area,
+// a kink of the area. Area, gradient and Hessian stay finite (zero subgradient there); the
+// area is still the square's (a fan from an interior point of a planar convex polygon), and
+// the gradient and Hessian kernels agree.
+TEST(FanKernels, CoincidentVerticesGiveFiniteAreaDerivatives)
+{
+  const Vec3 doubled[5] = {{0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  Vec3 grad[5];
+  const double area = fan_area_gradient(5, doubled, grad);
+  EXPECT_NEAR(area, 1.0, 1e-15);
+  for (const Vec3 &g : grad)
+    for (int c = 0; c < 3; ++c) EXPECT_TRUE(std::isfinite(g[c]));
+  std::vector<double> hess(9 * 25);
+  Vec3 hgrad[5];
+  EXPECT_NEAR(fan_area_hessian(5, doubled, hgrad, hess.data()), 1.0, 1e-15);
+  for (double h : hess) EXPECT_TRUE(std::isfinite(h));
+  for (int k = 0; k < 5; ++k)
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(hgrad[k][c], grad[k][c], 1e-14);
 }
 
 } // namespace

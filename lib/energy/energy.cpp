@@ -105,9 +105,16 @@ PetscErrorCode Energy::hessian(Vec X, Mat H)
 {
   PetscFunctionBeginUser;
   PetscCall(scatter(X));
+  const Term *nonfinite = nullptr; // the first term that emitted a NaN or Inf block
+  sink_.clear_nonfinite();
   PetscCall(sink_.assemble(H, layout_.dof_of_node.data(), [&](HessianSink &sink) {
-    for (const auto &t : terms_) t->add_hessian(box_, x_.data(), sink);
+    for (const auto &t : terms_) {
+      t->add_hessian(box_, x_.data(), sink);
+      if (sink.nonfinite() && !nonfinite) nonfinite = t.get();
+    }
   }));
+  PetscCheck(!nonfinite, PETSC_COMM_SELF, PETSC_ERR_FP, "non-finite Hessian in term %s during %s, after energy evaluation %ld",
+             nonfinite ? std::string(nonfinite->name()).c_str() : "", context_.c_str(), evaluations_);
   if (hessian_shift_ != 0) PetscCall(MatShift(H, hessian_shift_));
   PetscFunctionReturn(0);
 }

@@ -6,6 +6,7 @@
 #include <petscmat.h>
 
 #include <array>
+#include <cmath>
 #include <vector>
 
 namespace sf {
@@ -15,6 +16,9 @@ public:
   // Block d^2E / dx_a dx_b (row-major 3x3) for nodes a and b; non-DOF nodes are dropped.
   void add(int a, int b, const double *block)
   {
+    double sum = 0;
+    for (int k = 0; k < 9; ++k) sum += block[k];
+    if (!std::isfinite(sum)) nonfinite_ = true;
     if (values_) {
       const int *base = &offsets_[3 * cursor_++];
       if (base[0] < 0) return;
@@ -26,6 +30,10 @@ public:
     sequence_.push_back({row, col});
     if (row >= 0 && col >= 0 && !error_) error_ = MatSetValuesBlocked(matrix_, 1, &row, 1, &col, block, ADD_VALUES);
   }
+
+  // Whether a block emitted since the last clear_nonfinite() held NaN or Inf.
+  bool nonfinite() const { return nonfinite_; }
+  void clear_nonfinite() { nonfinite_ = false; }
 
   // A new matrix or a changed set of terms: the next assembly records the order afresh (a
   // freed Mat's address can be reused by the next one, so identity alone cannot tell).
@@ -72,6 +80,7 @@ private:
   const int *dof_ = nullptr;
   bool fast_ = false;
   PetscErrorCode error_ = 0;
+  bool nonfinite_ = false;
   std::vector<std::array<PetscInt, 2>> sequence_; // recorded (row, column) blocks
   std::vector<int> offsets_;                       // 3 per block: start of rows 3r, 3r+1, 3r+2
   PetscScalar *values_ = nullptr;

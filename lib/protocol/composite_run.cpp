@@ -246,7 +246,7 @@ PetscErrorCode relax_stage_fire(Composite &c, StageCounters *counters, RelaxStat
       out->changed = true;
       ++counters->contraction_updates;
     }
-    if (its > 0 && iteration % sph.renewal_interval == 0) {
+    if (sph.renewal && its > 0 && iteration % sph.renewal_interval == 0) {
       const RenewalCounts r = c.scene.renewal->renew(c.scene.mesh_positions(), *c.scene.linkers);
       counters->count(r);
       out->changed = out->changed || r.changed();
@@ -304,8 +304,9 @@ PetscErrorCode relax_stage_between_solves(Composite &c, StageCounters *counters,
       ++counters->contraction_updates;
     }
     RenewalCounts r;
-    if (!c.shortening_ongoing()) r = c.scene.renewal->renew(c.scene.mesh_positions(), *c.scene.linkers);
-    else if (c.reconnect_and_renew(&r)) {
+    if (!c.shortening_ongoing()) {
+      if (sph.renewal) r = c.scene.renewal->renew(c.scene.mesh_positions(), *c.scene.linkers);
+    } else if (c.reconnect_and_renew(&r)) {
       changed = true;
       ++counters->restarts;
     }

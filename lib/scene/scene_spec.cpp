@@ -71,6 +71,7 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscInt criterion = static_cast<PetscInt>(s->relax.criterion);
   SpheroidSpec &sph = s->spheroids;
   PetscBool spheroids = sph.enabled ? PETSC_TRUE : PETSC_FALSE;
+  PetscBool renew = sph.renewal ? PETSC_TRUE : PETSC_FALSE;
   PetscInt rec_interval = sph.reconnect_interval, fire_rec = sph.fire_reconnect_interval, renewal = sph.renewal_interval;
   PetscInt target = sph.linker_target, per_solve = sph.updates_per_solve;
   PetscInt stage_max = static_cast<PetscInt>(sph.stage_max_iterations), progress_every = sph.progress_interval;
@@ -127,7 +128,7 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
 
   PetscCall(PetscOptionsInt("-linker_count", "Permanent linkers between cavity-boundary fiber nodes and inclusion nodes", "", nlinkers, &nlinkers, nullptr));
   PetscCall(PetscOptionsReal("-linker_k", "Linker stiffness K_LS (>= 0)", "", s->linkers.k, &s->linkers.k, nullptr));
-  PetscCall(PetscOptionsBool("-linker_active", "Shorten linker rest lengths during the gamma = 0 relaxation (fixed during shear)", "", active, &active, nullptr));
+  PetscCall(PetscOptionsBool("-linker_active", "Shorten linker rest lengths while relaxing (composite: gamma = 0 and shear stages; toy control: gamma = 0 only)", "", active, &active, nullptr));
   ContractionRule &rule = s->linkers.contraction;
   PetscCall(PetscOptionsReal("-linker_aim_length", "Active contraction: final rest length l_aim", "", rule.aim, &rule.aim, nullptr));
   PetscCall(PetscOptionsReal("-linker_q", "Active contraction: l0 <- l_aim + q (l0 - l_aim) per FIRE iteration, q in (0, 1)", "", rule.q, &rule.q, nullptr));
@@ -148,6 +149,7 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscCall(PetscOptionsReal("-reconnect_new_length_factor", "New edges and triangle sides get this factor times the threshold (> 1)", "", sph.reconnection.new_length_factor, &sph.reconnection.new_length_factor, nullptr));
   PetscCall(PetscOptionsInt("-fire_reconnect_interval", "FIRE iterations between reconnection sweeps while active shortening goes on", "", fire_rec, &fire_rec, nullptr));
   PetscCall(PetscOptionsInt("-linker_renewal_interval", "FIRE iterations between linker validity checks and re-pairing", "", renewal, &renewal, nullptr));
+  PetscCall(PetscOptionsBool("-linker_renewal", "Check linker validity and re-pair during relaxation stages (false, with -linker_active false, fixes the objective of a stage: solver studies)", "", renew, &renew, nullptr));
   PetscCall(PetscOptionsInt("-stage_max_iterations", "FIRE iterations one composite stage may take over all its restarts (then it ends unconverged)", "", stage_max, &stage_max, nullptr));
   PetscCall(PetscOptionsInt("-stage_progress_interval", "FIRE iterations between progress lines within a composite stage", "", progress_every, &progress_every, nullptr));
   PetscCall(PetscOptionsInt("-linker_updates_per_solve", "Solvers other than FIRE: contraction updates applied between two solves", "", per_solve, &per_solve, nullptr));
@@ -159,6 +161,7 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   sph.reconnect_interval = static_cast<int>(rec_interval);
   sph.fire_reconnect_interval = static_cast<int>(fire_rec);
   sph.renewal_interval = static_cast<int>(renewal);
+  sph.renewal = renew;
   sph.linker_target = static_cast<int>(target);
   sph.updates_per_solve = static_cast<int>(per_solve);
   sph.stage_max_iterations = static_cast<long>(stage_max);

@@ -80,6 +80,7 @@ struct SpheroidSpec {
   long stage_max_iterations = 2000000; // FIRE iterations of one stage, over its restarts
   int progress_interval = 10000;      // FIRE iterations between progress lines within a stage
   int renewal_interval = 100;         // FIRE iterations between linker validity checks
+  bool renewal = true;                // false: the linker set is frozen in relaxation stages
   int updates_per_solve = 100;        // other solvers: contraction updates between solves
   double linker_reach = 2.0;          // a node proposes polygons within this distance
   int linker_target = 0;              // N_LS^tar; 0: round(80 sum R^2 / 4.77^2)

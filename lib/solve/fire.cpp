@@ -18,6 +18,7 @@ struct TaoFire {
   PetscReal max_step;                     // largest displacement of one node per iteration
   PetscInt n_delay, n_neg_max;            // steps before dt may grow; uphill steps allowed
   PetscBool initial_delay;                // no dt decrease during the first n_delay steps
+  PetscBool local_power;                  // power test per node (see LocalPower)
   PetscBool dt_start_set, dt_min_set;     // given explicitly; else derived from dt_max
   PetscBool objective_unchanged;          // set by the update hook of this iteration
   Vec v;                                  // velocity
@@ -57,29 +58,69 @@ PetscErrorCode Evaluate(Tao tao, Vec v, PetscReal *f, PetscReal *gnorm, PetscRea
   PetscFunctionReturn(0);
 }
 
-// Semi-implicit Euler velocity update in one pass: on an uphill step the half-step undo
-// dx = -dt v / 2 is recorded and v restarts from 0; then v -= dt g. Returns |v|.
-PetscErrorCode VelocityPass(Vec g, Vec v, Vec dx, PetscReal dt, PetscBool uphill, PetscReal *vnorm)
+// Whether node i (entries [i, i + block)) moves uphill: F_i . v_i = -g_i . v_i < 0.
+bool NodeUphill(const PetscScalar *g, const PetscScalar *v, PetscInt i, PetscInt block)
+{
+  PetscReal p = 0.0;
+  for (PetscInt j = i; j < i + block; ++j) p -= PetscRealPart(g[j] * PetscConj(v[j]));
+  return p < 0.0;
+}
+
+// The per-node power test (-tao_fire_local_power): how many nodes move uphill, of how many.
+// At a kink of the objective (a cell edge collapsed to a point) the few nodes at the kink
+// overshoot at every step and their uphill power outweighs the rest: the global test then
+// restarts every step and FIRE stalls far from the minimum. Per node, only those nodes
+// restart; the whole system restarts when most nodes move uphill (a time step too large).
+PetscErrorCode LocalPower(Vec g, Vec v, PetscInt block, PetscReal *uphill, PetscReal *nodes)
+{
+  const PetscScalar *ga, *va;
+  PetscInt n;
+  PetscReal local[2] = {0.0, 0.0};
+
+  PetscFunctionBegin;
+  PetscCall(VecGetLocalSize(v, &n));
+  PetscCall(VecGetArrayRead(g, &ga));
+  PetscCall(VecGetArrayRead(v, &va));
+  for (PetscInt i = 0; i < n; i += block) {
+    local[1] += 1.0;
+    if (NodeUphill(ga, va, i, block)) local[0] += 1.0;
+  }
+  PetscCall(VecRestoreArrayRead(v, &va));
+  PetscCall(VecRestoreArrayRead(g, &ga));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, local, 2, MPIU_REAL, MPIU_SUM, PetscObjectComm((PetscObject)v)));
+  *uphill = local[0];
+  *nodes = local[1];
+  PetscFunctionReturn(0);
+}
+
+// Semi-implicit Euler velocity update in one pass: on an uphill step (of the whole system, or,
+// with `local`, of a node) the half-step undo dx = -dt v / 2 is recorded and v restarts from
+// 0; then v -= dt g. Returns |v| and counts the nodes restarted alone.
+PetscErrorCode VelocityPass(Vec g, Vec v, Vec dx, PetscReal dt, PetscBool uphill, PetscBool local, PetscInt block, PetscReal *vnorm, PetscInt *restarted)
 {
   const PetscScalar *ga;
   PetscScalar *va, *da;
   PetscInt n;
-  PetscReal local = 0.0;
+  PetscReal sum = 0.0;
 
   PetscFunctionBegin;
   PetscCall(VecGetLocalSize(v, &n));
   PetscCall(VecGetArrayRead(g, &ga));
   PetscCall(VecGetArray(v, &va));
   PetscCall(VecGetArrayWrite(dx, &da));
-  for (PetscInt i = 0; i < n; ++i) {
-    da[i] = uphill ? -0.5 * dt * va[i] : 0.0;
-    va[i] = (uphill ? 0.0 : va[i]) - dt * ga[i];
-    local += PetscRealPart(va[i] * PetscConj(va[i]));
+  for (PetscInt i = 0; i < n; i += block) {
+    const bool restart = uphill || (local && NodeUphill(ga, va, i, block));
+    if (restart && !uphill) ++*restarted;
+    for (PetscInt j = i; j < i + block; ++j) {
+      da[j] = restart ? -0.5 * dt * va[j] : 0.0;
+      va[j] = (restart ? 0.0 : va[j]) - dt * ga[j];
+      sum += PetscRealPart(va[j] * PetscConj(va[j]));
+    }
   }
   PetscCall(VecRestoreArrayWrite(dx, &da));
   PetscCall(VecRestoreArray(v, &va));
   PetscCall(VecRestoreArrayRead(g, &ga));
-  PetscCallMPI(MPI_Allreduce(&local, vnorm, 1, MPIU_REAL, MPIU_SUM, PetscObjectComm((PetscObject)v)));
+  PetscCallMPI(MPI_Allreduce(&sum, vnorm, 1, MPIU_REAL, MPIU_SUM, PetscObjectComm((PetscObject)v)));
   *vnorm = PetscSqrtReal(*vnorm);
   PetscFunctionReturn(0);
 }
@@ -124,7 +165,7 @@ PetscErrorCode TaoSolve_FIRE(Tao tao)
 
   PetscFunctionBegin;
   if (tao->XL || tao->XU || tao->ops->computebounds) PetscCall(PetscInfo(tao, "WARNING: variable bounds are ignored by FIRE\n"));
-  fire->stats = FireStats{0, 0, dt};
+  fire->stats = FireStats{0, 0, 0, dt};
   PetscCall(NodeBlock(x, &block));
   PetscCall(VecZeroEntries(v));
 
@@ -144,7 +185,13 @@ PetscErrorCode TaoSolve_FIRE(Tao tao)
     // Power test P = F.v = -g.v; skipped on the first iteration, where v = 0.
     PetscBool uphill = PETSC_FALSE;
     if (tao->niter > 0) {
-      if (-gv > 0.0) { // downhill: accelerate after n_delay steps
+      PetscBool downhill = (PetscBool)(-gv > 0.0);
+      if (fire->local_power) {
+        PetscReal uphill_nodes, nodes;
+        PetscCall(LocalPower(g, v, block, &uphill_nodes, &nodes));
+        downhill = (PetscBool)(uphill_nodes <= 0.5 * nodes);
+      }
+      if (downhill) { // accelerate after n_delay steps
         ++npos;
         nneg = 0;
         if (npos > fire->n_delay) {
@@ -169,7 +216,7 @@ PetscErrorCode TaoSolve_FIRE(Tao tao)
 
     // Semi-implicit Euler: v += dt F, then mix v towards F: v = (1-alpha) v + alpha |v| F/|F|.
     PetscReal vnorm, step;
-    PetscCall(VelocityPass(g, v, dx, dt, uphill, &vnorm));
+    PetscCall(VelocityPass(g, v, dx, dt, uphill, fire->local_power, block, &vnorm, &fire->stats.node_restarts));
     const PetscReal mix = gnorm > 0.0 ? alpha * vnorm / gnorm : 0.0;
     PetscCall(MixingPass(g, v, dx, dt, gnorm > 0.0 ? alpha : 0.0, mix, block, &step));
 
@@ -234,6 +281,7 @@ PetscErrorCode TaoSetFromOptions_FIRE(Tao tao, PetscOptionItems *PetscOptionsObj
   PetscCall(PetscOptionsReal("-tao_fire_f_alpha", "Decay factor of the mixing coefficient", "", fire->f_alpha, &fire->f_alpha, nullptr));
   PetscCall(PetscOptionsInt("-tao_fire_n_neg_max", "Consecutive uphill steps before giving up", "", fire->n_neg_max, &fire->n_neg_max, nullptr));
   PetscCall(PetscOptionsBool("-tao_fire_initial_delay", "Keep dt during the first n_delay steps", "", fire->initial_delay, &fire->initial_delay, nullptr));
+  PetscCall(PetscOptionsBool("-tao_fire_local_power", "Power test per node: only the nodes that move uphill restart, the whole system when most nodes do (for objectives with kinks)", "", fire->local_power, &fire->local_power, nullptr));
   PetscCall(PetscOptionsReal("-tao_fire_max_step", "Largest displacement of a node (3 entries) per step", "", fire->max_step, &fire->max_step, nullptr));
   PetscOptionsHeadEnd();
 
@@ -261,8 +309,8 @@ PetscErrorCode TaoView_FIRE(Tao tao, PetscViewer viewer)
   if (!isascii) PetscFunctionReturn(0);
   PetscCall(PetscViewerASCIIPushTab(viewer));
   PetscCall(PetscViewerASCIIPrintf(viewer, "FIRE 2.0: dt_start %g, dt_min %g, dt_max %g, f_inc %g, f_dec %g\n", (double)fire->dt_start, (double)fire->dt_min, (double)fire->dt_max, (double)fire->f_inc, (double)fire->f_dec));
-  PetscCall(PetscViewerASCIIPrintf(viewer, "  alpha_start %g, f_alpha %g, n_delay %" PetscInt_FMT ", n_neg_max %" PetscInt_FMT ", initial_delay %s, max_step %g\n", (double)fire->alpha_start, (double)fire->f_alpha, fire->n_delay, fire->n_neg_max, PetscBools[fire->initial_delay], (double)fire->max_step));
-  PetscCall(PetscViewerASCIIPrintf(viewer, "Last solve: %" PetscInt_FMT " backoffs, %" PetscInt_FMT " displacement-limited steps, final dt %g\n", fire->stats.backoffs, fire->stats.displacement_limited_steps, (double)fire->stats.final_dt));
+  PetscCall(PetscViewerASCIIPrintf(viewer, "  alpha_start %g, f_alpha %g, n_delay %" PetscInt_FMT ", n_neg_max %" PetscInt_FMT ", initial_delay %s, max_step %g, local_power %s\n", (double)fire->alpha_start, (double)fire->f_alpha, fire->n_delay, fire->n_neg_max, PetscBools[fire->initial_delay], (double)fire->max_step, PetscBools[fire->local_power]));
+  PetscCall(PetscViewerASCIIPrintf(viewer, "Last solve: %" PetscInt_FMT " backoffs, %" PetscInt_FMT " single-node restarts, %" PetscInt_FMT " displacement-limited steps, final dt %g\n", fire->stats.backoffs, fire->stats.node_restarts, fire->stats.displacement_limited_steps, (double)fire->stats.final_dt));
   PetscCall(PetscViewerASCIIPopTab(viewer));
   PetscFunctionReturn(0);
 }
@@ -284,7 +332,7 @@ PetscErrorCode TaoCreate_FIRE(Tao tao)
   fire->n_delay       = 20;
   fire->n_neg_max     = 2000;
   fire->initial_delay = PETSC_TRUE;
-  fire->stats         = FireStats{0, 0, fire->dt_start};
+  fire->stats         = FireStats{0, 0, 0, fire->dt_start};
   tao->data           = fire;
 
   tao->ops->setup          = TaoSetUp_FIRE;

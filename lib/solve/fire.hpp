@@ -12,6 +12,7 @@ PetscErrorCode RegisterFireTao();
 // Statistics of the last FIRE solve (for reports).
 struct FireStats {
   PetscInt backoffs;                   // uphill moves (P <= 0): velocity zeroed, half step undone
+  PetscInt node_restarts;              // -tao_fire_local_power: nodes restarted alone
   PetscInt displacement_limited_steps; // steps scaled down to -tao_fire_max_step
   PetscReal final_dt;                  // time step at the end of the solve
 };

@@ -33,6 +33,10 @@ double triangle_area(const Vec3 p[3], Triangle &tr)
 {
   const Vec3 nv = cross(p[0], p[1]) + cross(p[1], p[2]) + cross(p[2], p[0]);
   const double len = norm(nv);
+  if (len == 0) { // a kink of the area (coincident vertices): zero subgradient and curvature
+    tr = Triangle{};
+    return 0;
+  }
   const Vec3 nh = (1.0 / len) * nv;
   double s[3][9], ps[3][9], nx[9], proj[9];
   for (int p1 = 0; p1 < 3; ++p1)

@@ -45,7 +45,9 @@ inline double fan_area_gradient(int n, const Vec3 *u, Vec3 *g)
     const Vec3 e1 = u[i] - c, e2 = u[k] - c, nv = cross(e1, e2);
     const double len = norm(nv);
     a += len;
-    const Vec3 h = (0.5 / len) * nv; // n_hat / 2
+    // n_hat / 2; a fan triangle of exactly zero area (two coincident vertices) is a kink of
+    // the area, and 0 is a valid subgradient there (NaN otherwise).
+    const Vec3 h = len > 0 ? (0.5 / len) * nv : Vec3{};
     const Vec3 gi = cross(e2, h), gk = cross(h, e1);
     g[i] += gi;
     g[k] += gk;

@@ -44,6 +44,16 @@ grep -q "already complete" "$WORK/skip.log" || fail "a finished composite file w
 $COMPARE "$WORK/full.h5" "$WORK/branch.h5" || fail "the run from the pretreated state differs from the run that made it"
 "$RUN" $COMPOSITE -linker_active 0 -output "$WORK/passive.h5" -pretreated_from "$WORK/full.h5" >"$WORK/passive.log" 2>&1 \
   || fail "passive run from a pretreated state failed"
+# The fixed objective of the solver study: no contraction, renewal or reconnection in any stage.
+"$RUN" $COMPOSITE -linker_active 0 -linker_renewal 0 -output "$WORK/frozen.h5" -pretreated_from "$WORK/full.h5" >"$WORK/frozen.log" 2>&1 \
+  || fail "run with a frozen linker set failed"
+/usr/bin/python3 -c "
+import h5py, sys
+s = h5py.File(sys.argv[1])['steps']
+for column in ('new_assignments', 'removed_vanished', 'removed_invalid', 'restarts', 'contraction_updates'):
+    assert (s[column][()] == 0).all(), column + ' is not zero with -linker_active 0 -linker_renewal 0'
+assert len(set(s['N_LS'][()])) == 1, 'the linker number changed'
+" "$WORK/frozen.h5" || fail "-linker_renewal 0 did not freeze the linker set"
 "$RUN" $COMPOSITE -seed 9 -output "$WORK/other-seed.h5" -pretreated_from "$WORK/full.h5" >"$WORK/other-seed.log" 2>&1
 [ $? -ne 0 ] && grep -q "not the finished pretreatment of this realisation" "$WORK/other-seed.log" && [ ! -e "$WORK/other-seed.h5" ] \
   || fail "a pretreated state of another seed was accepted"
