@@ -7,7 +7,9 @@
 #   voided   one centred R = 4.77 cavity, L = 24 (the smallest box the cavity rules allow); same start
 #   solid    1 x R4.77 solid-like active composite, L = 24; start by the paper's protocol (100 t0
 #            pre-relaxation, 600 t0 pretreatment, contraction, FIRE at the paper's criterion)
-#   fluid8   8 x R3 fluid-like active composite, L = 32; same start protocol
+#   fluid8   8 x R3 fluid-like active composite, L = 32; same start protocol, but each stage of the
+#            start ends after 5e4 FIRE iterations (its linkers keep turning over, so contraction
+#            would go on to the 2e6 cap)
 # In the composite increments the objective is fixed (-linker_active false -linker_renewal false:
 # no contraction, renewal or reconnection), so every solver minimises the same function.
 # Every solve is capped (iterations, and a kill after LIMIT seconds); killed and failed runs are listed as such.
@@ -27,7 +29,7 @@ scenes=(
   "intact|-options_file options/intact.opts -box_side 16|$newton_start|"
   "voided|-options_file options/intact.opts -box_side 24 -cavity_count 1 -cavity_radius 4.77|$newton_start|"
   "solid|$composite -options_file options/spheroid-solid.opts -options_file options/cavities-1xR4.77.opts -box_side 24||$fixed"
-  "fluid8|$composite -options_file options/spheroid-fluid.opts -options_file options/cavities-8xR3.opts -box_side 32||$fixed"
+  "fluid8|$composite -options_file options/spheroid-fluid.opts -options_file options/cavities-8xR3.opts -box_side 32|-stage_max_iterations 50000|$fixed"
 )
 solvers=(
   "reference|-options_file options/solver-snewton.opts -tao_gatol 1e-10"
@@ -41,6 +43,7 @@ solvers=(
   "bncg-1e-6|-relax_criterion gradient -tao_type bncg -tao_gatol 1e-6 -tao_max_it 100000"
   "bqnls-1e-6|-relax_criterion gradient -tao_type bqnls -tao_gatol 1e-6 -tao_max_it 100000"
   "nls|-options_file options/solver-newton.opts"
+  "bnls|-relax_criterion gradient -tao_type bnls -tao_gatol 1e-8 -tao_max_it 400"
   "ntr|-options_file options/solver-ntr.opts"
   "snewton-1e-6|-options_file options/solver-snewton.opts -tao_gatol 1e-6"
   "snewton-1e-8|-options_file options/solver-snewton.opts"
@@ -50,9 +53,8 @@ for s in "${scenes[@]}"; do
   IFS='|' read -r scene options start_options increment_options <<<"$s"
   [[ " ${SCENES:-intact voided solid fluid8} " == *" $scene "* ]] || continue
   start="$out/$scene-start.h5"
-  # shellcheck disable=SC2086
-  [ -f "$start" ] || build/app/spherofiber-run $options -shear_gamma_max 0.005 $start_options -output "$start" \
-    >"$out/$scene-start.log" 2>&1
+  # shellcheck disable=SC2086 # (a finished start is skipped, an unfinished one resumes)
+  build/app/spherofiber-run $options -shear_gamma_max 0.005 $start_options -output "$start" >>"$out/$scene-start.log" 2>&1
   for v in "${solvers[@]}"; do
     IFS='|' read -r name solver_options <<<"$v"
     file="$out/$scene-$name.h5"

@@ -50,7 +50,20 @@ PetscErrorCode DoubleWellHessian(Tao, Vec X, Mat H, Mat, void *)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode SolveDoubleWell(const char *options, Vec *solution, ShiftedNewtonStats *stats, TaoConvergedReason *reason)
+// A Hessian no shift up to 1e12 makes positive definite.
+PetscErrorCode HopelessHessian(Tao, Vec, Mat H, Mat, void *)
+{
+  PetscInt n;
+  PetscFunctionBeginUser;
+  PetscCall(MatGetSize(H, &n, nullptr));
+  for (PetscInt i = 0; i < n; ++i) PetscCall(MatSetValue(H, i, i, -1e14, INSERT_VALUES));
+  PetscCall(MatAssemblyBegin(H, MAT_FINAL_ASSEMBLY));
+  PetscCall(MatAssemblyEnd(H, MAT_FINAL_ASSEMBLY));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SolveDoubleWell(const char *options, Vec *solution, ShiftedNewtonStats *stats, TaoConvergedReason *reason,
+                               PetscErrorCode (*hessian)(Tao, Vec, Mat, Mat, void *) = DoubleWellHessian)
 {
   const PetscInt n = 6;
   Mat H;
@@ -68,7 +81,7 @@ PetscErrorCode SolveDoubleWell(const char *options, Vec *solution, ShiftedNewton
   PetscCall(TaoSetType(tao, "snewton"));
   PetscCall(TaoSetSolution(tao, *solution));
   PetscCall(TaoSetObjectiveAndGradient(tao, nullptr, DoubleWell, nullptr));
-  PetscCall(TaoSetHessian(tao, H, H, DoubleWellHessian, nullptr));
+  PetscCall(TaoSetHessian(tao, H, H, hessian, nullptr));
   PetscCall(TaoSetTolerances(tao, 1e-12, 0.0, 0.0));
   PetscCall(TaoSetFromOptions(tao));
   PetscCall(TaoSolve(tao));
@@ -101,6 +114,18 @@ TEST_P(ShiftedNewtonDoubleWell, LeavesTheIndefiniteRegionForTheNearestMinimum)
 INSTANTIATE_TEST_SUITE_P(Globalizations, ShiftedNewtonDoubleWell,
                          ::testing::Values("-tao_snewton_globalization ratio", "-tao_snewton_globalization linesearch",
                                            "-tao_snewton_chord_steps 3"));
+
+TEST(ShiftedNewton, EndsWithAReasonWhenNoShiftMakesTheHessianDefinite)
+{
+  Vec x;
+  ShiftedNewtonStats stats;
+  TaoConvergedReason reason;
+  ASSERT_EQ(SolveDoubleWell("", &x, &stats, &reason, HopelessHessian), 0);
+  EXPECT_EQ(reason, TAO_DIVERGED_LS_FAILURE);
+  EXPECT_TRUE(stats.shift_exhausted);
+  EXPECT_GT(stats.final_shift, 1e12);
+  ASSERT_EQ(VecDestroy(&x), 0);
+}
 
 TEST(ShiftedNewton, RefusesBadParametersByName)
 {

@@ -53,18 +53,23 @@ PetscErrorCode MaxNodeNorm(Vec d, PetscReal *max)
 }
 
 // Shifts the assembled Hessian to H + mu I (it holds H + *applied I) and factors it, raising
-// mu until the factorisation succeeds.
-PetscErrorCode FactorShifted(Tao tao, TaoShiftedNewton *sn, PetscReal *mu, PetscReal *applied)
-{
-  PetscBool definite = PETSC_FALSE;
+// mu until the factorisation succeeds. Past kMaxShift (a Hessian with huge negative curvature,
+// e.g. next to a kink of the objective, or a rejection cascade) it gives up: *definite false.
+constexpr PetscReal kMaxShift = 1e12;
 
+PetscErrorCode FactorShifted(Tao tao, TaoShiftedNewton *sn, PetscReal *mu, PetscReal *applied, PetscBool *definite)
+{
   PetscFunctionBegin;
-  while (!definite) {
-    PetscCheck(*mu <= 1e12, PetscObjectComm((PetscObject)tao), PETSC_ERR_NOT_CONVERGED, "snewton: H + mu I is not positive definite even for mu = %g", (double)*mu);
+  *definite = PETSC_FALSE;
+  while (!*definite && *mu <= kMaxShift) {
     PetscCall(MatShift(tao->hessian, *mu - *applied));
     *applied = *mu;
-    PetscCall(sn->cholesky->factor(tao->hessian, &definite));
-    if (!definite) *mu *= sn->shift_grow;
+    PetscCall(sn->cholesky->factor(tao->hessian, definite));
+    if (!*definite) *mu *= sn->shift_grow;
+  }
+  if (!*definite) {
+    sn->stats.shift_exhausted = PETSC_TRUE;
+    PetscCall(PetscInfo(tao, "snewton: H + mu I is not positive definite even for mu = %g\n", (double)*mu));
   }
   PetscFunctionReturn(0);
 }
@@ -131,7 +136,9 @@ PetscErrorCode RatioIteration(Tao tao, TaoShiftedNewton *sn, PetscReal *mu, Pets
   *accepted = PETSC_FALSE;
   for (PetscInt r = 0; r <= sn->max_rejections && !*accepted; ++r) {
     PetscReal scale, pred = 0, f_new, g_new;
-    PetscCall(FactorShifted(tao, sn, mu, &applied));
+    PetscBool definite;
+    PetscCall(FactorShifted(tao, sn, mu, &applied, &definite));
+    if (!definite) break;
     PetscCall(Direction(tao, sn, &scale));
     PetscCall(PredictedDecrease(tao, sn, *mu, &pred));
     PetscCall(VecWAXPY(sn->trial, 1.0, tao->stepdirection, tao->solution));
@@ -167,7 +174,9 @@ PetscErrorCode LineSearchIteration(Tao tao, TaoShiftedNewton *sn, PetscReal *mu,
   for (PetscInt r = 0; r <= sn->max_rejections && !*accepted; ++r) {
     PetscReal scale, f_new, g_new;
     PetscScalar gd;
-    PetscCall(FactorShifted(tao, sn, mu, &applied));
+    PetscBool definite;
+    PetscCall(FactorShifted(tao, sn, mu, &applied, &definite));
+    if (!definite) break;
     PetscCall(Direction(tao, sn, &scale));
     PetscCall(VecDot(tao->gradient, tao->stepdirection, &gd));
     for (PetscReal alpha = 1.0; alpha > 1e-9 && !*accepted; alpha *= 0.5) {
@@ -226,8 +235,8 @@ PetscErrorCode TaoSolve_ShiftedNewton(Tao tao)
     PetscBool accepted;
     if (sn->globalization == Globalization::Ratio) PetscCall(RatioIteration(tao, sn, &mu, &grow, &f, &gnorm, &accepted));
     else PetscCall(LineSearchIteration(tao, sn, &mu, &f, &gnorm, &accepted));
-    if (!accepted) {
-      PetscCall(PetscInfo(tao, "snewton: %" PetscInt_FMT " consecutive rejected steps\n", sn->max_rejections + 1));
+    if (!accepted) { // no shift makes H + mu I definite, or every trial step was rejected
+      if (!sn->stats.shift_exhausted) PetscCall(PetscInfo(tao, "snewton: %" PetscInt_FMT " consecutive rejected steps\n", sn->max_rejections + 1));
       tao->reason = TAO_DIVERGED_LS_FAILURE;
       break;
     }

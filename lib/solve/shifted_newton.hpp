@@ -17,6 +17,7 @@ struct ShiftedNewtonStats {
   PetscInt indefinite = 0;            // of them, failed because H + mu I was not positive definite
   PetscInt rejected_steps = 0;        // trial points that did not lower the energy enough
   PetscReal final_shift = 0;          // mu at the end of the solve
+  PetscBool shift_exhausted = PETSC_FALSE; // ended DIVERGED_LS_FAILURE: no mu <= 1e12 made H + mu I definite
 };
 
 // Statistics of the last TaoSolve; errors if the Tao is not of type "snewton".
