@@ -12,9 +12,11 @@
 #            would go on to the 2e6 cap)
 # In the composite increments the objective is fixed (-linker_active false -linker_renewal false:
 # no contraction, renewal or reconnection), so every solver minimises the same function.
+# fire-* is the literal FIRE 2.0 (global power test), fire-local-* FIRE with the per-node test.
 # Every solve is capped (iterations, and a kill after LIMIT seconds); killed and failed runs are listed as such.
 # Writes docs/work-precision.md and docs/figures/work-precision.{png,pdf}. Resumable.
-# Usage: [SCENES="intact voided solid fluid8"] [LIMIT=900] jobs/work-precision.sh [output-dir=runs/work-precision]
+# Usage: [SCENES="intact voided solid fluid8"] [SOLVERS="fire-paper lmvm-1e-6 ..."] [LIMIT=900]
+#        jobs/work-precision.sh [output-dir=runs/work-precision]
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 cd "$top"
@@ -33,12 +35,12 @@ scenes=(
 )
 solvers=(
   "reference|-options_file options/solver-snewton.opts -tao_gatol 1e-10"
-  "fire-paper|"
-  "fire-1e-4|-relax_criterion gradient -tao_gatol 1e-4 -tao_max_it 200000"
-  "fire-1e-5|-relax_criterion gradient -tao_gatol 1e-5 -tao_max_it 200000"
-  "fire-1e-6|-relax_criterion gradient -tao_gatol 1e-6 -tao_max_it 200000"
-  "fire-local-paper|-tao_fire_local_power"
-  "fire-local-1e-6|-tao_fire_local_power -relax_criterion gradient -tao_gatol 1e-6 -tao_max_it 200000"
+  "fire-paper|-tao_fire_local_power 0"
+  "fire-1e-4|-tao_fire_local_power 0 -relax_criterion gradient -tao_gatol 1e-4 -tao_max_it 200000"
+  "fire-1e-5|-tao_fire_local_power 0 -relax_criterion gradient -tao_gatol 1e-5 -tao_max_it 200000"
+  "fire-1e-6|-tao_fire_local_power 0 -relax_criterion gradient -tao_gatol 1e-6 -tao_max_it 200000"
+  "fire-local-paper|-tao_fire_local_power 1"
+  "fire-local-1e-6|-tao_fire_local_power 1 -relax_criterion gradient -tao_gatol 1e-6 -tao_max_it 200000"
   "lmvm-1e-6|-relax_criterion gradient -tao_type lmvm -tao_gatol 1e-6 -tao_max_it 100000"
   "bncg-1e-6|-relax_criterion gradient -tao_type bncg -tao_gatol 1e-6 -tao_max_it 100000"
   "bqnls-1e-6|-relax_criterion gradient -tao_type bqnls -tao_gatol 1e-6 -tao_max_it 100000"
@@ -57,6 +59,7 @@ for s in "${scenes[@]}"; do
   build/app/spherofiber-run $options -shear_gamma_max 0.005 $start_options -output "$start" >>"$out/$scene-start.log" 2>&1
   for v in "${solvers[@]}"; do
     IFS='|' read -r name solver_options <<<"$v"
+    [ -z "${SOLVERS:-}" ] || [[ " $SOLVERS " == *" $name "* ]] || continue
     file="$out/$scene-$name.h5"
     [ -f "$file" ] || [ -f "$file.killed" ] || [ -f "$file.failed" ] && continue
     # The stored state, marked unfinished: the run resumes from it and relaxes one increment.
