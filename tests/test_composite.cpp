@@ -11,15 +11,12 @@
 
 #include <cmath>
 #include <set>
-#include <string>
 
 #include "core/rng.hpp"
 
 #include "interface/linker_renewal.hpp"
 #include "reconnection_fixtures.hpp"
 #include "scene/spheroid_scene.hpp"
-#include "solve/fire.hpp"
-#include "solve/relaxer.hpp"
 #include "tissue/reconnection_edit.hpp"
 
 namespace {
@@ -158,48 +155,6 @@ TEST(Composite, ScenesCarryOnlyWhatTheyNeed)
   int free_fiber = 0;
   for (int node : composite.energy().layout().node_of_dof) free_fiber += node < composite.vertex_offset();
   EXPECT_EQ(composite.energy().layout().num_blocks(), free_fiber + composite.mesh.num_vertices) << "every vertex is free";
-}
-
-// Whether the relaxer's FIRE uses the per-node power test.
-PetscErrorCode fire_power_test_is_local(Energy &energy, const RelaxSpec &relax, bool *local)
-{
-  PetscBool on;
-  PetscFunctionBeginUser;
-  Relaxer relaxer(energy, relax);
-  PetscCall(relaxer.setup());
-  PetscCall(TaoFireGetLocalPower(relaxer.tao(), &on));
-  *local = on;
-  PetscFunctionReturn(0);
-}
-
-// A vertex model makes the objective kinked (collapsed edges, docs/fire.md): scenes with
-// spheroids default to FIRE's per-node power test, networks keep the global one, and the
-// option overrides either.
-TEST(Composite, FireUsesThePerNodePowerTestWhereTheObjectiveHasKinks)
-{
-  SceneSpec parsed;
-  ASSERT_EQ(PetscOptionsInsertString(nullptr, "-spheroids"), 0);
-  ASSERT_EQ(parse_scene_spec(PETSC_COMM_SELF, &parsed), 0);
-  ASSERT_EQ(PetscOptionsClear(nullptr), 0);
-  EXPECT_TRUE(parsed.relax.kinked);
-  SceneSpec plain;
-  ASSERT_EQ(parse_scene_spec(PETSC_COMM_SELF, &plain), 0);
-  EXPECT_FALSE(plain.relax.kinked);
-
-  SceneSpec spec = small_spec(true);
-  spec.relax.kinked = true;
-  SpheroidScene composite = build_spheroid_scene(spec, 4);
-  bool local = false;
-  ASSERT_EQ(fire_power_test_is_local(composite.energy(), spec.relax, &local), 0);
-  EXPECT_TRUE(local);
-  ASSERT_EQ(PetscOptionsInsertString(nullptr, "-tao_fire_local_power 0"), 0);
-  ASSERT_EQ(fire_power_test_is_local(composite.energy(), spec.relax, &local), 0);
-  ASSERT_EQ(PetscOptionsClear(nullptr), 0);
-  EXPECT_FALSE(local);
-
-  FiberScene intact = build_fiber_scene(small_spec(false), 4);
-  ASSERT_EQ(fire_power_test_is_local(*intact.energy, small_spec(false).relax, &local), 0);
-  EXPECT_FALSE(local);
 }
 
 TEST(Composite, InitialLinkersObeyTheAssignmentRules)

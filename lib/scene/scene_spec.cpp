@@ -158,7 +158,6 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscCall(PetscOptionsInt("-linker_target", "Target linker number N_LS^tar (0: 80 per R = 4.77 spheroid surface area)", "", target, &target, nullptr));
   PetscOptionsEnd();
   sph.enabled = spheroids;
-  s->relax.kinked = sph.enabled;
   sph.reconnect_interval = static_cast<int>(rec_interval);
   sph.fire_reconnect_interval = static_cast<int>(fire_rec);
   sph.renewal_interval = static_cast<int>(renewal);

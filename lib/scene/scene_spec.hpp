@@ -48,9 +48,6 @@ struct RelaxSpec {
   double force_sq_atol = 1e-10; // force criterion: sum of squared forces below this
   int min_iterations = 0;     // no criterion is tested before this many iterations
   bool certify = false;       // after each solve, bound lambda_min of the Hessian (a minimum?)
-  // The objective has kinks (vertex-model terms: collapsed cell edges), so FIRE's power test
-  // defaults to per node (-tao_fire_local_power; docs/fire.md). Set for scenes with spheroids.
-  bool kinked = false;
 };
 
 // Fixed-topology spring-network inclusion filling each cavity (toy control).

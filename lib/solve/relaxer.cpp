@@ -55,7 +55,6 @@ PetscErrorCode Relaxer::setup()
   PetscCall(energy_.create_vector(&x_));
   PetscCall(VecDuplicate(x_, &g_));
   PetscCall(create_tao(nullptr, "fire", &tao_));
-  PetscCall(TaoFireSetLocalPower(tao_, spec_.kinked ? PETSC_TRUE : PETSC_FALSE)); // the default; options override
   // Defaults before options: the energy and force criteria impose no TAO tolerance (the
   // paper's rules are tested in convergence_test); the gradient criterion uses an absolute one only (TAO's relative grtol would
   // stop early on a badly scaled start). Iteration caps end hopeless solves with a reason.
