@@ -123,7 +123,9 @@ PetscErrorCode Finish(Tao *tao, Vec *x, Outcome *out)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode SolveQuadratic(Problem *p, Outcome *out)
+// FIRE on problem p from x = 0 with the options database as it is (gatol 1e-10), at most max_it
+// iterations if given.
+PetscErrorCode SolveQuadratic(Problem *p, Outcome *out, PetscInt max_it = -1)
 {
   Vec x;
   Tao tao = nullptr;
@@ -132,6 +134,7 @@ PetscErrorCode SolveQuadratic(Problem *p, Outcome *out)
   PetscCall(CreateFire(p, std::vector<PetscReal>(p->k.size(), 0.0), &x, &tao));
   PetscCall(TaoSetFromOptions(tao));
   PetscCall(TaoSetTolerances(tao, 1e-10, PETSC_DEFAULT, PETSC_DEFAULT));
+  if (max_it > 0) PetscCall(TaoSetMaximumIterations(tao, max_it));
   PetscCall(TaoSolve(tao));
   PetscCall(Finish(&tao, &x, out));
   PetscFunctionReturn(0);
@@ -146,24 +149,17 @@ TEST(Fire, MinimisesAnisotropicQuadratic)
   for (size_t i = 0; i < p.c.size(); ++i) EXPECT_NEAR(out.x[i], p.c[i], 1e-9) << "entry " << i;
 }
 
-// The quadratic with a cone on node 0 from x = 0, at most 20000 iterations; |grad f| stays ~1
-// at the kink, so the solve ends at the cap or by the uphill-step limit.
+// The quadratic with a cone on node 0; |grad f| stays ~1 at the kink, so the solve ends at the
+// cap or by the uphill-step limit.
 PetscErrorCode SolveKinked(PetscBool local_power, Outcome *out)
 {
   Problem p = Quadratic(30);
-  Vec x;
-  Tao tao = nullptr;
 
   PetscFunctionBegin;
   p.cone = 1.0;
-  PetscCall(CreateFire(&p, std::vector<PetscReal>(30, 0.0), &x, &tao));
   PetscCall(PetscOptionsSetValue(nullptr, "-tao_fire_local_power", local_power ? "1" : "0"));
-  PetscCall(TaoSetFromOptions(tao));
+  PetscCall(SolveQuadratic(&p, out, 20000));
   PetscCall(PetscOptionsClearValue(nullptr, "-tao_fire_local_power"));
-  PetscCall(TaoSetTolerances(tao, 1e-10, PETSC_DEFAULT, PETSC_DEFAULT));
-  PetscCall(TaoSetMaximumIterations(tao, 20000));
-  PetscCall(TaoSolve(tao));
-  PetscCall(Finish(&tao, &x, out));
   PetscFunctionReturn(0);
 }
 
@@ -229,14 +225,10 @@ TEST(Fire, StopsAtIterationCap)
 PetscErrorCode SolveWithNaN(Outcome *out)
 {
   Problem p = Quadratic(30);
-  Vec x;
-  Tao tao = nullptr;
 
   PetscFunctionBegin;
   p.nan_from = 5;
-  PetscCall(CreateFire(&p, std::vector<PetscReal>(30, 0.0), &x, &tao));
-  PetscCall(TaoSolve(tao));
-  PetscCall(Finish(&tao, &x, out));
+  PetscCall(SolveQuadratic(&p, out));
   PetscFunctionReturn(0);
 }
 
