@@ -6,7 +6,8 @@
 #   intact   the network, L = 16; start relaxed by shifted Newton to 1e-8 (certified minimum)
 #   voided   one centred R = 4.77 cavity, L = 24 (the smallest box the cavity rules allow); same start
 #   solid    1 x R4.77 solid-like active composite, L = 24; start by the paper's protocol (100 t0
-#            pre-relaxation, 600 t0 pretreatment, contraction, FIRE at the paper's criterion)
+#            pre-relaxation, 600 t0 pretreatment, contraction, the literal FIRE 2.0 at the paper's
+#            criterion)
 #   fluid8   8 x R3 fluid-like active composite, L = 32; same start protocol, but each stage of the
 #            start ends after 5e4 FIRE iterations (its linkers keep turning over, so contraction
 #            would go on to the 2e6 cap)
@@ -30,8 +31,8 @@ newton_start="-options_file options/solver-snewton.opts -relax_certify"
 scenes=(
   "intact|-options_file options/intact.opts -box_side 16|$newton_start|"
   "voided|-options_file options/intact.opts -box_side 24 -cavity_count 1 -cavity_radius 4.77|$newton_start|"
-  "solid|$composite -options_file options/spheroid-solid.opts -options_file options/cavities-1xR4.77.opts -box_side 24||$fixed"
-  "fluid8|$composite -options_file options/spheroid-fluid.opts -options_file options/cavities-8xR3.opts -box_side 32|-stage_max_iterations 50000|$fixed"
+  "solid|$composite -options_file options/spheroid-solid.opts -options_file options/cavities-1xR4.77.opts -box_side 24|-tao_fire_local_power 0|$fixed"
+  "fluid8|$composite -options_file options/spheroid-fluid.opts -options_file options/cavities-8xR3.opts -box_side 32|-tao_fire_local_power 0 -stage_max_iterations 50000|$fixed"
 )
 solvers=(
   "reference|-options_file options/solver-snewton.opts -tao_gatol 1e-10"

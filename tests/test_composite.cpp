@@ -17,6 +17,8 @@
 #include "interface/linker_renewal.hpp"
 #include "reconnection_fixtures.hpp"
 #include "scene/spheroid_scene.hpp"
+#include "solve/fire.hpp"
+#include "solve/relaxer.hpp"
 #include "tissue/reconnection_edit.hpp"
 
 namespace {
@@ -155,6 +157,42 @@ TEST(Composite, ScenesCarryOnlyWhatTheyNeed)
   int free_fiber = 0;
   for (int node : composite.energy().layout().node_of_dof) free_fiber += node < composite.vertex_offset();
   EXPECT_EQ(composite.energy().layout().num_blocks(), free_fiber + composite.mesh.num_vertices) << "every vertex is free";
+}
+
+// Whether the relaxer's FIRE uses the per-node power test.
+PetscErrorCode fire_power_test_is_local(Energy &energy, const RelaxSpec &relax, bool *local)
+{
+  PetscBool on;
+  PetscFunctionBeginUser;
+  Relaxer relaxer(energy, relax);
+  PetscCall(relaxer.setup());
+  PetscCall(TaoFireGetLocalPower(relaxer.tao(), &on));
+  *local = on;
+  PetscFunctionReturn(0);
+}
+
+// -relax_fire_local_power (a scene option) sets the default of FIRE's power test;
+// -tao_fire_local_power overrides it.
+TEST(Composite, SceneOptionSetsTheDefaultOfFiresPowerTest)
+{
+  SceneSpec parsed;
+  ASSERT_EQ(PetscOptionsInsertString(nullptr, "-relax_fire_local_power"), 0);
+  ASSERT_EQ(parse_scene_spec(PETSC_COMM_SELF, &parsed), 0);
+  ASSERT_EQ(PetscOptionsClear(nullptr), 0);
+  EXPECT_TRUE(parsed.relax.fire_local_power);
+
+  FiberScene scene = build_fiber_scene(small_spec(false), 4);
+  RelaxSpec relax = small_spec(false).relax;
+  bool local = true;
+  ASSERT_EQ(fire_power_test_is_local(*scene.energy, relax, &local), 0);
+  EXPECT_FALSE(local) << "the literal FIRE 2.0 by default";
+  relax.fire_local_power = true;
+  ASSERT_EQ(fire_power_test_is_local(*scene.energy, relax, &local), 0);
+  EXPECT_TRUE(local);
+  ASSERT_EQ(PetscOptionsInsertString(nullptr, "-tao_fire_local_power 0"), 0);
+  ASSERT_EQ(fire_power_test_is_local(*scene.energy, relax, &local), 0);
+  ASSERT_EQ(PetscOptionsClear(nullptr), 0);
+  EXPECT_FALSE(local) << "the TAO option overrides the scene's default";
 }
 
 TEST(Composite, InitialLinkersObeyTheAssignmentRules)

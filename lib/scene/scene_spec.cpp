@@ -119,6 +119,9 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscBool certify = s->relax.certify ? PETSC_TRUE : PETSC_FALSE;
   PetscCall(PetscOptionsBool("-relax_certify", "After each solve, find the smallest eps in 1e-10, 1e-9, ... with H + eps I positive definite (CHOLMOD): lambda_min(H) > -eps, column curvature_bound", "", certify, &certify, nullptr));
   s->relax.certify = certify;
+  PetscBool local_power = s->relax.fire_local_power ? PETSC_TRUE : PETSC_FALSE;
+  PetscCall(PetscOptionsBool("-relax_fire_local_power", "The scene's default of FIRE's -tao_fire_local_power (power test per node; for kinked vertex-model objectives); unlike the TAO option it is never unused under another solver", "", local_power, &local_power, nullptr));
+  s->relax.fire_local_power = local_power;
   PetscCall(PetscOptionsReal("-relax_force_sq_atol", "Force criterion: sum of squared force components over free nodes below this", "", s->relax.force_sq_atol, &s->relax.force_sq_atol, nullptr));
   PetscCall(PetscOptionsInt("-relax_min_iterations", "No stopping rule is tested before this many iterations", "", min_its, &min_its, nullptr));
 

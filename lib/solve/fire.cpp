@@ -364,14 +364,47 @@ PetscErrorCode TaoFireSetObjectiveUnchanged(Tao tao)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode TaoFireGetStats(Tao tao, FireStats *stats)
+namespace {
+// The Tao as FIRE's data; errors (naming the function) if it is of another type.
+PetscErrorCode FireData(Tao tao, const char *function, TaoFire **fire)
 {
   PetscBool isfire;
 
   PetscFunctionBegin;
   PetscCall(PetscObjectTypeCompare((PetscObject)tao, kFireType, &isfire));
-  PetscCheck(isfire, PetscObjectComm((PetscObject)tao), PETSC_ERR_ARG_WRONG, "TaoFireGetStats() needs a Tao of type fire, not %s", ((PetscObject)tao)->type_name ? ((PetscObject)tao)->type_name : "(type not set)");
-  *stats = static_cast<const TaoFire *>(tao->data)->stats;
+  PetscCheck(isfire, PetscObjectComm((PetscObject)tao), PETSC_ERR_ARG_WRONG, "%s() needs a Tao of type fire, not %s", function, ((PetscObject)tao)->type_name ? ((PetscObject)tao)->type_name : "(type not set)");
+  *fire = static_cast<TaoFire *>(tao->data);
+  PetscFunctionReturn(0);
+}
+} // namespace
+
+PetscErrorCode TaoFireSetLocalPower(Tao tao, PetscBool local_power)
+{
+  PetscBool isfire;
+
+  PetscFunctionBegin;
+  PetscCall(PetscObjectTypeCompare((PetscObject)tao, kFireType, &isfire));
+  if (isfire) static_cast<TaoFire *>(tao->data)->local_power = local_power;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode TaoFireGetLocalPower(Tao tao, PetscBool *local_power)
+{
+  TaoFire *fire;
+
+  PetscFunctionBegin;
+  PetscCall(FireData(tao, "TaoFireGetLocalPower", &fire));
+  *local_power = fire->local_power;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode TaoFireGetStats(Tao tao, FireStats *stats)
+{
+  TaoFire *fire;
+
+  PetscFunctionBegin;
+  PetscCall(FireData(tao, "TaoFireGetStats", &fire));
+  *stats = fire->stats;
   PetscFunctionReturn(0);
 }
 

@@ -21,6 +21,11 @@ struct FireStats {
 // its re-evaluation after the hook. No effect on other types.
 PetscErrorCode TaoFireSetObjectiveUnchanged(Tao tao);
 
+// The default of -tao_fire_local_power (call before TaoSetFromOptions). No effect on other types.
+PetscErrorCode TaoFireSetLocalPower(Tao tao, PetscBool local_power);
+// Whether the power test is per node; errors if the Tao is not of type "fire".
+PetscErrorCode TaoFireGetLocalPower(Tao tao, PetscBool *local_power);
+
 // Statistics of the last TaoSolve; errors if the Tao is not of type "fire".
 PetscErrorCode TaoFireGetStats(Tao tao, FireStats *stats);
 

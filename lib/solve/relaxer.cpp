@@ -55,6 +55,7 @@ PetscErrorCode Relaxer::setup()
   PetscCall(energy_.create_vector(&x_));
   PetscCall(VecDuplicate(x_, &g_));
   PetscCall(create_tao(nullptr, "fire", &tao_));
+  PetscCall(TaoFireSetLocalPower(tao_, spec_.fire_local_power ? PETSC_TRUE : PETSC_FALSE)); // the default; -tao_fire_local_power overrides
   // Defaults before options: the energy and force criteria impose no TAO tolerance (the
   // paper's rules are tested in convergence_test); the gradient criterion uses an absolute one only (TAO's relative grtol would
   // stop early on a badly scaled start). Iteration caps end hopeless solves with a reason.
