@@ -19,8 +19,8 @@ REASONS = {3: "CONVERGED_GATOL", 4: "CONVERGED_GRTOL", 5: "CONVERGED_GTTOL", 6: 
            -5: "DIVERGED_MAXFCN", -6: "DIVERGED_LS_FAILURE", -7: "DIVERGED_TR_REDUCTION", -8: "DIVERGED_USER"}  # PETSc 3.18
 SCENES = {"intact": "intact network, L = 16; start relaxed by shifted Newton to 1e-8 (certified minimum)",
           "voided": "voided network, one centred R = 4.77 cavity, L = 24; start as intact",
-          "solid": "1 × R4.77 solid-like active composite, L = 24; start by the paper's protocol with FIRE",
-          "fluid8": "8 × R3 fluid-like active composite, L = 32; start by the paper's protocol with FIRE"}
+          "solid": "1 × R4.77 solid-like active composite, L = 24; start by the paper's protocol with the literal FIRE 2.0",
+          "fluid8": "8 × R3 fluid-like active composite, L = 32; start by the paper's protocol with the literal FIRE 2.0"}
 FLOOR = 1e-12  # errors below this are drawn on it
 SMOOTH = 1e-6  # a reference gradient norm below this: the increment converges in the gradient
 
