@@ -81,7 +81,8 @@ def relative(value, reference):
 
 def main():
     run_dir, plot = sys.argv[1], sys.argv[2]
-    scenes = [s for s in SCENES if scene_runs(run_dir, s)[0]]
+    found = {s: scene_runs(run_dir, s) for s in SCENES}  # each file read once
+    scenes = [s for s in SCENES if found[s][0]]
     fig, axes = plt.subplots(2, len(scenes), figsize=(5.0 * len(scenes), 8.0), squeeze=False)
     print("# Work-precision of one strain increment\n")
     print("Regenerate with `jobs/work-precision.sh`. From one stored state at γ = 0.005, each solver relaxes the "
@@ -93,7 +94,7 @@ def main():
           "other core ran other work). A run killed at the job's time limit is listed as such. A scene appears once "
           "its runs exist.\n")
     for column, scene in enumerate(scenes):
-        runs, ended = scene_runs(run_dir, scene)
+        runs, ended = found[scene]
         ref_name = reference_run(runs)
         ref = runs[ref_name]
         print(f"## {scene}: {SCENES[scene]}\n")
