@@ -16,14 +16,17 @@
 #include "tissue/voronoi_tissue.hpp"
 
 static const char help[] =
-  "spherofiber-spheroid: overdamped relaxation of a standalone Voronoi spheroid (vertex model,\n"
-  "K_V = 10, K_A = 1, Gamma = 1, V0 = 1) with I->H / H->I reconnections (docs/reconnections.md).\n"
+  "spherofiber-spheroid: overdamped relaxation of a standalone Voronoi spheroid, or of a periodic\n"
+  "bulk tissue (-bulk_side L), in the vertex model\n"
+  "(K_V = 10, K_A = 1, Gamma = 1, V0 = 1) with I->H / H->I reconnections (docs/reconnections.md).\n"
   "Usage: spherofiber-spheroid -spheroid_radius 4.77 -spheroid_s0 5.0 -spheroid_time 600 -seed 1 -output run.h5\n"
   "Every option not used by the run is an error.\n\n";
 
 namespace {
 
 struct Options {
+  double bulk_side = 0; // > 0: a periodic bulk tissue of side L instead of a spheroid
+  bool radius_set = false;
   double radius = 4.77, s0 = 5.0, time = 600, record = 1.0, dt = 0.005;
   double k_v = 10, k_a = 1, gamma = 1;
   std::uint64_t seed = 1;
@@ -45,12 +48,13 @@ template <class T> void require(bool ok, const char *option, T value, const char
 PetscErrorCode parse(Options *o)
 {
   PetscInt seed = static_cast<PetscInt>(o->seed), interval = o->interval;
-  PetscBool progress = o->progress ? PETSC_TRUE : PETSC_FALSE, set = PETSC_FALSE, use_ts = o->use_ts ? PETSC_TRUE : PETSC_FALSE;
+  PetscBool radius_set = PETSC_FALSE, progress = o->progress ? PETSC_TRUE : PETSC_FALSE, set = PETSC_FALSE, use_ts = o->use_ts ? PETSC_TRUE : PETSC_FALSE;
   char output[PETSC_MAX_PATH_LEN] = "";
   sf::ReconnectionSpec &r = o->reconnection;
   PetscFunctionBeginUser;
   PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "standalone spheroid options", "spherofiber");
-  PetscCall(PetscOptionsReal("-spheroid_radius", "Spheroid radius R (cells within R of the centre are kept)", "", o->radius, &o->radius, nullptr));
+  PetscCall(PetscOptionsReal("-spheroid_radius", "Spheroid radius R (cells within R of the centre are kept)", "", o->radius, &o->radius, &radius_set));
+  PetscCall(PetscOptionsReal("-bulk_side", "Instead of a spheroid, a bulk tissue periodic in x, y, z: a cube of side L with L^3 cells (L >= 5)", "", o->bulk_side, &o->bulk_side, nullptr));
   PetscCall(PetscOptionsReal("-spheroid_s0", "Target shape index s0 (5.0 solid-like, 5.8 fluid-like)", "", o->s0, &o->s0, nullptr));
   PetscCall(PetscOptionsReal("-spheroid_kv", "Volume stiffness K_V", "", o->k_v, &o->k_v, nullptr));
   PetscCall(PetscOptionsReal("-spheroid_ka", "Area stiffness K_A", "", o->k_a, &o->k_a, nullptr));
@@ -67,6 +71,7 @@ PetscErrorCode parse(Options *o)
   PetscCall(PetscOptionsString("-output", "HDF5 output file", "", output, output, sizeof output, &set));
   PetscOptionsEnd();
   require(seed >= 0, "-seed", seed, "must be non-negative");
+  o->radius_set = radius_set;
   o->seed = static_cast<std::uint64_t>(seed);
   o->interval = static_cast<int>(interval);
   o->progress = progress;
@@ -77,6 +82,8 @@ PetscErrorCode parse(Options *o)
 
 void validate(const Options &o)
 {
+  require(o.bulk_side == 0 || o.bulk_side >= 5, "-bulk_side", o.bulk_side, "must be 0 (a spheroid) or at least 5");
+  require(o.bulk_side == 0 || !o.radius_set, "-spheroid_radius", o.radius, "has no meaning for a bulk tissue (-bulk_side)");
   require(o.radius > 0 && o.radius <= 12, "-spheroid_radius", o.radius, "must lie in (0, 12] (the spheroid must fit the L = 32 box)");
   require(o.s0 > 0, "-spheroid_s0", o.s0, "must be positive");
   require(o.time > 0, "-spheroid_time", o.time, "must be positive");
@@ -145,7 +152,7 @@ void write_output(const Options &o, const std::vector<sf::TissueSample> &series,
   column("polygons", [](const sf::TissueSample &s) { return s.polygons; });
   column("vertices", [](const sf::TissueSample &s) { return s.vertices; });
   const std::pair<const char *, double> real_attributes[] = {
-    {"radius", o.radius}, {"s0", o.s0}, {"k_v", o.k_v}, {"k_a", o.k_a}, {"gamma", o.gamma}, {"dt", o.dt},
+    {"radius", o.bulk_side > 0 ? 0.0 : o.radius}, {"bulk_side", o.bulk_side}, {"s0", o.s0}, {"k_v", o.k_v}, {"k_a", o.k_a}, {"gamma", o.gamma}, {"dt", o.dt},
     {"reconnect_threshold", o.reconnection.threshold}, {"reconnect_new_length_factor", o.reconnection.new_length_factor},
     {"max_energy_increase", stats.max_energy_increase}, {"step_seconds", stats.step_seconds / std::max(1L, stats.steps)},
     {"evaluation_seconds", evaluation_seconds}, {"sweep_seconds", stats.sweep_seconds},
@@ -187,13 +194,17 @@ PetscErrorCode run()
   spec.reconnection = o.reconnection;
   sf::Reconnector reconnector(spec.reconnection);
 
-  const sf::Box box;
-  sf::VoronoiTissue tissue = sf::build_voronoi_tissue(box, {{{0, 0, 0}, o.radius}}, o.seed);
+  sf::Box box;
+  if (o.bulk_side > 0) {
+    box.L = o.bulk_side;
+    box.periodic_z = true;
+  }
+  sf::VoronoiTissue tissue = o.bulk_side > 0 ? sf::build_periodic_bulk_tissue(box, o.seed) : sf::build_voronoi_tissue(box, {{{0, 0, 0}, o.radius}}, o.seed);
   const sf::SurfaceMergeStats merge = sf::merge_exterior_patches(tissue.mesh, tissue.positions);
   double evaluation_seconds;
   PetscCall(time_evaluation(*sf::make_tissue_energy(box, tissue.mesh, spec.mechanics, tissue.positions), &evaluation_seconds));
-  PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%s] R = %g, s0 = %g, seed %llu: %d cells, %d polygons, %d vertices (%d surface patches merged); energy+gradient %.3f ms\n",
-                        o.output.c_str(), o.radius, o.s0, static_cast<unsigned long long>(o.seed), tissue.mesh.num_cells(),
+  PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%s] %s = %g, s0 = %g, seed %llu: %d cells, %d polygons, %d vertices (%d surface patches merged); energy+gradient %.3f ms\n",
+                        o.output.c_str(), o.bulk_side > 0 ? "periodic bulk, L" : "R", o.bulk_side > 0 ? o.bulk_side : o.radius, o.s0, static_cast<unsigned long long>(o.seed), tissue.mesh.num_cells(),
                         tissue.mesh.num_polygons(), tissue.mesh.num_vertices, merge.patches, 1e3 * evaluation_seconds));
   auto print = [&](const sf::TissueSample &s) -> PetscErrorCode {
     PetscFunctionBeginUser;

@@ -1,6 +1,7 @@
 // Voronoi spheroid generation: cell counts against (4/3) pi R^3, the Poisson-Voronoi bulk value
 // of 15.54 faces per cell, valid meshes with 4 cells per inner vertex and 3 per inner edge,
-// positive cell volumes of mean 1, several spheroids, input errors, determinism.
+// positive cell volumes of mean 1, several spheroids, input errors, determinism; the periodic
+// bulk tissue.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -58,6 +59,31 @@ TEST(TissueGeneration, BulkFacesPerCellIsPoissonVoronoi)
   EXPECT_NEAR(spheroid_f, 15.54, 0.4);
 }
 
+// Number of distinct cells around each vertex, and of polygons along each edge.
+std::vector<int> cells_per_vertex(const VertexMesh &m)
+{
+  std::vector<std::vector<int>> vertex_cells(m.num_vertices);
+  for (int c = 0; c < m.num_cells(); ++c)
+    for (int i = m.cell_offsets[c]; i < m.cell_offsets[c + 1]; ++i) {
+      const int p = m.cell_polygons[i];
+      for (int k = 0; k < m.polygon_size(p); ++k) vertex_cells[m.polygon_loop(p)[k]].push_back(c);
+    }
+  std::vector<int> counts;
+  for (auto &cells : vertex_cells) {
+    std::sort(cells.begin(), cells.end());
+    counts.push_back(static_cast<int>(std::unique(cells.begin(), cells.end()) - cells.begin()));
+  }
+  return counts;
+}
+
+std::vector<int> polygons_per_edge(const VertexMesh &m)
+{
+  std::vector<int> counts(m.edges.size(), 0);
+  for (int p = 0; p < m.num_polygons(); ++p)
+    for (int k = 0; k < m.polygon_size(p); ++k) ++counts[m.polygon_edges[m.polygon_offsets[p] + k]];
+  return counts;
+}
+
 TEST(TissueGeneration, InnerVerticesAreInFourCellsAndInnerEdgesInThree)
 {
   const VoronoiTissue t = build_voronoi_tissue(kBox, {{{0, 0, 0}, 4.77}}, 3);
@@ -67,21 +93,11 @@ TEST(TissueGeneration, InnerVerticesAreInFourCellsAndInnerEdgesInThree)
   for (int p = 0; p < m.num_polygons(); ++p)
     if (m.exterior[p])
       for (int k = 0; k < m.polygon_size(p); ++k) on_surface[m.polygon_loop(p)[k]] = 1;
-  std::vector<std::vector<int>> vertex_cells(m.num_vertices);
-  std::vector<int> edge_polygons(m.edges.size(), 0);
-  for (int c = 0; c < m.num_cells(); ++c)
-    for (int i = m.cell_offsets[c]; i < m.cell_offsets[c + 1]; ++i) {
-      const int p = m.cell_polygons[i];
-      for (int k = 0; k < m.polygon_size(p); ++k) vertex_cells[m.polygon_loop(p)[k]].push_back(c);
-    }
-  for (int p = 0; p < m.num_polygons(); ++p)
-    for (int k = 0; k < m.polygon_size(p); ++k) ++edge_polygons[m.polygon_edges[m.polygon_offsets[p] + k]];
+  const std::vector<int> vertex_cells = cells_per_vertex(m), edge_polygons = polygons_per_edge(m);
   int inner_vertices = 0, inner_edges = 0;
   for (int v = 0; v < m.num_vertices; ++v) {
     if (on_surface[v]) continue;
-    auto &cells = vertex_cells[v];
-    std::sort(cells.begin(), cells.end());
-    EXPECT_EQ(std::unique(cells.begin(), cells.end()) - cells.begin(), 4) << "vertex " << v;
+    EXPECT_EQ(vertex_cells[v], 4) << "vertex " << v;
     ++inner_vertices;
   }
   for (std::size_t e = 0; e < m.edges.size(); ++e) {
@@ -91,6 +107,69 @@ TEST(TissueGeneration, InnerVerticesAreInFourCellsAndInnerEdgesInThree)
   }
   EXPECT_GT(inner_vertices, 1000);
   EXPECT_GT(inner_edges, 2000);
+}
+
+// A periodic bulk tissue tiles its box: L^3 cells, no exterior polygon, every vertex in 4 cells
+// and every edge in 3 polygons (also across the x, y and z boundaries), volumes summing to L^3,
+// Poisson-Voronoi faces per cell.
+TEST(TissueGeneration, PeriodicBulkTissueTilesTheBox)
+{
+  Box box;
+  box.L = 7;
+  box.periodic_z = true;
+  const VoronoiTissue t = build_periodic_bulk_tissue(box, 5);
+  const VertexMesh &m = t.mesh;
+  ASSERT_EQ(m.validate(), "");
+  EXPECT_EQ(m.num_cells(), 343);
+  EXPECT_EQ(std::count(m.exterior.begin(), m.exterior.end(), 1), 0);
+  for (int count : cells_per_vertex(m)) EXPECT_EQ(count, 4);
+  for (int count : polygons_per_edge(m)) EXPECT_EQ(count, 3);
+  // Euler for the 3-torus: V - E + F - C = 0.
+  EXPECT_EQ(m.num_vertices - static_cast<long>(m.edges.size()) + m.num_polygons() - m.num_cells(), 0);
+  const MeshPositions mp{m, box, t.positions.data()};
+  double total = 0, vmin = 1e300;
+  int across_z = 0;
+  for (int c = 0; c < m.num_cells(); ++c) {
+    total += cell_volume(mp, c);
+    vmin = std::min(vmin, cell_volume(mp, c));
+    double lo = 1e300, hi = -1e300;
+    for (int i = m.cell_offsets[c]; i < m.cell_offsets[c + 1]; ++i)
+      for (int k = 0; k < m.polygon_size(m.cell_polygons[i]); ++k) {
+        const double z = t.positions[3 * m.polygon_loop(m.cell_polygons[i])[k] + 2];
+        lo = std::min(lo, z);
+        hi = std::max(hi, z);
+      }
+    across_z += hi - lo > 0.5 * box.L; // a cell measured whole only through the periodic z
+  }
+  EXPECT_NEAR(total, 343.0, 1e-9);
+  EXPECT_GT(vmin, 0.0);
+  EXPECT_GT(across_z, 0);
+  // Mean faces per cell: 15.54 for Poisson-Voronoi; sd of a 343-cell mean ~ 0.09.
+  const double faces = static_cast<double>(m.cell_polygons.size()) / m.num_cells();
+  std::cout << "periodic bulk L = 7: faces per cell " << faces << ", cells across z " << across_z << "\n";
+  EXPECT_NEAR(faces, 15.54, 0.4);
+  // The same seed gives the same tissue.
+  const VoronoiTissue again = build_periodic_bulk_tissue(box, 5);
+  EXPECT_EQ(again.positions, t.positions);
+  EXPECT_EQ(again.mesh.polygon_vertices, m.polygon_vertices);
+}
+
+TEST(TissueGeneration, PeriodicBulkTissueInputErrors)
+{
+  auto error_of = [](Box box) -> std::string {
+    try {
+      build_periodic_bulk_tissue(box, 1);
+    } catch (const InputError &e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  Box flat; // not periodic in z
+  EXPECT_NE(error_of(flat).find("periodic in z"), std::string::npos);
+  Box tiny;
+  tiny.L = 4;
+  tiny.periodic_z = true;
+  EXPECT_NE(error_of(tiny).find("below 5"), std::string::npos);
 }
 
 TEST(TissueGeneration, CellVolumesArePositiveWithMeanOne)

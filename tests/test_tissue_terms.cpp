@@ -78,17 +78,17 @@ std::vector<std::unique_ptr<Term>> vertex_terms(const VertexMesh &m, int which)
 
 // Hessian checks at two configurations of one topology: the second assembly takes the
 // in-place path, which also verifies that the blocks come in the same order.
-PetscErrorCode run_hessian_checks(const VertexMesh &m, int which, const std::vector<double> &x1,
-                                  const std::vector<double> &x2, HessianCheck out[2])
+PetscErrorCode run_hessian_checks(const Box &box, const VertexMesh &m, int which, const std::vector<double> &x1,
+                                  const std::vector<double> &x2, HessianCheck out[2], double h = 1e-6)
 {
   const int n = m.num_vertices;
-  Energy energy(kBox, vertex_terms(m, which), make_dof_layout(std::vector<std::uint8_t>(n, 0), std::vector<std::uint8_t>(n, 1)),
+  Energy energy(box, vertex_terms(m, which), make_dof_layout(std::vector<std::uint8_t>(n, 0), std::vector<std::uint8_t>(n, 1)),
                 x1);
   Mat H;
   PetscFunctionBeginUser;
   PetscCall(energy.create_hessian(&H));
-  PetscCall(check_hessian(energy, H, x1, 1e-6, &out[0]));
-  PetscCall(check_hessian(energy, H, x2, 1e-6, &out[1]));
+  PetscCall(check_hessian(energy, H, x1, h, &out[0]));
+  PetscCall(check_hessian(energy, H, x2, h, &out[1]));
   PetscCall(MatDestroy(&H));
   PetscFunctionReturn(0);
 }
@@ -122,7 +122,7 @@ TEST_P(TissueTerms, HessianMatchesFiniteDifferencesAndReassemblesInPlace)
   for (double &v : t2.x) v += rng.uniform(-0.01, 0.01);
   for (int which = 0; which < 4; ++which) {
     HessianCheck c[2];
-    ASSERT_EQ(run_hessian_checks(t1.mesh, which, t1.x, t2.x, c), 0);
+    ASSERT_EQ(run_hessian_checks(kBox, t1.mesh, which, t1.x, t2.x, c), 0);
     for (int k = 0; k < 2; ++k) {
       std::cout << (across ? "across boundary, " : "") << kTermNames[which] << ", assembly " << k + 1
                 << ": Hessian FD error " << c[k].rel_fd << ", asymmetry " << c[k].asym << "\n";
@@ -153,6 +153,35 @@ TEST(TissueTermsPeriodic, WrappedStorageGivesTheSameEnergyAndGradient)
   // Cell volumes measured directly agree too.
   const MeshPositions a{whole.mesh, kBox, whole.x.data()}, b{wrapped.mesh, kBox, wrapped.x.data()};
   for (int c = 0; c < whole.mesh.num_cells(); ++c) EXPECT_NEAR(cell_volume(b, c), cell_volume(a, c), 1e-12);
+}
+
+// A bulk tissue periodic in x, y and z (cells cut by every face of the box), perturbed: the
+// volume and area terms' gradients and Hessians against central differences.
+TEST(TissueTermsPeriodic, BulkTissueAcrossAllThreeBoundaries)
+{
+  Box box;
+  box.L = 5;
+  box.periodic_z = true;
+  VoronoiTissue t = build_periodic_bulk_tissue(box, 61);
+  Rng rng(61, 77);
+  for (double &v : t.positions) v += rng.uniform(-0.03, 0.03);
+  std::vector<double> x2 = t.positions;
+  for (double &v : x2) v += rng.uniform(-0.01, 0.01);
+  for (int which = 0; which < 2; ++which) {
+    const double err = gradient_error(box, vertex_terms(t.mesh, which), t.positions, 1e-6);
+    std::cout << "periodic bulk, " << kTermNames[which] << ": gradient FD error " << err << "\n";
+    EXPECT_LT(err, 1e-6) << kTermNames[which];
+    // A nearly degenerate fan triangle of this tissue makes the central-difference truncation
+    // error of the area Hessian 2e-6 at h = 1e-6; it falls as h^2 (2e-4 at 1e-5, 2e-8 at 1e-7).
+    HessianCheck c[2];
+    ASSERT_EQ(run_hessian_checks(box, t.mesh, which, t.positions, x2, c, 1e-7), 0);
+    for (int k = 0; k < 2; ++k) {
+      std::cout << "periodic bulk, " << kTermNames[which] << ", assembly " << k + 1 << ": Hessian FD error " << c[k].rel_fd << "\n";
+      EXPECT_LT(c[k].rel_fd, 1e-6) << kTermNames[which];
+      EXPECT_GE(c[k].rel_fd, 0.0) << kTermNames[which];
+      EXPECT_EQ(c[k].asym, 0.0) << kTermNames[which];
+    }
+  }
 }
 
 TEST(TissueTermsPeriodic, TermEnergiesEqualSumsOfMeasuredCells)

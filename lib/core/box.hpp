@@ -1,5 +1,6 @@
 #pragma once
-// Simulation box: periodic in x and y with side L, bounded (not periodic) in z.
+// Simulation box: periodic in x and y with side L, bounded (not periodic) in z; a bulk tissue
+// (no fixed layers) is periodic in z too, with the same side.
 #include "core/vec3.hpp"
 
 namespace sf {
@@ -7,8 +8,9 @@ namespace sf {
 struct Box {
   double L = 32.0;     // periodic side length in x and y
   double H = 30.0;     // separation of the fixed layers (z = -H/2 and z = +H/2)
+  bool periodic_z = false; // a cube of side L periodic in all three directions (H unused)
 
-  // Minimum-image difference b - a in x and y. Valid while every true separation is
+  // Minimum-image difference b - a in x and y (and z when periodic_z). Valid while every true separation is
   // below 1.5 L (one wrap), which holds for bonds, cells and linkers; a branch is cheaper
   // than rounding here and is almost never taken.
   Vec3 delta(Vec3 a, Vec3 b) const
@@ -16,6 +18,7 @@ struct Box {
     Vec3 d = b - a;
     d.x = wrap(d.x);
     d.y = wrap(d.y);
+    if (periodic_z) d.z = wrap(d.z);
     return d;
   }
   double wrap(double d) const

@@ -7,12 +7,15 @@
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <string>
 #include <unordered_map>
 
 #include "core/error.hpp"
 #include "core/rng.hpp"
+#include "tissue/mesh_geometry.hpp"
 
 namespace sf {
 
@@ -57,60 +60,69 @@ void require_bounded(const Delaunay &dt, VertexHandle v, const std::string &wher
 
 double distance2(const Point &p) { return p.x() * p.x() + p.y() * p.y() + p.z() * p.z(); }
 
-// Appends the cells of one spheroid (seeds within `radius` of the origin of dt) to `t`.
-class SpheroidExtractor {
+// Periodic images are numbered 0..26, (dx + 1) * 9 + (dy + 1) * 3 + (dz + 1); 13 is the box itself.
+constexpr int kHomeImage = 13;
+int image_code(int dx, int dy, int dz) { return (dx + 1) * 9 + (dy + 1) * 3 + (dz + 1); }
+int image_shift(int code, int axis) { return axis == 0 ? code / 9 - 1 : axis == 1 ? code / 3 % 3 - 1 : code % 3 - 1; }
+
+// Voronoi cells of chosen Delaunay vertices as mesh cells: one polygon per Delaunay edge, one
+// mesh vertex per tetrahedron. The subclass says which cell (and periodic image) a Delaunay
+// vertex stands for, and makes the mesh vertex of a tetrahedron.
+class DualExtractor {
 public:
-  SpheroidExtractor(Delaunay &dt, VoronoiTissue &t, Vec3 centre, int spheroid)
-    : dt_(dt), t_(t), centre_(centre), spheroid_(spheroid)
-  {
-  }
+  virtual ~DualExtractor() = default;
 
-  void run(const std::vector<VertexHandle> &by_seed, double radius)
-  {
-    const std::string where = "Voronoi tissue, spheroid " + std::to_string(spheroid_);
-    cell_of_seed_.assign(by_seed.size(), -1);
-    std::vector<VertexHandle> kept;
-    for (VertexHandle v : by_seed)
-      if (distance2(v->point()) < radius * radius) {
-        cell_of_seed_[v->info()] = t_.mesh.num_cells() + static_cast<int>(kept.size());
-        kept.push_back(v);
-      }
-    if (kept.empty()) throw InputError(where + ": no seed lies within the radius");
-    for (VertexHandle v : kept) {
-      require_bounded(dt_, v, where);
-      add_cell(v);
-    }
-  }
+protected:
+  struct CellRef {
+    int cell;  // -1: not a kept cell (the polygon towards it is exterior)
+    int image; // periodic image the vertex lies in (kHomeImage without periodicity)
+  };
 
-private:
-  // The cell of seed v: one polygon per Delaunay edge (v, w); a polygon shared with an
-  // already created cell is reused with the opposite sign.
-  void add_cell(VertexHandle v)
+  DualExtractor(Delaunay &dt, VoronoiTissue &t) : dt_(dt), t_(t) {}
+  virtual CellRef cell_ref(VertexHandle w) const = 0;
+  virtual int new_vertex(CellHandle c) = 0; // called once per tetrahedron
+
+  // The cell of v (which lies in the box itself): a polygon shared with an already created cell
+  // is reused with the opposite sign.
+  void add_cell(VertexHandle v, Vec3 seed, int spheroid, const std::string &where)
   {
     std::vector<VertexHandle> neighbours;
     dt_.finite_adjacent_vertices(v, std::back_inserter(neighbours));
     std::sort(neighbours.begin(), neighbours.end(), [](VertexHandle a, VertexHandle b) { return a->info() < b->info(); });
     std::vector<int> polygons;
     std::vector<std::int8_t> signs;
-    const int cell = cell_of_seed_[v->info()];
+    const int cell = cell_ref(v).cell;
     for (VertexHandle w : neighbours) {
-      const int other = cell_of_seed_[w->info()];
-      if (other >= 0 && other < cell) {
-        polygons.push_back(shared_.at(key(other, cell)));
+      const CellRef other = cell_ref(w);
+      if (other.cell == cell) throw InputError(where + ": a cell touches its own periodic image (the box is too small)");
+      if (other.cell < 0) {
+        polygons.push_back(t_.mesh.add_polygon(dual_loop(v, w)));
+        signs.push_back(1);
+        continue;
+      }
+      // The shift of the higher cell relative to the lower one names the polygon.
+      const int shift = other.cell > cell ? other.image : 2 * kHomeImage - other.image;
+      const std::uint64_t key = (static_cast<std::uint64_t>(std::min(cell, other.cell)) << 36) |
+                                (static_cast<std::uint64_t>(std::max(cell, other.cell)) << 8) | static_cast<std::uint64_t>(shift);
+      if (const auto found = shared_.find(key); found != shared_.end()) {
+        polygons.push_back(found->second);
         signs.push_back(-1);
         continue;
       }
       const int p = t_.mesh.add_polygon(dual_loop(v, w));
-      if (other >= 0) shared_[key(cell, other)] = p;
+      shared_[key] = p;
       polygons.push_back(p);
       signs.push_back(1);
     }
     t_.mesh.add_cell(polygons, signs);
-    t_.cell_spheroid.push_back(spheroid_);
-    const Point &s = v->point();
-    t_.cell_seeds.push_back(centre_ + Vec3{s.x(), s.y(), s.z()});
+    t_.cell_spheroid.push_back(spheroid);
+    t_.cell_seeds.push_back(seed);
   }
 
+  Delaunay &dt_; // cell info: mesh vertex of each tetrahedron (assigned here)
+  VoronoiTissue &t_;
+
+private:
   // Voronoi polygon dual to the Delaunay edge (v, w): circumcentres of the tetrahedra around
   // the edge in circulator order, oriented so that its normal points from v towards w.
   std::vector<int> dual_loop(VertexHandle v, VertexHandle w)
@@ -138,28 +150,108 @@ private:
     }
     if (CGAL::orientation(v->point(), w->point(), a->point(), b->point()) != CGAL::POSITIVE) std::reverse(ring.begin(), ring.end());
     std::vector<int> loop;
-    for (CellHandle c : ring) loop.push_back(vertex_of(c));
+    for (CellHandle c : ring) {
+      if (c->info() < 0) c->info() = new_vertex(c);
+      loop.push_back(c->info());
+    }
     return loop;
   }
 
-  int vertex_of(CellHandle c)
+  std::unordered_map<std::uint64_t, int> shared_; // (lower cell, higher cell, image shift) -> polygon
+};
+
+// Appends the cells of one spheroid (seeds within `radius` of the origin of dt) to `t`.
+class SpheroidExtractor : DualExtractor {
+public:
+  SpheroidExtractor(Delaunay &dt, VoronoiTissue &t, Vec3 centre, int spheroid) : DualExtractor(dt, t), centre_(centre), spheroid_(spheroid) {}
+
+  void run(const std::vector<VertexHandle> &by_seed, double radius)
   {
-    if (c->info() < 0) {
-      c->info() = t_.mesh.num_vertices++;
-      const Point p = dt_.dual(c); // circumcentre
-      for (double coordinate : {p.x() + centre_.x, p.y() + centre_.y, p.z() + centre_.z}) t_.positions.push_back(coordinate);
+    const std::string where = "Voronoi tissue, spheroid " + std::to_string(spheroid_);
+    cell_of_seed_.assign(by_seed.size(), -1);
+    std::vector<VertexHandle> kept;
+    for (VertexHandle v : by_seed)
+      if (distance2(v->point()) < radius * radius) {
+        cell_of_seed_[v->info()] = t_.mesh.num_cells() + static_cast<int>(kept.size());
+        kept.push_back(v);
+      }
+    if (kept.empty()) throw InputError(where + ": no seed lies within the radius");
+    for (VertexHandle v : kept) {
+      require_bounded(dt_, v, where);
+      const Point &s = v->point();
+      add_cell(v, centre_ + Vec3{s.x(), s.y(), s.z()}, spheroid_, where);
     }
-    return c->info();
   }
 
-  static std::uint64_t key(int a, int b) { return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b); }
+private:
+  CellRef cell_ref(VertexHandle w) const override { return {cell_of_seed_[w->info()], kHomeImage}; }
 
-  Delaunay &dt_; // cell info: mesh vertex of each tetrahedron (assigned here)
-  VoronoiTissue &t_;
+  int new_vertex(CellHandle c) override
+  {
+    const Point p = dt_.dual(c); // circumcentre
+    for (double coordinate : {p.x() + centre_.x, p.y() + centre_.y, p.z() + centre_.z}) t_.positions.push_back(coordinate);
+    return t_.mesh.num_vertices++;
+  }
+
   Vec3 centre_;
   int spheroid_;
-  std::vector<int> cell_of_seed_;                // global cell index of each kept seed, else -1
-  std::unordered_map<std::uint64_t, int> shared_; // (lower cell, higher cell) -> polygon
+  std::vector<int> cell_of_seed_; // global cell index of each kept seed, else -1
+};
+
+// A bulk tissue periodic in x, y and z: the n seeds in the box and their images near it
+// (vertex info = image * n + seed) are triangulated together; every seed is a cell, and
+// tetrahedra that are periodic images of each other are one mesh vertex.
+class PeriodicExtractor : DualExtractor {
+public:
+  PeriodicExtractor(Delaunay &dt, VoronoiTissue &t, int seeds) : DualExtractor(dt, t), seeds_(seeds) {}
+
+  void run(const std::vector<VertexHandle> &home)
+  {
+    for (VertexHandle v : home) {
+      require_bounded(dt_, v, "periodic bulk tissue");
+      const Point &s = v->point();
+      add_cell(v, Vec3{s.x(), s.y(), s.z()}, 0, "periodic bulk tissue");
+    }
+  }
+
+private:
+  CellRef cell_ref(VertexHandle w) const override { return {w->info() % seeds_, w->info() / seeds_}; }
+
+  // The translation class of a tetrahedron: its (seed, shift) vertices relative to one vertex of
+  // the lowest seed, sorted; the smallest such list over the choices of that vertex.
+  std::array<std::int64_t, 4> translation_key(CellHandle c) const
+  {
+    std::array<CellRef, 4> refs;
+    for (int i = 0; i < 4; ++i) refs[i] = cell_ref(c->vertex(i));
+    const int lowest = std::min({refs[0].cell, refs[1].cell, refs[2].cell, refs[3].cell});
+    std::array<std::int64_t, 4> best{};
+    bool first = true;
+    for (const CellRef &origin : refs) {
+      if (origin.cell != lowest) continue;
+      std::array<std::int64_t, 4> key;
+      for (int i = 0; i < 4; ++i) {
+        std::int64_t code = 0;
+        for (int axis = 0; axis < 3; ++axis) code = 5 * code + (image_shift(refs[i].image, axis) - image_shift(origin.image, axis) + 2);
+        key[i] = 125 * static_cast<std::int64_t>(refs[i].cell) + code;
+      }
+      std::sort(key.begin(), key.end());
+      if (first || key < best) best = key;
+      first = false;
+    }
+    return best;
+  }
+
+  int new_vertex(CellHandle c) override
+  {
+    const auto [entry, inserted] = vertex_of_class_.try_emplace(translation_key(c), t_.mesh.num_vertices);
+    if (!inserted) return entry->second;
+    const Point p = dt_.dual(c); // circumcentre, wherever this image of the tetrahedron lies
+    for (double coordinate : {p.x(), p.y(), p.z()}) t_.positions.push_back(coordinate);
+    return t_.mesh.num_vertices++;
+  }
+
+  int seeds_;
+  std::map<std::array<std::int64_t, 4>, int> vertex_of_class_;
 };
 
 void check_placements(const Box &box, const std::vector<SpheroidPlacement> &spheroids, double margin)
@@ -192,6 +284,49 @@ VoronoiTissue build_voronoi_tissue(const Box &box, const std::vector<SpheroidPla
   t.mesh.build_incidence();
   if (const std::string error = t.mesh.validate(); !error.empty())
     throw InputError("Voronoi tissue: generated mesh is invalid: " + error);
+  return t;
+}
+
+VoronoiTissue build_periodic_bulk_tissue(const Box &box, std::uint64_t seed)
+{
+  if (!box.periodic_z) throw InputError("periodic bulk tissue: the box must be periodic in z as well");
+  if (!(box.L >= 5)) throw InputError("periodic bulk tissue: box side " + std::to_string(box.L) + " is below 5 cells");
+  const double half = 0.5 * box.L, reach = half + std::min(3.0, box.L); // images within 3 of the box are triangulated
+  const auto count = static_cast<int>(std::llround(box.L * box.L * box.L));
+  Rng rng = make_rng(seed, Stream::Tissue);
+  std::vector<Point> home(count);
+  for (Point &p : home) {
+    const double x = rng.uniform(-half, half), y = rng.uniform(-half, half), z = rng.uniform(-half, half);
+    p = Point(x, y, z);
+  }
+  std::vector<std::pair<Point, int>> points;
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int i = 0; i < count; ++i) {
+          const Point p(home[i].x() + dx * box.L, home[i].y() + dy * box.L, home[i].z() + dz * box.L);
+          if (std::max({std::fabs(p.x()), std::fabs(p.y()), std::fabs(p.z())}) < reach) points.push_back({p, image_code(dx, dy, dz) * count + i});
+        }
+  Delaunay dt;
+  dt.insert(points.begin(), points.end());
+  std::vector<VertexHandle> home_vertices(count);
+  for (VertexHandle v : dt.finite_vertex_handles())
+    if (v->info() / count == kHomeImage) home_vertices[v->info() % count] = v;
+  for (int i = 0; i < count; ++i)
+    if (home_vertices[i] == VertexHandle()) throw InputError("periodic bulk tissue: two seed points coincide");
+  for (CellHandle c : dt.all_cell_handles()) c->info() = -1;
+  VoronoiTissue t;
+  PeriodicExtractor(dt, t, count).run(home_vertices);
+  t.mesh.build_incidence();
+  if (const std::string error = t.mesh.validate(); !error.empty())
+    throw InputError("periodic bulk tissue: generated mesh is invalid: " + error);
+  // Minimum-image geometry needs every cell shorter than L/2; a cell that is not measures a
+  // wrong volume, and then the volumes do not tile the box.
+  const MeshPositions mp{t.mesh, box, t.positions.data()};
+  double total = 0;
+  for (int c = 0; c < t.mesh.num_cells(); ++c) total += cell_volume(mp, c);
+  if (std::fabs(total - count) > 1e-9 * count)
+    throw InputError("periodic bulk tissue: box side " + std::to_string(box.L) + " is too small (a cell spans half the box)");
   return t;
 }
 

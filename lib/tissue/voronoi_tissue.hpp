@@ -28,6 +28,12 @@ struct VoronoiTissue {
 VoronoiTissue build_voronoi_tissue(const Box &box, const std::vector<SpheroidPlacement> &spheroids, std::uint64_t seed,
                                    double margin = 3.0);
 
+// A bulk tissue periodic in x, y and z (box.periodic_z, side L >= 5): round(L^3) seeds at density 1
+// in [-L/2, L/2)^3; every seed is a cell and every polygon is interior. Positions are the
+// circumcentres, not wrapped into the box (geometry uses Box::delta, so every cell must stay
+// shorter than L/2: a box in which a generated cell is not is an InputError).
+VoronoiTissue build_periodic_bulk_tissue(const Box &box, std::uint64_t seed);
+
 // Mean number of faces of the unrelaxed bulk Voronoi cells: seeds at density 1 in a cube of
 // side `side`, averaged over the cells whose seed is at least `margin` from the cube's faces
 // (Poisson-Voronoi: 15.54).
