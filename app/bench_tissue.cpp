@@ -1,6 +1,8 @@
 // Benchmark of the vertex-model hot paths on standalone Voronoi spheroids (prints figures;
-// never a test): energy + gradient of the three terms, and an overdamped forward-Euler step,
-// for R = 4.77 and R = 6; then the overdamped step of the composite scenes 1 x R4.77 and 8 x R3. Options: -bench_evaluations N, -bench_steps N, -seed S.
+// never a test): energy + gradient of the three terms, and an overdamped forward-Euler step
+// with its reconnection sweeps, for R = 4.77 and R = 6; then the overdamped step of the
+// composite scenes 1 x R4.77 and 8 x R3. Options: -bench_evaluations N, -bench_time T (t0 of
+// timed spheroid dynamics), -bench_steps N (composite steps), -seed S.
 #include <petscsys.h>
 
 #include <memory>
@@ -9,6 +11,8 @@
 #include "core/rng.hpp"
 #include "scene/spheroid_scene.hpp"
 #include "solve/overdamped.hpp"
+#include "tissue/reconnection_surface.hpp"
+#include "tissue/tissue_dynamics.hpp"
 #include "tissue/vertex_terms.hpp"
 #include "tissue/voronoi_tissue.hpp"
 
@@ -21,24 +25,25 @@ double now()
   return t;
 }
 
-PetscErrorCode time_spheroid(double radius, PetscInt evaluations, PetscInt steps, std::uint64_t seed)
+struct EvaluationTimes {
+  double terms = 0, energy = 0; // s per energy + gradient: the three terms alone, through sf::Energy
+};
+
+PetscErrorCode time_evaluations(const sf::Box &box, const sf::VertexMesh &mesh, const std::vector<double> &positions,
+                                PetscInt evaluations, EvaluationTimes *out)
 {
   PetscFunctionBeginUser;
-  const sf::Box box;
-  sf::VoronoiTissue t = sf::build_voronoi_tissue(box, {{{0, 0, 0}, radius}}, seed);
   std::vector<std::unique_ptr<sf::Term>> terms;
-  terms.push_back(std::make_unique<sf::CellVolumeTerm>(t.mesh, 0, 10.0, 1.0));
-  terms.push_back(std::make_unique<sf::CellAreaTerm>(t.mesh, 0, 1.0, 5.0, 1.0));
-  terms.push_back(std::make_unique<sf::BoundaryTensionTerm>(t.mesh, 0, 1.0));
-  const int n = t.mesh.num_vertices;
+  terms.push_back(std::make_unique<sf::CellVolumeTerm>(mesh, 0, 10.0, 1.0));
+  terms.push_back(std::make_unique<sf::CellAreaTerm>(mesh, 0, 1.0, 5.0, 1.0));
+  terms.push_back(std::make_unique<sf::BoundaryTensionTerm>(mesh, 0, 1.0));
+  const int n = mesh.num_vertices;
   std::vector<double> g(3 * n);
   double t0 = now();
   for (PetscInt i = 0; i < evaluations; ++i)
-    for (const auto &term : terms) term->energy_gradient(box, t.positions.data(), g.data());
-  const double terms_only = (now() - t0) / evaluations;
-
-  sf::Energy energy(box, std::move(terms),
-                    sf::make_dof_layout(std::vector<std::uint8_t>(n, 0), std::vector<std::uint8_t>(n, 1)), t.positions);
+    for (const auto &term : terms) term->energy_gradient(box, positions.data(), g.data());
+  out->terms = (now() - t0) / evaluations;
+  sf::Energy energy(box, std::move(terms), sf::make_dof_layout(std::vector<std::uint8_t>(n, 0), std::vector<std::uint8_t>(n, 1)), positions);
   Vec x, grad;
   PetscCall(energy.create_vector(&x));
   PetscCall(VecDuplicate(x, &grad));
@@ -46,17 +51,45 @@ PetscErrorCode time_spheroid(double radius, PetscInt evaluations, PetscInt steps
   PetscReal f;
   t0 = now();
   for (PetscInt i = 0; i < evaluations; ++i) PetscCall(energy.objective_gradient(x, &f, grad));
-  const double eval = (now() - t0) / evaluations;
+  out->energy = (now() - t0) / evaluations;
   PetscCall(VecDestroy(&x));
   PetscCall(VecDestroy(&grad));
-  sf::OverdampedStats stats;
-  PetscCall(sf::advance_overdamped(energy, {0.005, 1.0}, steps, &stats));
+  PetscFunctionReturn(0);
+}
+
+// A standalone spheroid (s0 = 5): energy + gradient of the Voronoi cut and of the surface-merged
+// spheroid that the dynamics evolves; then the overdamped step of that dynamics with its
+// reconnection sweeps (every 10 steps) amortised, timed over t = 20..20 + time after 20 t0 of
+// the initial relaxation (which has most of the reconnections).
+PetscErrorCode time_spheroid(double radius, PetscInt evaluations, double time, std::uint64_t seed)
+{
+  PetscFunctionBeginUser;
+  const sf::Box box;
+  sf::VoronoiTissue t = sf::build_voronoi_tissue(box, {{{0, 0, 0}, radius}}, seed);
+  EvaluationTimes cut, merged;
+  PetscCall(time_evaluations(box, t.mesh, t.positions, evaluations, &cut));
+  const int cut_polygons = t.mesh.num_polygons(), cut_vertices = t.mesh.num_vertices;
+  sf::merge_exterior_patches(t.mesh, t.positions);
+  PetscCall(time_evaluations(box, t.mesh, t.positions, evaluations, &merged));
+  sf::TissueDynamicsSpec spec;
+  sf::Reconnector reconnector(spec.reconnection);
+  std::vector<sf::TissueSample> series;
+  sf::TissueDynamicsStats warm, timed;
+  spec.total_time = spec.record_interval = 20;
+  PetscCall(sf::evolve_tissue(box, spec, t.mesh, t.positions, reconnector, nullptr, &series, &warm));
+  spec.total_time = spec.record_interval = time;
+  const long before = reconnector.counts().i_to_h + reconnector.counts().h_to_i;
+  PetscCall(sf::evolve_tissue(box, spec, t.mesh, t.positions, reconnector, nullptr, &series, &timed));
+  const long changes = reconnector.counts().i_to_h + reconnector.counts().h_to_i - before;
   PetscCall(PetscPrintf(PETSC_COMM_SELF,
-                        "R = %.2f: %d cells, %d polygons, %d vertices\n"
-                        "  energy+gradient (three terms)  %8.4f ms; through sf::Energy (PETSc vectors) %8.4f ms\n"
-                        "  overdamped step               %8.4f ms  (%" PetscInt_FMT " steps, E %.4f -> %.4f)\n",
-                        radius, t.mesh.num_cells(), t.mesh.num_polygons(), n, 1e3 * terms_only, 1e3 * eval,
-                        1e3 * stats.seconds / steps, steps, stats.energy_start, stats.energy_end));
+                        "R = %.2f: %d cells\n"
+                        "  Voronoi cut (%d polygons, %d vertices): energy+gradient %8.4f ms (three terms), %8.4f ms (sf::Energy)\n"
+                        "  surface merged (%d polygons, %d vertices): energy+gradient %8.4f ms (three terms), %8.4f ms (sf::Energy)\n"
+                        "  overdamped step with sweeps, t = 20..%g: %8.4f ms (stepping %.4f + sweeps %.4f; %ld steps, %ld reconnections)\n",
+                        radius, t.mesh.num_cells(), cut_polygons, cut_vertices, 1e3 * cut.terms, 1e3 * cut.energy, t.mesh.num_polygons(),
+                        t.mesh.num_vertices, 1e3 * merged.terms, 1e3 * merged.energy, 20 + time,
+                        1e3 * (timed.step_seconds + timed.sweep_seconds) / timed.steps, 1e3 * timed.step_seconds / timed.steps,
+                        1e3 * timed.sweep_seconds / timed.steps, timed.steps, changes));
   PetscFunctionReturn(0);
 }
 
@@ -85,10 +118,12 @@ int main(int argc, char **argv)
 {
   PetscCall(PetscInitialize(&argc, &argv, nullptr, "spherofiber vertex-model benchmark\n"));
   PetscInt evaluations = 500, steps = 2000, seed = 1;
+  PetscReal time = 10;
   PetscCall(PetscOptionsGetInt(nullptr, nullptr, "-bench_evaluations", &evaluations, nullptr));
   PetscCall(PetscOptionsGetInt(nullptr, nullptr, "-bench_steps", &steps, nullptr));
   PetscCall(PetscOptionsGetInt(nullptr, nullptr, "-seed", &seed, nullptr));
-  for (double radius : {4.77, 6.0}) PetscCall(time_spheroid(radius, evaluations, steps, static_cast<std::uint64_t>(seed)));
+  PetscCall(PetscOptionsGetReal(nullptr, nullptr, "-bench_time", &time, nullptr));
+  for (double radius : {4.77, 6.0}) PetscCall(time_spheroid(radius, evaluations, time, static_cast<std::uint64_t>(seed)));
   PetscCall(time_composite(1, 4.77, steps, static_cast<std::uint64_t>(seed)));
   PetscCall(time_composite(8, 3.0, steps, static_cast<std::uint64_t>(seed)));
   PetscCall(PetscFinalize());

@@ -143,6 +143,7 @@ void write_output(const Options &o, const std::vector<sf::TissueSample> &series,
   column("time", [](const sf::TissueSample &s) { return s.time; });
   column("energy", [](const sf::TissueSample &s) { return s.energy; });
   column("mean_shape_index", [](const sf::TissueSample &s) { return s.mean_shape_index; });
+  column("tension_energy", [](const sf::TissueSample &s) { return s.tension_energy; });
   column("i_to_h", [](const sf::TissueSample &s) { return s.i_to_h; });
   column("h_to_i", [](const sf::TissueSample &s) { return s.h_to_i; });
   column("rejected", [](const sf::TissueSample &s) { return s.rejected; });
@@ -209,8 +210,8 @@ PetscErrorCode run()
   auto print = [&](const sf::TissueSample &s) -> PetscErrorCode {
     PetscFunctionBeginUser;
     if (o.progress)
-      PetscCall(PetscPrintf(PETSC_COMM_SELF, "t = %8.2f  E_VM = %.6f  s = %.5f  I->H %ld  H->I %ld  rejected %ld  reversals %ld  dissolved %ld  neighbour changes %ld\n",
-                            s.time, s.energy, s.mean_shape_index, s.i_to_h, s.h_to_i, s.rejected, s.reversals, s.dissolved, s.neighbour_changes));
+      PetscCall(PetscPrintf(PETSC_COMM_SELF, "t = %8.2f  E_VM = %.6f (tension %.4f)  s = %.5f  I->H %ld  H->I %ld  rejected %ld  reversals %ld  dissolved %ld  neighbour changes %ld\n",
+                            s.time, s.energy, s.tension_energy, s.mean_shape_index, s.i_to_h, s.h_to_i, s.rejected, s.reversals, s.dissolved, s.neighbour_changes));
     PetscFunctionReturn(0);
   };
   std::vector<sf::TissueSample> series;

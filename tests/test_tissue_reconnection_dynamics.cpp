@@ -38,21 +38,21 @@ long rolled_back(const Reconnector &r)
   return n;
 }
 
-// Over 2.5 t0 (500 steps, ~270 reconnections). Not universal: later in this run (2.5-3 t0) one
-// step raises E_VM by 0.004 next to an interior triangle that cannot reconnect (a vertex of it
-// has two edges), see docs/reconnections.md.
+// Over 5 t0 (1000 steps, 227 reconnections with new elements at 3 x threshold). Not universal:
+// with 1.5 x threshold one step of this run (2.5-3 t0) raised E_VM by 0.004 next to an interior
+// triangle that cannot reconnect (a vertex of it has two edges), see docs/reconnections.md.
 TEST(TissueDynamics, EnergyNeverRisesBetweenReconnections)
 {
   TissueDynamicsSpec spec;
   spec.mechanics.s0 = 5.0;
-  spec.total_time = 2.5;
+  spec.total_time = 5;
   spec.record_interval = 0.5;
   Reconnector reconnector(spec.reconnection);
   const SpheroidRun run = run_spheroid(3.0, 4, spec, reconnector);
-  EXPECT_EQ(run.stats.steps, 500);
+  EXPECT_EQ(run.stats.steps, 1000);
   EXPECT_LE(run.stats.max_energy_increase, 0.0);
   EXPECT_GT(reconnector.counts().i_to_h + reconnector.counts().h_to_i, 200);
-  ASSERT_EQ(run.series.size(), 6u);
+  ASSERT_EQ(run.series.size(), 11u);
   EXPECT_LT(run.series.back().energy, run.series.front().energy);
   EXPECT_EQ(run.tissue.mesh.validate(), "");
   EXPECT_EQ(rolled_back(reconnector), 0);

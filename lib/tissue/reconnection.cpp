@@ -20,12 +20,8 @@ double seconds_since(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-std::array<int, 5> sorted_cells(int c0, int c1, const std::array<int, 3> &around)
-{
-  std::array<int, 5> cells{c0, c1, around[0], around[1], around[2]};
-  std::sort(cells.begin(), cells.end());
-  return cells;
-}
+// The contact an I->H makes (its end cells) or an H->I breaks (the triangle's cells), outside = -1.
+std::array<int, 2> contact(int c0, int c1) { return {std::min(c0, c1), std::max(c0, c1)}; }
 
 } // namespace
 
@@ -86,7 +82,7 @@ void Reconnector::reject(const std::string &reason, const std::string &example)
   rejections_.push_back({reason, 1, example});
 }
 
-void Reconnector::record(Kind kind, std::array<int, 5> cells)
+void Reconnector::record(Kind kind, std::array<int, 2> cells)
 {
   ++(kind == Kind::IToH ? counts_.i_to_h : counts_.h_to_i);
   const auto [it, inserted] = last_change_.try_emplace(cells, kind);
@@ -142,8 +138,8 @@ bool Reconnector::attempt(const Box &box, const Candidate &c, const VertexPolygo
     x = x_before;
     return false;
   }
-  if (c.kind == Kind::IToH) record(Kind::IToH, sorted_cells(edge.cell_a, edge.cell_b, edge.around_cells));
-  if (c.kind == Kind::HToI) record(Kind::HToI, sorted_cells(triangle.cell_x, triangle.cell_y, triangle.around_cells));
+  if (c.kind == Kind::IToH) record(Kind::IToH, contact(edge.cell_a, edge.cell_b));
+  if (c.kind == Kind::HToI) record(Kind::HToI, contact(triangle.cell_x, triangle.cell_y));
   if (c.kind == Kind::Dissolve) ++counts_.dissolved;
   return true;
 }

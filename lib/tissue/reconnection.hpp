@@ -23,7 +23,7 @@ namespace sf {
 
 struct ReconnectionSpec {
   double threshold = 0.02;        // edges, and triangles with a side, shorter than this reconnect
-  double new_length_factor = 1.5; // new edges / triangle sides get factor * threshold
+  double new_length_factor = 3.0; // new edges / triangle sides get factor * threshold (docs/reconnections.md: why 3)
   int max_per_sweep = 1000;       // guard against a sweep that never ends
   double new_length() const { return new_length_factor * threshold; }
 };
@@ -31,7 +31,7 @@ struct ReconnectionSpec {
 struct ReconnectionCounts {
   long i_to_h = 0, h_to_i = 0;
   long rejected = 0;  // attempts not done (unhandled pattern or invalid result rolled back)
-  long reversals = 0; // a change on the same five cells as the previous one there, of the opposite kind
+  long reversals = 0; // a change that breaks a contact the previous change on it made, or makes one it broke
   long dissolved = 0; // two-edge vertices at the end of a short edge removed (no reconnection)
 };
 
@@ -74,13 +74,13 @@ private:
   bool attempt(const Box &box, const Candidate &c, const VertexPolygons &vp, VertexMesh &mesh, std::vector<double> &x,
                std::array<int, 2> *moved);
   void reject(const std::string &reason, const std::string &example = {});
-  void record(Kind kind, std::array<int, 5> cells);
+  void record(Kind kind, std::array<int, 2> cells);
 
   ReconnectionSpec spec_;
   MeshCheck check_; // empty: the default described at set_check
   ReconnectionCounts counts_;
   std::vector<RejectionReason> rejections_;
-  std::map<std::array<int, 5>, Kind> last_change_; // by the sorted five cells (outside = -1)
+  std::map<std::array<int, 2>, Kind> last_change_; // by the contact made or broken (outside = -1)
   long copies_ = 0;
   double copy_seconds_ = 0, validate_seconds_ = 0;
 };

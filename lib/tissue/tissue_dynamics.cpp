@@ -60,7 +60,7 @@ PetscErrorCode evolve_tissue(const Box &box, const TissueDynamicsSpec &spec, Ver
     window_start = now;
     const ReconnectionCounts &n = reconnector.counts();
     TissueSample s{step * spec.overdamped.dt, energy->group_energy(TermGroup::Other), mean_shape_index(box, mesh, energy->positions()),
-                   n.i_to_h, n.h_to_i, n.rejected, n.reversals, n.dissolved, neighbour_changes, mesh.num_cells(), mesh.num_polygons(), mesh.num_vertices};
+                   energy->term_energy("BoundaryTension"), n.i_to_h, n.h_to_i, n.rejected, n.reversals, n.dissolved, neighbour_changes, mesh.num_cells(), mesh.num_polygons(), mesh.num_vertices};
     series->push_back(s);
     if (on_sample) PetscCall(on_sample(s));
     PetscFunctionReturn(0);

@@ -27,6 +27,7 @@ struct TissueDynamicsSpec {
 
 struct TissueSample {
   double time = 0, energy = 0, mean_shape_index = 0;
+  double tension_energy = 0; // the Gamma * (exterior area) part of energy; the rest is the cells' elasticity
   long i_to_h = 0, h_to_i = 0, rejected = 0, reversals = 0, dissolved = 0, neighbour_changes = 0; // cumulative
   int cells = 0, polygons = 0, vertices = 0;
 };
