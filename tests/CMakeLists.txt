@@ -12,3 +12,7 @@ foreach(script bad_input resume composite_resume ranks options_files)
   set_tests_properties(cli.${script} PROPERTIES TIMEOUT 900
                        ENVIRONMENT "SPHEROFIBER_RUN=$<TARGET_FILE:spherofiber-run>")
 endforeach()
+
+add_test(NAME cli.spheroid COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/spheroid.sh)
+set_tests_properties(cli.spheroid PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "SPHEROFIBER_RUN=$<TARGET_FILE:spherofiber-run>;SPHEROFIBER_SPHEROID=$<TARGET_FILE:spherofiber-spheroid>")
