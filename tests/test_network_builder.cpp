@@ -177,6 +177,29 @@ TEST(NetworkBuilder, UndilutedLatticeCounts)
   for (int a = 2; a < 6; ++a) EXPECT_EQ(per_axis[a], 1920) << "axis " << a;
 }
 
+// With -network_cut_fibers every straight lattice line loses exactly one bond. A line is named
+// by the coordinates that do not change along it (x - y for axis (1,1,0), taken modulo L, ...).
+TEST(NetworkBuilder, CutFibersRemovesOneBondFromEveryLine)
+{
+  const FiberNetwork net = build_fcc_network({32.0, 1.0, 1, true});
+  // 6 axes x 128 lines (in-plane: 2048 sites / 16 per closed line; z axes: one per bottom site).
+  EXPECT_EQ(net.num_bonds(), 11776 - 6 * 128);
+  std::map<std::array<int, 3>, int> bonds_of_line; // {axis, invariant 1, invariant 2}
+  for (const auto &b : net.bonds) {
+    const BondKey k = bond_key(net, b);
+    const int x = k[0], y = k[1], z = k[2];
+    const std::array<std::array<int, 2>, 6> invariant = {{{mod_l(x - y, 32), z}, {mod_l(x + y, 32), z}, {mod_l(x - z, 32), y},
+                                                          {mod_l(x + z, 32), y}, {mod_l(y - z, 32), x}, {mod_l(y + z, 32), x}}};
+    ++bonds_of_line[{k[3], invariant[k[3]][0], invariant[k[3]][1]}];
+  }
+  std::array<int, 6> lines{};
+  for (const auto &[line, count] : bonds_of_line) {
+    ++lines[line[0]];
+    EXPECT_EQ(count, line[0] < 2 ? 16 - 1 : 15 - 1) << "axis " << line[0]; // closed lines have 16 bonds, open ones 15
+  }
+  for (int a = 0; a < 6; ++a) EXPECT_EQ(lines[a], 128) << "axis " << a;
+}
+
 TEST(NetworkBuilder, UndilutedLatticeGeometry)
 {
   const FiberNetwork net = build_fcc_network({32.0, 1.0, 4});

@@ -8,6 +8,30 @@
 
 namespace sf {
 
+namespace {
+
+// Removes one bond, chosen uniformly among the bond slots of the line, from every lattice line:
+// the lines along an axis with a z component run from the bottom layer to the top one; the
+// lines in the xy plane close around the periodic box. neighbour(site, axis, dir) gives the
+// next site along the line (-1 beyond a fixed layer).
+template <class Neighbour> void cut_every_fiber(std::size_t num_sites, const Neighbour &neighbour, Rng &rng, std::vector<std::uint8_t> &kept)
+{
+  std::vector<std::uint8_t> visited(6 * num_sites, 0);
+  std::vector<std::size_t> slots;
+  for (int a = 0; a < 6; ++a)
+    for (std::size_t start = 0; start < num_sites; ++start) {
+      if (visited[6 * start + a] || (kFccAxes[a][2] != 0 && neighbour(start, a, -1) >= 0)) continue; // not a line's first site
+      slots.clear();
+      for (int s = static_cast<int>(start); s >= 0 && !visited[6 * s + a]; s = neighbour(s, a, +1)) {
+        visited[6 * s + a] = 1;
+        if (neighbour(s, a, +1) >= 0) slots.push_back(6 * s + a);
+      }
+      if (!slots.empty()) kept[slots[rng.below(slots.size())]] = 0;
+    }
+}
+
+} // namespace
+
 FiberNetwork build_fcc_network(const FccParams &params)
 {
   if (!(params.p > 0.0 && params.p <= 1.0))
@@ -60,13 +84,12 @@ FiberNetwork build_fcc_network(const FccParams &params)
   // kept[6 * site + axis]: the bond from this site in +axis direction survived dilution.
   std::vector<std::uint8_t> kept(6 * sites.size(), 0);
   for (std::size_t s = 0; s < sites.size(); ++s)
-    for (int a = 0; a < 6; ++a) {
-      const int t = neighbour(s, a, +1);
-      if (t < 0) continue;
-      if (!rng.bernoulli(params.p)) continue;
-      kept[6 * s + a] = 1;
-      net.bonds.push_back({node_of[6 * s + a], node_of[6 * t + a]});
-    }
+    for (int a = 0; a < 6; ++a)
+      if (neighbour(s, a, +1) >= 0) kept[6 * s + a] = rng.bernoulli(params.p);
+  if (params.cut_fibers) cut_every_fiber(sites.size(), neighbour, rng, kept);
+  for (std::size_t s = 0; s < sites.size(); ++s)
+    for (int a = 0; a < 6; ++a)
+      if (kept[6 * s + a]) net.bonds.push_back({node_of[6 * s + a], node_of[6 * neighbour(s, a, +1) + a]});
   for (std::size_t s = 0; s < sites.size(); ++s)
     for (int a = 0; a < 6; ++a) {
       const int prev = neighbour(s, a, -1);

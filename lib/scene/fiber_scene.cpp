@@ -68,7 +68,7 @@ FiberScene make_fiber_scene(FiberNetwork network, double ks, double kb, Attachme
 
 CarvedNetwork build_carved_network(const SceneSpec &spec, std::uint64_t seed)
 {
-  CarvedNetwork c{spec.network.read_lammps.empty() ? build_fcc_network({spec.network.L, spec.network.p, seed})
+  CarvedNetwork c{spec.network.read_lammps.empty() ? build_fcc_network({spec.network.L, spec.network.p, seed, spec.network.cut_fibers})
                                                    : read_lammps_data(spec.network.read_lammps),
                   {}, {}};
   c.cavities = place_cavities(c.network.box, spec.cavities.count, spec.cavities.radius, seed, spec.cavities.packed);

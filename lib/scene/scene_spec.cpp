@@ -95,6 +95,9 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscCall(PetscOptionsReal("-network_p", "Bond retention probability p in (0, 1]", "", s->network.p, &s->network.p, nullptr));
   PetscCall(PetscOptionsReal("-network_ks", "Fiber stretching stiffness K_S (>= 0)", "", s->network.ks, &s->network.ks, nullptr));
   PetscCall(PetscOptionsReal("-network_kb", "Fiber bending stiffness K_B of (K_B/2)(1 + cos theta)^2 (>= 0)", "", s->network.kb, &s->network.kb, nullptr));
+  PetscBool cut_fibers = s->network.cut_fibers ? PETSC_TRUE : PETSC_FALSE;
+  PetscCall(PetscOptionsBool("-network_cut_fibers", "Cut every fiber (straight lattice line) at one random bond before dilution: no fiber spans the box (Broedersz et al. 2011); default: the literal construction", "", cut_fibers, &cut_fibers, nullptr));
+  s->network.cut_fibers = cut_fibers;
   PetscCall(get_string(PetscOptionsObject, "-network_ordering", "Node ordering for locality: nd (METIS nested dissection), natural, random", &s->network.ordering));
   PetscCall(get_string(PetscOptionsObject, "-network_read_lammps", "Read the network from a LAMMPS data file instead of building it", &s->network.read_lammps));
   PetscCall(get_string(PetscOptionsObject, "-network_write_lammps", "Write the network realisation as a LAMMPS data file", &s->network.write_lammps));

@@ -23,6 +23,7 @@ struct NetworkSpec {
   double ks = 10.0;
   double kb = 0.001;
   std::string ordering = "nd";
+  bool cut_fibers = false;  // cut every lattice line at one random bond (no system-spanning fibers)
   std::string read_lammps;  // read the network from this LAMMPS data file instead of building it
   std::string write_lammps; // write the built network (reference state) to this file
 };
