@@ -45,6 +45,8 @@ for wrapper in options/*-newton.opts; do
   "$RUN" -options_file "$wrapper" -shear_gamma_max 0 -progress 0 -output "$WORK/w.h5" -resume 0 >"$WORK/w.log" 2>&1 \
     || { fail "$wrapper rejected:"; tail -3 "$WORK/w.log"; }
 done
+"$RUN" -options_file options/intact.opts -options_file options/network-cut-fibers.opts -shear_gamma_max 0 -progress 0 -output "$WORK/cut.h5" \
+  >"$WORK/cut.log" 2>&1 || { fail "network-cut-fibers rejected:"; tail -3 "$WORK/cut.log"; }
 # The same options as YAML (PETSc's -options_file_yaml).
 printf 'box_side: 12\nnetwork_p: 0.8\nshear_gamma_max: 0.01\nprogress: false\n' >"$WORK/scene.yaml"
 "$RUN" -options_file_yaml "$WORK/scene.yaml" -output "$WORK/yaml.h5" >"$WORK/yaml.log" 2>&1 || fail "YAML options rejected"
