@@ -2,7 +2,8 @@
 # Standalone spheroid dynamics with reconnections (docs/reconnections.md): an R = 4.77 spheroid,
 # s0 = 5.0 (solid-like) and 5.8 (fluid-like), overdamped dt = 0.005 for T t0, seeds 1..M.
 # Writes $out/s<s0>-seed<k>.h5 (time series: E_VM, mean shape index, cumulative I->H, H->I,
-# rejected, reversals, distinct neighbour changes) and a log with one progress line per t0.
+# rejected, reversals, distinct neighbour changes) and a log with one progress line per t0; then
+# the table and figure of analysis/spheroid_standalone.py.
 # Usage: jobs/spheroid-standalone.sh [T=600] [M=3] [workers=2] [first_seed=1] (seeds first..first+M-1)
 # Environment: SPHEROFIBER_SPHEROID (executable, default build/app/spherofiber-spheroid),
 # SPHEROID_OUT (output directory, default runs/spheroid-standalone).
@@ -25,3 +26,4 @@ export -f one_run
 for ((k = first; k < first + seeds; ++k)); do
   for s0 in 5.0 5.8; do echo "$s0 $k"; done
 done | xargs -P "$workers" -L 1 bash -c 'one_run "$0" "$1" && echo "done: s0 = $0, seed $1"'
+/usr/bin/python3 analysis/spheroid_standalone.py "$out"
