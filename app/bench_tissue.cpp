@@ -5,6 +5,7 @@
 // timed spheroid dynamics), -bench_steps N (composite steps), -seed S.
 #include <petscsys.h>
 
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -39,19 +40,25 @@ PetscErrorCode time_evaluations(const sf::Box &box, const sf::VertexMesh &mesh, 
   terms.push_back(std::make_unique<sf::BoundaryTensionTerm>(mesh, 0, 1.0));
   const int n = mesh.num_vertices;
   std::vector<double> g(3 * n);
-  double t0 = now();
-  for (PetscInt i = 0; i < evaluations; ++i)
-    for (const auto &term : terms) term->energy_gradient(box, positions.data(), g.data());
-  out->terms = (now() - t0) / evaluations;
+  // Best of 10 batches: the figure of an idle core, robust to other processes' bursts.
+  out->terms = out->energy = 1e300;
+  for (int batch = 0; batch < 10; ++batch) {
+    const double t0 = now();
+    for (PetscInt i = 0; i < evaluations; ++i)
+      for (const auto &term : terms) term->energy_gradient(box, positions.data(), g.data());
+    out->terms = std::min(out->terms, (now() - t0) / evaluations);
+  }
   sf::Energy energy(box, std::move(terms), sf::make_dof_layout(std::vector<std::uint8_t>(n, 0), std::vector<std::uint8_t>(n, 1)), positions);
   Vec x, grad;
   PetscCall(energy.create_vector(&x));
   PetscCall(VecDuplicate(x, &grad));
   PetscCall(energy.gather(x));
   PetscReal f;
-  t0 = now();
-  for (PetscInt i = 0; i < evaluations; ++i) PetscCall(energy.objective_gradient(x, &f, grad));
-  out->energy = (now() - t0) / evaluations;
+  for (int batch = 0; batch < 10; ++batch) {
+    const double t0 = now();
+    for (PetscInt i = 0; i < evaluations; ++i) PetscCall(energy.objective_gradient(x, &f, grad));
+    out->energy = std::min(out->energy, (now() - t0) / evaluations);
+  }
   PetscCall(VecDestroy(&x));
   PetscCall(VecDestroy(&grad));
   PetscFunctionReturn(0);
@@ -71,6 +78,7 @@ PetscErrorCode time_spheroid(double radius, PetscInt evaluations, double time, s
   const int cut_polygons = t.mesh.num_polygons(), cut_vertices = t.mesh.num_vertices;
   sf::merge_exterior_patches(t.mesh, t.positions);
   PetscCall(time_evaluations(box, t.mesh, t.positions, evaluations, &merged));
+  const int merged_polygons = t.mesh.num_polygons(), merged_vertices = t.mesh.num_vertices;
   sf::TissueDynamicsSpec spec;
   sf::Reconnector reconnector(spec.reconnection);
   std::vector<sf::TissueSample> series;
@@ -86,8 +94,8 @@ PetscErrorCode time_spheroid(double radius, PetscInt evaluations, double time, s
                         "  Voronoi cut (%d polygons, %d vertices): energy+gradient %8.4f ms (three terms), %8.4f ms (sf::Energy)\n"
                         "  surface merged (%d polygons, %d vertices): energy+gradient %8.4f ms (three terms), %8.4f ms (sf::Energy)\n"
                         "  overdamped step with sweeps, t = 20..%g: %8.4f ms (stepping %.4f + sweeps %.4f; %ld steps, %ld reconnections)\n",
-                        radius, t.mesh.num_cells(), cut_polygons, cut_vertices, 1e3 * cut.terms, 1e3 * cut.energy, t.mesh.num_polygons(),
-                        t.mesh.num_vertices, 1e3 * merged.terms, 1e3 * merged.energy, 20 + time,
+                        radius, t.mesh.num_cells(), cut_polygons, cut_vertices, 1e3 * cut.terms, 1e3 * cut.energy, merged_polygons,
+                        merged_vertices, 1e3 * merged.terms, 1e3 * merged.energy, 20 + time,
                         1e3 * (timed.step_seconds + timed.sweep_seconds) / timed.steps, 1e3 * timed.step_seconds / timed.steps,
                         1e3 * timed.sweep_seconds / timed.steps, timed.steps, changes));
   PetscFunctionReturn(0);
@@ -117,7 +125,7 @@ PetscErrorCode time_composite(int count, double radius, PetscInt steps, std::uin
 int main(int argc, char **argv)
 {
   PetscCall(PetscInitialize(&argc, &argv, nullptr, "spherofiber vertex-model benchmark\n"));
-  PetscInt evaluations = 500, steps = 2000, seed = 1;
+  PetscInt evaluations = 50, steps = 2000, seed = 1;
   PetscReal time = 10;
   PetscCall(PetscOptionsGetInt(nullptr, nullptr, "-bench_evaluations", &evaluations, nullptr));
   PetscCall(PetscOptionsGetInt(nullptr, nullptr, "-bench_steps", &steps, nullptr));

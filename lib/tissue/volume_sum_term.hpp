@@ -16,7 +16,9 @@ protected:
   VolumeSumTerm(std::string name, CellLoops loops, PolygonGroups polygons, GroupPenalty penalty);
 
 private:
-  void polygon_moments(const Box &box, const double *x) const; // fills mean_ and area_vector_
+  // Fills mean_ and area_vector_, and unwrapped_ (every loop entry relative to its polygon's
+  // first vertex) for the gradient.
+  void polygon_moments(const Box &box, const double *x) const;
   // V_j from the polygon moments (after polygon_moments).
   double group_volume(const Box &box, const double *x, int j) const;
   // c_p - r for polygon p and a reference position r (minimum image).
@@ -29,6 +31,8 @@ private:
   std::vector<int> reference_; // per group: its reference node
   mutable std::vector<Vec3> mean_, area_vector_, weight_; // per polygon
   mutable std::vector<double> sigma_;                     // per polygon
+  mutable std::vector<Vec3> unwrapped_;                   // per loop entry
+  mutable std::vector<Vec3> offsets_;                     // per group entry: c_p - r_j
 };
 
 } // namespace sf
