@@ -37,8 +37,10 @@ double VolumeSumTerm::group_volume(const Box &box, const double *x, int j) const
   const PolygonGroups &P = polygons_;
   const Vec3 r = load(x, reference_[j]);
   double v = 0;
-  for (int i = P.group_offsets[j]; i < P.group_offsets[j + 1]; ++i)
-    v += P.signs[i] * dot(offset(box, x, r, P.faces[i]), area_vector_[P.faces[i]]);
+  for (int i = P.group_offsets[j]; i < P.group_offsets[j + 1]; ++i) {
+    offsets_[i] = offset(box, x, r, P.faces[i]);
+    v += P.signs[i] * dot(offsets_[i], area_vector_[P.faces[i]]);
+  }
   return v / 3.0;
 }
 
@@ -62,13 +64,7 @@ double VolumeSumTerm::energy_gradient(const Box &box, const double *__restrict x
   std::fill(weight_.begin(), weight_.end(), Vec3{});
   double e = 0;
   for (int j = 0; j < P.num_groups(); ++j) {
-    const Vec3 r = load(x, reference_[j]);
-    double v = 0;
-    for (int i = P.group_offsets[j]; i < P.group_offsets[j + 1]; ++i) {
-      offsets_[i] = offset(box, x, r, P.faces[i]);
-      v += P.signs[i] * dot(offsets_[i], area_vector_[P.faces[i]]);
-    }
-    v /= 3.0;
+    const double v = group_volume(box, x, j);
     e += penalty().value(v);
     const double d = penalty().first(v);
     for (int i = P.group_offsets[j]; i < P.group_offsets[j + 1]; ++i) {

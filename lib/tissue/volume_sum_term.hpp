@@ -19,7 +19,7 @@ private:
   // Fills mean_ and area_vector_, and unwrapped_ (every loop entry relative to its polygon's
   // first vertex) for the gradient.
   void polygon_moments(const Box &box, const double *x) const;
-  // V_j from the polygon moments (after polygon_moments).
+  // V_j from the polygon moments (after polygon_moments); keeps its offsets c_p - r_j in offsets_.
   double group_volume(const Box &box, const double *x, int j) const;
   // c_p - r for polygon p and a reference position r (minimum image).
   Vec3 offset(const Box &box, const double *x, Vec3 r, int p) const
