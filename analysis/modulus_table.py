@@ -14,6 +14,8 @@ import sys
 import h5py
 import numpy as np
 
+from fits import apparent_modulus, mean_se
+
 
 def load(path):
     with h5py.File(path, "r") as f:
@@ -22,18 +24,11 @@ def load(path):
         s = f["steps"]
         gamma, efb = s["gamma"][()], s["E_FB"][()]
         v_norm = f["network"].attrs["V_norm"]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            g = np.gradient(efb, gamma) / (v_norm * gamma)
+        g = apparent_modulus(gamma, efb, v_norm)
         stored = s["G"][()]
         ok = np.isfinite(g)
         assert np.allclose(g[ok], stored[ok], rtol=1e-12, atol=0), f"{path}: stored G differs from numpy.gradient"
         return gamma, g, s["sigma"][()], s["reason"][()]
-
-
-def mean_se(values):
-    v = np.asarray(values, dtype=float)
-    se = v.std(ddof=1) / np.sqrt(len(v)) if len(v) > 1 else float("nan")
-    return v.mean(), se
 
 
 def main():

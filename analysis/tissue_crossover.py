@@ -20,6 +20,8 @@ import h5py
 import matplotlib
 import numpy as np
 
+from fits import mean_se
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
@@ -44,13 +46,6 @@ def late_rate(run, key):
     t = run["time"]
     half = np.searchsorted(t, 0.5 * t[-1])
     return (run[key][-1] - run[key][half]) / (t[-1] - t[half]) / run["cells"]
-
-
-def mean_se(values):
-    v = np.asarray(values, dtype=float)
-    if len(v) == 0:
-        return float("nan"), float("nan")
-    return v.mean(), (v.std(ddof=1) / np.sqrt(len(v)) if len(v) > 1 else float("nan"))
 
 
 def summarise(runs):

@@ -16,3 +16,6 @@ endforeach()
 add_test(NAME cli.spheroid COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/spheroid.sh)
 set_tests_properties(cli.spheroid PROPERTIES TIMEOUT 300
                      ENVIRONMENT "SPHEROFIBER_RUN=$<TARGET_FILE:spherofiber-run>;SPHEROFIBER_SPHEROID=$<TARGET_FILE:spherofiber-spheroid>")
+
+# The analysis functions of the figure jobs, on synthetic data with known answers.
+add_test(NAME analysis.fits COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_fits.py)
