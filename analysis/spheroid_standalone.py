@@ -31,7 +31,8 @@ def load(path):
 
 
 def at(run, key, t):
-    return run[key][np.searchsorted(run["time"], t)]
+    """The sample at time t, or the last one in a shorter run."""
+    return run[key][min(np.searchsorted(run["time"], t), len(run["time"]) - 1)]
 
 
 def late(run, key):

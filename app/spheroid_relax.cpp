@@ -132,40 +132,41 @@ void write_output(const Options &o, const std::vector<sf::TissueSample> &series,
                   const sf::Reconnector &reconnector, const sf::SurfaceMergeStats &merge, double evaluation_seconds,
                   const std::vector<double> &final_positions)
 {
-  sf::h5::File file = sf::h5::File::create(o.output);
-  file.write("/final_positions", final_positions, {final_positions.size() / 3, 3}); // vertex-indexed
-  file.group("/series");
-  auto column = [&](const char *name, auto get) {
-    std::vector<double> v;
-    for (const auto &s : series) v.push_back(static_cast<double>(get(s)));
-    file.write(std::string("/series/") + name, v);
-  };
-  column("time", [](const sf::TissueSample &s) { return s.time; });
-  column("energy", [](const sf::TissueSample &s) { return s.energy; });
-  column("mean_shape_index", [](const sf::TissueSample &s) { return s.mean_shape_index; });
-  column("tension_energy", [](const sf::TissueSample &s) { return s.tension_energy; });
-  column("i_to_h", [](const sf::TissueSample &s) { return s.i_to_h; });
-  column("h_to_i", [](const sf::TissueSample &s) { return s.h_to_i; });
-  column("rejected", [](const sf::TissueSample &s) { return s.rejected; });
-  column("reversals", [](const sf::TissueSample &s) { return s.reversals; });
-  column("dissolved", [](const sf::TissueSample &s) { return s.dissolved; });
-  column("neighbour_changes", [](const sf::TissueSample &s) { return s.neighbour_changes; });
-  column("polygons", [](const sf::TissueSample &s) { return s.polygons; });
-  column("vertices", [](const sf::TissueSample &s) { return s.vertices; });
-  const std::pair<const char *, double> real_attributes[] = {
-    {"radius", o.bulk_side > 0 ? 0.0 : o.radius}, {"bulk_side", o.bulk_side}, {"s0", o.s0}, {"k_v", o.k_v}, {"k_a", o.k_a}, {"gamma", o.gamma}, {"dt", o.dt},
-    {"reconnect_threshold", o.reconnection.threshold}, {"reconnect_new_length_factor", o.reconnection.new_length_factor},
-    {"max_energy_increase", stats.max_energy_increase}, {"step_seconds", stats.step_seconds / std::max(1L, stats.steps)},
-    {"evaluation_seconds", evaluation_seconds}, {"sweep_seconds", stats.sweep_seconds},
-    {"validate_seconds", reconnector.validate_seconds()}, {"copy_seconds", reconnector.copy_seconds()}};
-  for (const auto &[name, value] : real_attributes) file.attribute("/", name, value);
-  const std::pair<const char *, long> int_attributes[] = {
-    {"seed", static_cast<long>(o.seed)}, {"reconnect_interval", o.interval}, {"cells", series.back().cells}, {"steps", stats.steps},
-    {"sweeps", stats.sweeps}, {"ts_integrator", o.use_ts ? 1L : 0L}, {"rebuilds", stats.rebuilds}, {"merged_patches", merge.patches}, {"kept_two_edge_vertices", merge.kept_two_edge_vertices}};
-  for (const auto &[name, value] : int_attributes) file.attribute("/", name, static_cast<std::int64_t>(value));
-  std::string reasons;
-  for (const auto &r : reconnector.rejections()) reasons += std::to_string(r.count) + " x " + r.reason + "\n";
-  file.attribute("/", "rejections", reasons);
+  sf::h5::write_atomically(o.output, [&](sf::h5::File &file) {
+    file.write("/final_positions", final_positions, {final_positions.size() / 3, 3}); // vertex-indexed
+    file.group("/series");
+    auto column = [&](const char *name, auto get) {
+      std::vector<double> v;
+      for (const auto &s : series) v.push_back(static_cast<double>(get(s)));
+      file.write(std::string("/series/") + name, v);
+    };
+    column("time", [](const sf::TissueSample &s) { return s.time; });
+    column("energy", [](const sf::TissueSample &s) { return s.energy; });
+    column("mean_shape_index", [](const sf::TissueSample &s) { return s.mean_shape_index; });
+    column("tension_energy", [](const sf::TissueSample &s) { return s.tension_energy; });
+    column("i_to_h", [](const sf::TissueSample &s) { return s.i_to_h; });
+    column("h_to_i", [](const sf::TissueSample &s) { return s.h_to_i; });
+    column("rejected", [](const sf::TissueSample &s) { return s.rejected; });
+    column("reversals", [](const sf::TissueSample &s) { return s.reversals; });
+    column("dissolved", [](const sf::TissueSample &s) { return s.dissolved; });
+    column("neighbour_changes", [](const sf::TissueSample &s) { return s.neighbour_changes; });
+    column("polygons", [](const sf::TissueSample &s) { return s.polygons; });
+    column("vertices", [](const sf::TissueSample &s) { return s.vertices; });
+    const std::pair<const char *, double> real_attributes[] = {
+      {"radius", o.bulk_side > 0 ? 0.0 : o.radius}, {"bulk_side", o.bulk_side}, {"s0", o.s0}, {"k_v", o.k_v}, {"k_a", o.k_a}, {"gamma", o.gamma}, {"dt", o.dt},
+      {"reconnect_threshold", o.reconnection.threshold}, {"reconnect_new_length_factor", o.reconnection.new_length_factor},
+      {"max_energy_increase", stats.max_energy_increase}, {"step_seconds", stats.step_seconds / std::max(1L, stats.steps)},
+      {"evaluation_seconds", evaluation_seconds}, {"sweep_seconds", stats.sweep_seconds},
+      {"validate_seconds", reconnector.validate_seconds()}, {"copy_seconds", reconnector.copy_seconds()}};
+    for (const auto &[name, value] : real_attributes) file.attribute("/", name, value);
+    const std::pair<const char *, long> int_attributes[] = {
+      {"seed", static_cast<long>(o.seed)}, {"reconnect_interval", o.interval}, {"cells", series.back().cells}, {"steps", stats.steps},
+      {"sweeps", stats.sweeps}, {"ts_integrator", o.use_ts ? 1L : 0L}, {"rebuilds", stats.rebuilds}, {"merged_patches", merge.patches}, {"kept_two_edge_vertices", merge.kept_two_edge_vertices}};
+    for (const auto &[name, value] : int_attributes) file.attribute("/", name, static_cast<std::int64_t>(value));
+    std::string reasons;
+    for (const auto &r : reconnector.rejections()) reasons += std::to_string(r.count) + " x " + r.reason + "\n";
+    file.attribute("/", "rejections", reasons);
+  });
 }
 
 PetscErrorCode run()

@@ -2,7 +2,9 @@
 # Solid-fluid crossover of the 3D vertex model in a periodic bulk tissue (docs/reconnections.md,
 # "Bulk tissue: the crossover"): a cube of L^3 cells, periodic in x, y and z, relaxed by overdamped
 # dynamics with reconnections for T t0 at each s0 of the scan, seeds 1..M. Writes
-# $out/s<s0>-seed<k>.h5 and .log, then the table and figure through analysis/tissue_crossover.py.
+# $out/s<s0>-seed<k>.h5 and .log, then the table ($out/table.md) and figure
+# ($out/tissue-crossover.png, .pdf) through analysis/tissue_crossover.py; to refresh the committed
+# figure: analysis/tissue_crossover.py $out docs/figures/tissue-crossover.png.
 # Usage: jobs/tissue-crossover.sh [out=runs/tissue-crossover] [T=300] [M=3] [L=7] [workers=2]
 # Environment: S0_VALUES (the scan), SPHEROFIBER_SPHEROID (executable).
 set -euo pipefail
@@ -25,4 +27,4 @@ export -f one_run
 for ((k = 1; k <= seeds; ++k)); do
   for s0 in $s0_values; do echo "$s0 $k"; done
 done | xargs -P "$workers" -L 1 bash -c 'one_run "$0" "$1" && echo "done: s0 = $0, seed $1"'
-/usr/bin/python3 analysis/tissue_crossover.py "$out"
+/usr/bin/python3 analysis/tissue_crossover.py "$out" "$out/tissue-crossover.png" | tee "$out/table.md"

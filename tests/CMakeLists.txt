@@ -13,9 +13,11 @@ foreach(script bad_input resume composite_resume ranks options_files)
                        ENVIRONMENT "SPHEROFIBER_RUN=$<TARGET_FILE:spherofiber-run>")
 endforeach()
 
-add_test(NAME cli.spheroid COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/spheroid.sh)
-set_tests_properties(cli.spheroid PROPERTIES TIMEOUT 300
-                     ENVIRONMENT "SPHEROFIBER_RUN=$<TARGET_FILE:spherofiber-run>;SPHEROFIBER_SPHEROID=$<TARGET_FILE:spherofiber-spheroid>")
+foreach(script spheroid jobs_quick)
+  add_test(NAME cli.${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}.sh)
+  set_tests_properties(cli.${script} PROPERTIES TIMEOUT 300
+                       ENVIRONMENT "SPHEROFIBER_RUN=$<TARGET_FILE:spherofiber-run>;SPHEROFIBER_SPHEROID=$<TARGET_FILE:spherofiber-spheroid>")
+endforeach()
 
 # The analysis functions of the figure jobs, on synthetic data with known answers.
 add_test(NAME analysis.fits COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_fits.py)

@@ -1,5 +1,6 @@
 #include "observe/h5.hpp"
 
+#include <cstdio>
 #include <stdexcept>
 
 namespace sf::h5 {
@@ -144,6 +145,16 @@ std::string File::read_attribute_string(const std::string &object, const std::st
   std::string v(H5Tget_size(type.id), '\0');
   if (H5Aread(attr.id, type.id, v.data()) < 0) fail("cannot read attribute " + object + "@" + name);
   return v.substr(0, v.find('\0'));
+}
+
+void write_atomically(const std::string &path, const std::function<void(File &)> &fill)
+{
+  const std::string tmp = path + ".tmp";
+  {
+    File f = File::create(tmp);
+    fill(f);
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp + " to " + path);
 }
 
 } // namespace sf::h5

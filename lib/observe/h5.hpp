@@ -5,6 +5,7 @@
 #include <hdf5.h>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -40,5 +41,9 @@ private:
   hid_t id_;
   std::string path_;
 };
+
+// Writes a whole file at path atomically: fill() writes path.tmp, which then replaces path, so a
+// kill never leaves a half-written file under the final name.
+void write_atomically(const std::string &path, const std::function<void(File &)> &fill);
 
 } // namespace sf::h5

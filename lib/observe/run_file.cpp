@@ -84,9 +84,7 @@ std::string snapshot_group(std::int64_t step)
 
 void write_run_file(const std::string &path, const RunRecord &run, const FiberScene &scene, const std::function<void(h5::File &)> &extra)
 {
-  const std::string tmp = path + ".tmp";
-  {
-    h5::File f = h5::File::create(tmp);
+  h5::write_atomically(path, [&](h5::File &f) {
     f.attribute("/", "program", std::string("spherofiber"));
     f.attribute("/", "scene_name", run.scene_name);
     f.attribute("/", "options", run.options);
@@ -162,8 +160,7 @@ void write_run_file(const std::string &path, const RunRecord &run, const FiberSc
       f.write("/snapshots/steps", steps);
     }
     if (extra) extra(f);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp + " to " + path);
+  });
 }
 
 RunRecord read_run_file(const std::string &path)
