@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "core/rng.hpp"
+#include "energy/evaluation_timing.hpp"
 #include "scene/spheroid_scene.hpp"
 #include "solve/overdamped.hpp"
 #include "tissue/reconnection_surface.hpp"
 #include "tissue/tissue_dynamics.hpp"
-#include "tissue/vertex_terms.hpp"
 #include "tissue/voronoi_tissue.hpp"
 
 namespace {
@@ -30,37 +30,21 @@ struct EvaluationTimes {
   double terms = 0, energy = 0; // s per energy + gradient: the three terms alone, through sf::Energy
 };
 
+// Best of 10 batches: the figure of an idle core, robust to other processes' bursts.
 PetscErrorCode time_evaluations(const sf::Box &box, const sf::VertexMesh &mesh, const std::vector<double> &positions,
                                 PetscInt evaluations, EvaluationTimes *out)
 {
   PetscFunctionBeginUser;
-  std::vector<std::unique_ptr<sf::Term>> terms;
-  terms.push_back(std::make_unique<sf::CellVolumeTerm>(mesh, 0, 10.0, 1.0));
-  terms.push_back(std::make_unique<sf::CellAreaTerm>(mesh, 0, 1.0, 5.0, 1.0));
-  terms.push_back(std::make_unique<sf::BoundaryTensionTerm>(mesh, 0, 1.0));
-  const int n = mesh.num_vertices;
-  std::vector<double> g(3 * n);
-  // Best of 10 batches: the figure of an idle core, robust to other processes' bursts.
-  out->terms = out->energy = 1e300;
+  const std::unique_ptr<sf::Energy> energy = sf::make_tissue_energy(box, mesh, sf::CellMechanics{}, positions);
+  std::vector<double> g(positions.size());
+  out->terms = 1e300;
   for (int batch = 0; batch < 10; ++batch) {
     const double t0 = now();
     for (PetscInt i = 0; i < evaluations; ++i)
-      for (const auto &term : terms) term->energy_gradient(box, positions.data(), g.data());
+      for (const auto &term : energy->terms()) term->energy_gradient(box, positions.data(), g.data());
     out->terms = std::min(out->terms, (now() - t0) / evaluations);
   }
-  sf::Energy energy(box, std::move(terms), sf::make_dof_layout(std::vector<std::uint8_t>(n, 0), std::vector<std::uint8_t>(n, 1)), positions);
-  Vec x, grad;
-  PetscCall(energy.create_vector(&x));
-  PetscCall(VecDuplicate(x, &grad));
-  PetscCall(energy.gather(x));
-  PetscReal f;
-  for (int batch = 0; batch < 10; ++batch) {
-    const double t0 = now();
-    for (PetscInt i = 0; i < evaluations; ++i) PetscCall(energy.objective_gradient(x, &f, grad));
-    out->energy = std::min(out->energy, (now() - t0) / evaluations);
-  }
-  PetscCall(VecDestroy(&x));
-  PetscCall(VecDestroy(&grad));
+  PetscCall(sf::best_evaluation_seconds(*energy, 10, static_cast<int>(evaluations), &out->energy));
   PetscFunctionReturn(0);
 }
 

@@ -9,6 +9,7 @@
 
 #include "core/app_main.hpp"
 #include "core/error.hpp"
+#include "energy/evaluation_timing.hpp"
 #include "observe/h5.hpp"
 #include "solve/overdamped_ts.hpp"
 #include "tissue/reconnection_surface.hpp"
@@ -106,28 +107,6 @@ PetscErrorCode check_unused_options()
   PetscFunctionReturn(0);
 }
 
-// Mean time of one energy + gradient evaluation (best of 5 batches of 20).
-PetscErrorCode time_evaluation(sf::Energy &energy, double *seconds)
-{
-  Vec x, g;
-  PetscReal f;
-  PetscFunctionBeginUser;
-  PetscCall(energy.create_vector(&x));
-  PetscCall(VecDuplicate(x, &g));
-  PetscCall(energy.gather(x));
-  *seconds = 1e300;
-  for (int batch = 0; batch < 5; ++batch) {
-    PetscLogDouble t0, t1;
-    PetscCall(PetscTime(&t0));
-    for (int i = 0; i < 20; ++i) PetscCall(energy.objective_gradient(x, &f, g));
-    PetscCall(PetscTime(&t1));
-    *seconds = std::min(*seconds, (t1 - t0) / 20);
-  }
-  PetscCall(VecDestroy(&x));
-  PetscCall(VecDestroy(&g));
-  PetscFunctionReturn(0);
-}
-
 void write_output(const Options &o, const std::vector<sf::TissueSample> &series, const sf::TissueDynamicsStats &stats,
                   const sf::Reconnector &reconnector, const sf::SurfaceMergeStats &merge, double evaluation_seconds,
                   const std::vector<double> &final_positions)
@@ -204,7 +183,7 @@ PetscErrorCode run()
   sf::VoronoiTissue tissue = o.bulk_side > 0 ? sf::build_periodic_bulk_tissue(box, o.seed) : sf::build_voronoi_tissue(box, {{{0, 0, 0}, o.radius}}, o.seed);
   const sf::SurfaceMergeStats merge = sf::merge_exterior_patches(tissue.mesh, tissue.positions);
   double evaluation_seconds;
-  PetscCall(time_evaluation(*sf::make_tissue_energy(box, tissue.mesh, spec.mechanics, tissue.positions), &evaluation_seconds));
+  PetscCall(sf::best_evaluation_seconds(*sf::make_tissue_energy(box, tissue.mesh, spec.mechanics, tissue.positions), 5, 20, &evaluation_seconds));
   PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%s] %s = %g, s0 = %g, seed %llu: %d cells, %d polygons, %d vertices (%d surface patches merged); energy+gradient %.3f ms\n",
                         o.output.c_str(), o.bulk_side > 0 ? "periodic bulk, L" : "R", o.bulk_side > 0 ? o.bulk_side : o.radius, o.s0, static_cast<unsigned long long>(o.seed), tissue.mesh.num_cells(),
                         tissue.mesh.num_polygons(), tissue.mesh.num_vertices, merge.patches, 1e3 * evaluation_seconds));
