@@ -4,6 +4,7 @@
 #include <petscsys.h>
 
 #include <exception>
+#include <stdexcept>
 #include <string>
 
 #include "core/app_main.hpp"
@@ -70,7 +71,11 @@ static PetscErrorCode run()
   }
   sf::validate_scene_spec(spec);
 
+  // A realisation that fails at run time (a non-finite energy, a solver or file error) is
+  // reported and the rank goes on with its other realisations; the program then exits non-zero
+  // naming the failures. Bad input stops everything, before anything is written.
   bool checked = false;
+  std::string failed;
   for (int index = spec.first_realization + rank; index < spec.first_realization + spec.realizations; index += size) {
     sf::RealizationOutcome outcome;
     auto check_once = [&]() -> PetscErrorCode {
@@ -79,13 +84,26 @@ static PetscErrorCode run()
       checked = true;
       PetscFunctionReturn(0);
     };
-    if (spec.spheroids.enabled) PetscCall(sf::run_composite_realization(spec, index, check_once, &outcome));
-    else PetscCall(sf::run_shear_realization(spec, index, check_once, &outcome));
-    if (outcome.skipped) PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%s] already complete, skipped\n", outcome.path.c_str()));
+    PetscErrorCode status;
+    try {
+      status = spec.spheroids.enabled ? sf::run_composite_realization(spec, index, check_once, &outcome)
+                                      : sf::run_shear_realization(spec, index, check_once, &outcome);
+    } catch (const sf::InputError &) {
+      throw;
+    } catch (const std::exception &e) {
+      PetscCall(PetscFPrintf(PETSC_COMM_SELF, stderr, "[%s] realisation %d failed: %s\n", outcome.path.c_str(), index, e.what()));
+      status = PETSC_ERR_LIB;
+    }
+    if (status != 0) {
+      PetscCall(PetscFPrintf(PETSC_COMM_SELF, stderr, "[%s] realisation %d FAILED (PETSc error %d, trace above); going on\n",
+                             outcome.path.c_str(), index, static_cast<int>(status)));
+      failed += " " + std::to_string(index);
+    } else if (outcome.skipped) PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%s] already complete, skipped\n", outcome.path.c_str()));
     else if (outcome.unconverged)
       PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%s] finished; %d step(s) stopped without converging (see /steps/reason)\n",
                             outcome.path.c_str(), outcome.unconverged));
   }
+  if (!failed.empty()) throw std::runtime_error("rank " + std::to_string(rank) + ": realisation(s)" + failed + " failed (see above); the others finished");
   PetscFunctionReturn(0);
 }
 

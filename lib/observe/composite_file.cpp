@@ -3,6 +3,8 @@
 #include "observe/h5.hpp"
 #include "observe/run_file.hpp"
 
+#include <utility>
+
 namespace sf {
 
 namespace {
@@ -133,6 +135,27 @@ std::vector<SavedLinker> read_linkers(const h5::File &f, const std::string &pref
   for (std::size_t i = 0; i < nodes.size(); ++i) linkers.push_back({nodes[i], ids.at(i), rest.at(i)});
   return linkers;
 }
+// The per-cell columns of CellsAtZero, written under /cells_at_zero (empty before gamma = 0).
+constexpr std::pair<const char *, std::vector<double> CellsAtZero::*> kCellReals[] = {
+  {"volume", &CellsAtZero::volume},     {"shape_index", &CellsAtZero::shape_index}, {"pressure", &CellsAtZero::pressure},
+  {"tau_max", &CellsAtZero::tau_max},   {"anisotropy", &CellsAtZero::anisotropy}};
+
+void write_cells(h5::File &f, const CellsAtZero &cells)
+{
+  if (cells.layer.empty()) return;
+  f.group("/cells_at_zero");
+  f.write("/cells_at_zero/layer", cells.layer);
+  for (const auto &[name, member] : kCellReals) f.write(std::string("/cells_at_zero/") + name, cells.*member);
+}
+
+CellsAtZero read_cells(const h5::File &f)
+{
+  CellsAtZero cells;
+  if (!f.exists("/cells_at_zero")) return cells;
+  cells.layer = f.read_ints("/cells_at_zero/layer");
+  for (const auto &[name, member] : kCellReals) cells.*member = f.read_doubles(std::string("/cells_at_zero/") + name);
+  return cells;
+}
 } // namespace
 
 void write_composite(h5::File &f, const CompositeRecord &r)
@@ -158,6 +181,7 @@ void write_composite(h5::File &f, const CompositeRecord &r)
     f.write(snapshot_group(s.step) + "/linker_polygons", s.linker_polygons);
   }
   write_counts(f, "/tissue", r.reconnections);
+  write_cells(f, r.cells_at_zero);
   f.group("/linkers");
   write_linkers(f, "/linkers", r.linkers);
   if (r.pretreated) {
@@ -194,6 +218,7 @@ CompositeRecord read_composite(const h5::File &f)
       r.snapshots.push_back({step, read_topology(f, g + "/tissue"), f.read_ints(g + "/linker_nodes"), f.read_ints(g + "/linker_polygons")});
     }
   r.reconnections = read_counts(f, "/tissue");
+  r.cells_at_zero = read_cells(f);
   r.linkers = read_linkers(f, "/linkers");
   if (f.exists("/pretreated"))
     r.pretreated = PretreatedState{f.read_doubles("/pretreated/positions"), read_topology(f, "/pretreated/tissue"),

@@ -58,6 +58,13 @@ struct PretreatedState {
   ReconnectionCounts reconnections;
 };
 
+// Per-cell observables of the recorded gamma = 0 state (cells of all spheroids, in mesh order):
+// the layer from the surface, the maximum shear stress and the shape anisotropy (paper, Fig. S5).
+struct CellsAtZero {
+  std::vector<std::int64_t> layer;
+  std::vector<double> volume, shape_index, pressure, tau_max, anisotropy;
+};
+
 struct CompositeRecord {
   std::vector<CompositeRow> rows;
   std::vector<PretreatSample> pretreatment;
@@ -66,6 +73,7 @@ struct CompositeRecord {
   double pretreat_sweep_seconds = 0; // reconnection sweeps, energy rebuilds and linker checks
   double prerelax_seconds = 0;       // scene set-up including the spheroids' pre-relaxation
   std::int64_t linkers_at_zero = 0; // N_LS(0), at the recorded gamma = 0 state
+  CellsAtZero cells_at_zero;
   VertexMesh mesh;                 // topology (incidence rebuilt on reading)
   std::vector<SavedLinker> linkers;
   ReconnectionCounts reconnections;

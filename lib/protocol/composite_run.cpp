@@ -17,6 +17,7 @@
 #include "scene/spheroid_scene.hpp"
 #include "solve/overdamped.hpp"
 #include "solve/relaxer.hpp"
+#include "tissue/cell_observables.hpp"
 
 namespace sf {
 
@@ -316,6 +317,13 @@ PetscErrorCode relax_stage_between_solves(Composite &c, StageCounters *counters,
   PetscFunctionReturn(0);
 }
 
+CellsAtZero cells_at_zero(const MeshPositions &m, const CellMechanics &mech)
+{
+  const CellTable table = measure_cells(m, mech);
+  CellsAtZero cells{{table.layer.begin(), table.layer.end()}, table.volume, table.shape_index, table.pressure, table.tau_max, table.anisotropy};
+  return cells;
+}
+
 } // namespace
 
 PetscErrorCode run_composite_realization(const SceneSpec &spec, int index, const std::function<PetscErrorCode()> &before_first_write,
@@ -326,7 +334,7 @@ PetscErrorCode run_composite_realization(const SceneSpec &spec, int index, const
   const std::uint64_t seed = realisation_seed(spec.seed, static_cast<std::uint64_t>(index));
   RunRecord existing;
   bool resuming;
-  if (read_existing_output(spec, outcome, &existing, &resuming)) PetscFunctionReturn(0); // before the long set-up
+  if (read_existing_output(spec, seed, outcome, &existing, &resuming)) PetscFunctionReturn(0); // before the long set-up
   std::string pretreated_source;
   if (!spec.spheroids.pretreated_from.empty()) {
     SceneSpec source = spec;
@@ -346,7 +354,6 @@ PetscErrorCode run_composite_realization(const SceneSpec &spec, int index, const
     PetscFunctionReturn(0);
   };
   if (resuming) {
-    if (c.run.seed != seed) throw std::runtime_error("output file " + outcome->path + " belongs to a different seed: remove it or pass -resume false");
     c.record = read_composite(h5::File::open_read(outcome->path));
     c.restore();
     outcome->resumed_steps = static_cast<int>(c.run.steps.size());
@@ -385,6 +392,7 @@ PetscErrorCode run_composite_realization(const SceneSpec &spec, int index, const
     if (k == 0) {
       c.run.reference.assign(x.begin(), x.begin() + 3 * nf); // U_NA and displacements: fiber nodes
       c.record.linkers_at_zero = static_cast<std::int64_t>(c.scene.linkers->linkers().size());
+      c.record.cells_at_zero = cells_at_zero(c.scene.mesh_positions(), c.scene.mechanics);
     }
     const StepRow row = step_row(gamma, measure_fiber(c.scene.fibers, x, c.run.reference, gamma), stats);
     c.run.steps.push_back(row);

@@ -33,10 +33,13 @@ bool snapshot_wanted(const SceneSpec &spec, double gamma)
   return false;
 }
 
-bool read_existing_output(const SceneSpec &spec, RealizationOutcome *outcome, RunRecord *run, bool *found)
+bool read_existing_output(const SceneSpec &spec, std::uint64_t seed, RealizationOutcome *outcome, RunRecord *run, bool *found)
 {
   *found = spec.resume && std::filesystem::exists(outcome->path);
   if (*found) *run = read_run_file(outcome->path);
+  // A file of another seed is neither resumed nor taken as this realisation's result.
+  if (*found && run->seed != seed)
+    throw std::runtime_error("output file " + outcome->path + " belongs to a different seed: remove it or pass -resume false");
   outcome->skipped = *found && run->complete;
   return outcome->skipped;
 }
@@ -77,13 +80,13 @@ std::string all_options()
 namespace {
 
 // An unfinished file must belong to the same run: same seed and the same network.
-void check_resumable(const RunRecord &run, const FiberScene &scene, std::uint64_t seed, const std::string &path)
+void check_resumable(const RunRecord &run, const FiberScene &scene, const std::string &path)
 {
   const std::size_t linkers = scene.linkers ? scene.linkers->size() : 0;
-  if (run.seed != seed || run.configuration.size() != 3 * static_cast<std::size_t>(scene.num_nodes()) ||
+  if (run.configuration.size() != 3 * static_cast<std::size_t>(scene.num_nodes()) ||
       run.linker_rest.size() != linkers)
     throw std::runtime_error("output file " + path +
-                             " belongs to a different run (seed, network or linkers differ): remove it or pass -resume false");
+                             " belongs to a different run (network or linkers differ): remove it or pass -resume false");
 }
 
 // The gamma = 0 relaxation of an active scene shortens the linker rest lengths at every
@@ -108,12 +111,12 @@ PetscErrorCode run_shear_realization(const SceneSpec &spec, int index, const std
   const std::uint64_t seed = realisation_seed(spec.seed, static_cast<std::uint64_t>(index));
   RunRecord run;
   bool found;
-  if (read_existing_output(spec, outcome, &run, &found)) PetscFunctionReturn(0);
+  if (read_existing_output(spec, seed, outcome, &run, &found)) PetscFunctionReturn(0);
 
   FiberScene scene = build_fiber_scene(spec, seed);
   Energy &energy = *scene.energy;
   if (!run.steps.empty()) {
-    check_resumable(run, scene, seed, outcome->path);
+    check_resumable(run, scene, outcome->path);
     energy.positions() = run.configuration;
     if (scene.linkers) scene.linkers->rest_lengths() = run.linker_rest;
     outcome->resumed_steps = static_cast<int>(run.steps.size());

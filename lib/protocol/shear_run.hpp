@@ -2,6 +2,7 @@
 // Quasi-static yz shear of a fiber scene: relax at gamma = 0, then move the fixed layers by
 // +-dgamma H/2 per increment and relax after each, recording observables and solver
 // statistics, rewriting the realisation's HDF5 file after every step (resumable).
+#include <cstdint>
 #include <functional>
 #include <string>
 
@@ -26,8 +27,9 @@ PetscErrorCode run_shear_realization(const SceneSpec &spec, int index, const std
 // Strains of the protocol: 0, dgamma, ..., up to gamma_max (inclusive within 1e-9).
 std::vector<double> shear_strains(const ShearSpec &shear);
 // With -resume and an existing output file: reads it into *run and sets *found. Returns true
-// (and marks the outcome skipped) when that file is already complete: nothing to do.
-bool read_existing_output(const SceneSpec &spec, RealizationOutcome *outcome, RunRecord *run, bool *found);
+// (and marks the outcome skipped) when that file is already complete: nothing to do. A file
+// of another seed is an error, finished or not.
+bool read_existing_output(const SceneSpec &spec, std::uint64_t seed, RealizationOutcome *outcome, RunRecord *run, bool *found);
 // The table row of a relaxed state: its strain, fiber observables and solver statistics.
 StepRow step_row(double gamma, const FiberObservables &fiber, const RelaxStats &stats);
 // Every option of the run as one text (recorded in the output file).

@@ -9,4 +9,17 @@ for r in 0000 0001 0002; do
   $COMPARE "$WORK/n1/run-r$r.h5" "$WORK/n2/run-r$r.h5" || fail "realisation $r differs between 1 and 2 ranks"
 done
 $COMPARE "$WORK/n1/run-r0000.h5" "$WORK/n1/run-r0001.h5" >/dev/null 2>&1 && fail "two realisations are identical"
+
+# A realisation that fails at run time does not stop the others: realisation 1's file belongs
+# to another seed, so it fails; 0 and 2 finish on both ranks and the failure is named.
+mkdir -p "$WORK/fail"
+"$RUN" $SMALL -seed 99 -output "$WORK/fail/other.h5" >/dev/null || fail "run with seed 99 failed"
+mv "$WORK/fail/other.h5" "$WORK/fail/run-r0001.h5"
+refused_sum=$(md5sum "$WORK/fail/run-r0001.h5")
+mpiexec -n 2 "$RUN" $SMALL -realizations 3 -output "$WORK/fail/run.h5" >"$WORK/fail.log" 2>&1 && fail "an ensemble with a failed realisation exited with status 0"
+grep -q "realisation(s) 1 failed" "$WORK/fail.log" || { fail "the failed realisation is not named"; tail -5 "$WORK/fail.log"; }
+for r in 0000 0002; do
+  $COMPARE "$WORK/n1/run-r$r.h5" "$WORK/fail/run-r$r.h5" || fail "realisation $r did not finish next to a failed one"
+done
+[ "$(md5sum "$WORK/fail/run-r0001.h5")" = "$refused_sum" ] || fail "the failed realisation overwrote the file it refused"
 finish
