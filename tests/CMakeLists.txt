@@ -13,11 +13,12 @@ foreach(script bad_input resume composite_resume ranks options_files)
                        ENVIRONMENT "SPHEROFIBER_RUN=$<TARGET_FILE:spherofiber-run>")
 endforeach()
 
-foreach(script spheroid jobs_quick)
+foreach(script spheroid jobs_quick jobs_figures)
   add_test(NAME cli.${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}.sh)
   set_tests_properties(cli.${script} PROPERTIES TIMEOUT 300
                        ENVIRONMENT "SPHEROFIBER_RUN=$<TARGET_FILE:spherofiber-run>;SPHEROFIBER_SPHEROID=$<TARGET_FILE:spherofiber-spheroid>")
 endforeach()
+set_tests_properties(cli.jobs_figures PROPERTIES TIMEOUT 2400) # every figure job in quick mode
 
 # The analysis functions of the figure jobs, on synthetic data with known answers.
 add_test(NAME analysis.fits COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_fits.py)

@@ -1,0 +1,132 @@
+# What every figure job shares (sourced by jobs/fig*.sh and jobs/table*.sh, not run itself).
+#
+# A figure job names the conditions (scenes) its panels need and the analysis that draws
+# them. Each condition is M realisations of one scene, run by one `mpiexec -n N spherofiber-run
+# ... -realizations M` into its own directory; rank r takes realisations r, r + N, ..., and a
+# realisation's seed depends on -seed and its index only, so the numbers do not depend on N.
+# Conditions shared by several figures (the intact network, the 8xR3 composites, ...) live in
+# one place and run once. Everything resumes: a finished realisation is skipped, an unfinished
+# one continues from its file, a failed one is reported and the others go on.
+#
+# Options of every job:
+#   --quick        smoke mode: M = 2, each geometry in the smallest box that holds it
+#                  (20, 24 or 28 instead of 32), 0.5 t0 pre-relaxation, 1 t0 pretreatment,
+#                  shear to 0.015, every composite stage capped at 2000 FIRE iterations,
+#                  the toy's force criterion at 1e-6
+#   -m M           realisations per condition (default 100, as in the paper; quick: 2)
+#   -n N           MPI ranks (default: the number of cores)
+#   --runs DIR     condition directories (default runs/ensemble; quick: runs/quick)
+#   --out DIR      figures and summaries (default DIR-of-runs/figures)
+#   --states S     spheroid states to run: "solid fluid" (default), "solid" or "fluid"; the
+#                  other state's conditions are left out of the job and its figure
+#   --gamma-max G  shear to G (default: each scene's own, 0.5 or the toy's 0.1; quick: 0.015)
+# Environment: SPHEROFIBER_RUN (default build/app/spherofiber-run).
+set -euo pipefail
+top=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+cd "$top"
+JOB=$(basename "$0" .sh)
+QUICK=0 M="" RANKS=$(nproc) RUNS="" OUT="" GAMMA_MAX="" STATES="solid fluid"
+while [ $# -gt 0 ]; do
+  case $1 in
+    --quick) QUICK=1 ;;
+    -m) M=$2; shift ;;
+    -n) RANKS=$2; shift ;;
+    --runs) RUNS=$2; shift ;;
+    --out) OUT=$2; shift ;;
+    --gamma-max) GAMMA_MAX=$2; shift ;;
+    --states) STATES=$2; shift ;;
+    -h|--help) sed -n '/^# Options of every job/,/^# Environment/p' "$top/jobs/lib/ensemble.sh"; exit 0 ;;
+    *) echo "$JOB: unknown argument '$1' (see --help)" >&2; exit 2 ;;
+  esac
+  shift
+done
+if [ "$QUICK" = 1 ]; then
+  : "${M:=2}" "${RUNS:=runs/quick}" "${GAMMA_MAX:=0.015}"
+  SNAPSHOTS=0,0.01,$GAMMA_MAX
+else
+  : "${M:=100}" "${RUNS:=runs/ensemble}"
+  SNAPSHOTS=0,0.03,${GAMMA_MAX:-0.5}
+fi
+: "${OUT:=$RUNS/figures}"
+[[ $M =~ ^[1-9][0-9]*$ ]] || { echo "$JOB: -m needs a positive integer, got '$M'" >&2; exit 2; }
+for state in $STATES; do
+  [[ $state =~ ^(solid|fluid)$ ]] || { echo "$JOB: --states takes solid and/or fluid, got '$state'" >&2; exit 2; }
+done
+[[ $RANKS =~ ^[1-9][0-9]*$ ]] || { echo "$JOB: -n needs a positive integer, got '$RANKS'" >&2; exit 2; }
+RUN=${SPHEROFIBER_RUN:-build/app/spherofiber-run}
+[ -x "$RUN" ] || { echo "$JOB: $RUN is not an executable (build first: bash jobs/setup.sh)" >&2; exit 2; }
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+CONDITIONS=() FAILED=()
+mkdir -p "$RUNS" "$OUT"
+echo "[$JOB] $M realisation(s) per condition on $RANKS rank(s), runs in $RUNS, figures in $OUT$([ "$QUICK" = 1 ] && echo ' (quick mode)')"
+
+# Box side of a geometry: the paper's 32, or in quick mode the smallest that holds its cavities.
+box_of() {
+  [ "$QUICK" = 1 ] || { echo 32; return; }
+  case $1 in *R4.77) echo 24 ;; *R6) echo 28 ;; *) echo 20 ;; esac
+}
+shrink_options() { # geometry: what quick mode changes in every scene
+  [ "$QUICK" = 1 ] && echo "-box_side $(box_of "$1")"
+  return 0
+}
+
+# condition NAME OPTIONS...: M realisations of the scene into $RUNS/NAME (resumable).
+condition() {
+  local name=$1
+  shift
+  local dir=$RUNS/$name
+  mkdir -p "$dir"
+  CONDITIONS+=("$name")
+  echo "[$JOB] $name: $M realisation(s) (progress: tail -f $dir/log)"
+  # shellcheck disable=SC2068 # the scene options are a word list on purpose
+  if mpiexec -n "$RANKS" "$RUN" $@ ${GAMMA_MAX:+-shear_gamma_max "$GAMMA_MAX"} -snapshot_strains "$SNAPSHOTS" -realizations "$M" -scene_name "$name" \
+       -output "$dir/run.h5" >>"$dir/log" 2>&1; then
+    echo "[$JOB] $name: done"
+  else
+    FAILED+=("$name")
+    echo "[$JOB] $name: FAILED, some realisations did not finish:"
+    grep -h "FAILED\|error" "$dir/log" | tail -3 | sed 's/^/    /'
+  fi
+}
+
+# The catalogue of conditions. The same realisation index gives the same network (and the
+# same cavities) in every condition of one geometry: the matched controls of the paper.
+intact() { # [geometry whose box to use: only matters in quick mode]
+  local name=intact
+  [ "$QUICK" = 1 ] && name=intact-L$(box_of "${1:-1xR3}")
+  condition "$name" -options_file options/intact.opts $(shrink_options "${1:-1xR3}")
+}
+voided() { # geometry
+  condition "voided-$1" -options_file options/intact.opts -options_file "options/cavities-$1.opts" $(shrink_options "$1")
+}
+# spheroids STATE LINKERS GEOMETRY [TAG OPTIONS...]: the composite. An active condition starts
+# from the pretreated state of the matched passive one when that has run (same pretreatment,
+# done once; the result does not depend on it, see tests/cli/composite_resume.sh).
+spheroids() {
+  local state=$1 linkers=$2 geometry=$3 tag=${4:-}
+  shift $(($# < 4 ? $# : 4))
+  [[ " $STATES " == *" $state "* ]] || return 0
+  local name=$state-$linkers-$geometry${tag:+-$tag} from=()
+  local passive=$RUNS/$state-passive-$geometry
+  if [ "$linkers" = active ] && ls "$passive"/*.h5 >/dev/null 2>&1; then from=(-pretreated_from "$passive/run.h5"); fi
+  local quick=()
+  [ "$QUICK" = 1 ] && quick=(-spheroid_prerelax_time 0.5 -pretreat_time 1 -pretreat_record_interval 0.5 -stage_max_iterations 2000)
+  condition "$name" -options_file options/composite.opts -options_file "options/cavities-$geometry.opts" \
+    -options_file "options/spheroid-$state.opts" -options_file "options/linkers-$linkers.opts" \
+    $(shrink_options "$geometry") "${quick[@]}" "${from[@]}" "$@"
+}
+toy() { # inclusion (floppy|rigid) linkers (noncontractile|active)
+  local quick=()
+  [ "$QUICK" = 1 ] && quick=(-relax_force_sq_atol 1e-6)
+  condition "toy-$1-$2" -options_file "options/toy-$1-$2.opts" -options_file options/solver-fire-toy.opts $(shrink_options 1xR6) "${quick[@]}"
+}
+
+# analyse: draws the job's figure from its conditions, then reports failures (exit 1).
+analyse() {
+  /usr/bin/python3 analysis/figures.py "$JOB" --runs "$RUNS" --out "$OUT" --conditions "${CONDITIONS[@]}" || FAILED+=("analysis")
+  if [ ${#FAILED[@]} -gt 0 ]; then
+    echo "[$JOB] incomplete: ${FAILED[*]} (rerun the same command to resume)"
+    exit 1
+  fi
+  echo "[$JOB] complete: $OUT/$JOB.png, .pdf and $OUT/$JOB.json"
+}

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Every figure and table job in quick mode (through the reproduction-report job, two ranks):
+# each writes its PNG, PDF and JSON summary and the report gets its tables. Then: a removed
+# realisation is redone and nothing else is (resume), and a job run on one rank gives the
+# files and numbers it gave on two.
+. "$(dirname "$0")/common.sh"
+top=$(cd "$(dirname "$0")/../.." && pwd)
+COMPARE="/usr/bin/python3 $top/tests/cli/compare_runs.py"
+jobs=$(cd "$top/jobs" && ls table1-*.sh fig*.sh | sed 's/\.sh$//')
+[ "$(echo "$jobs" | wc -l)" = 20 ] || fail "expected 20 figure and table jobs, found: $jobs"
+
+bash "$top/jobs/reproduction-report.sh" --quick -n 2 --runs "$WORK/q" >"$WORK/all.log" 2>&1 || { fail "quick reproduction report"; grep -i "fail\|error\|incomplete" "$WORK/all.log" | head; }
+for job in $jobs; do
+  for ext in png pdf json; do [ -s "$WORK/q/figures/$job.$ext" ] || fail "$job did not write $job.$ext"; done
+done
+[ -s "$WORK/q/figures/fig1-deformation-step_0000.xdmf" ] || fail "fig1 wrote no ParaView snapshot"
+grep -q "^| prestress scan, solid, passive | -\?[0-9]" "$WORK/q/reproduction.md" || { fail "report lacks a measured Table I row"; head -20 "$WORK/q/reproduction.md"; }
+echo "ok: $(echo "$jobs" | wc -l) jobs drew their figures in quick mode"
+
+# Resume: remove one finished realisation; the rerun redoes it (bit-identically) and nothing else.
+cond=$WORK/q/voided-8xR3
+cp "$cond/run-r0001.h5" "$WORK/kept.h5"
+rm "$cond/run-r0001.h5"
+before=$(stat -c '%n %Y' "$WORK"/q/*/*.h5 | sort)
+sleep 1
+bash "$top/jobs/fig2-large-strain.sh" --quick -n 2 --runs "$WORK/q" >"$WORK/again.log" 2>&1 || fail "fig2 rerun"
+$COMPARE "$WORK/kept.h5" "$cond/run-r0001.h5" || fail "the redone realisation differs from the first one"
+[ "$(stat -c '%n %Y' "$WORK"/q/*/*.h5 | grep -v voided-8xR3/run-r0001 | sort)" = "$(echo "$before" | sort)" ] || fail "the rerun rewrote finished realisations"
+echo "ok: the rerun redid only the removed realisation"
+
+# One rank against two: same files, same figure numbers.
+bash "$top/jobs/figS1-translation-maps.sh" --quick -n 1 --runs "$WORK/n1" >"$WORK/n1.log" 2>&1 || fail "figS1 on one rank"
+for f in "$WORK"/n1/*/*.h5; do
+  $COMPARE "$f" "$WORK/q/${f#"$WORK"/n1/}" || fail "${f#"$WORK"/n1/} differs between one and two ranks"
+done
+/usr/bin/python3 - "$WORK/n1/figures/figS1-translation-maps.json" "$WORK/q/figures/figS1-translation-maps.json" <<'PY' || fail "figS1 numbers differ between one and two ranks"
+import json, sys
+a, b = (json.load(open(p))["numbers"] for p in sys.argv[1:])
+sys.exit(0 if a == b else 1)
+PY
+echo "ok: one rank and two ranks give the same files and numbers"
+finish
