@@ -171,9 +171,11 @@ def translation_maps(conditions, out):
 
 
 def buckling_snapshots(conditions, out):
+    """The pre-shear snapshot panels, with each condition's realisation 0 also as ParaView files."""
     fig, axes = grid(len(conditions), 3.2)
     radii = {c.name: fp.buckling_snapshot(ax, c) for ax, c in zip(axes, conditions)}
-    return fig, {"R_b": radii, "conditions": summaries(conditions)}
+    files = [os.path.basename(write_snapshot(c.first, 0, os.path.join(out, f"{c.name}-step_0000"))) for c in conditions]
+    return fig, {"R_b": radii, "paraview": files, "conditions": summaries(conditions)}
 
 
 def toy_model(conditions, out):

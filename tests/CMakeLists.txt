@@ -22,3 +22,4 @@ set_tests_properties(cli.jobs_figures PROPERTIES TIMEOUT 2400) # every figure jo
 
 # The analysis functions of the figure jobs, on synthetic data with known answers.
 add_test(NAME analysis.fits COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_fits.py)
+add_test(NAME analysis.fiber_fields COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_fiber_fields.py)
