@@ -48,11 +48,14 @@ RenewalCounts LinkerRenewal::renew(const MeshPositions &m, PolygonLinkerTerm &te
   const VertexMesh &mesh = m.mesh;
   RenewalCounts counts;
   auto &linkers = term.linkers();
-  for (int i = static_cast<int>(linkers.size()) - 1; i >= 0; --i)
-    if (linkers[i].vertices.size() < 3 || polygon_defect(m, linkers[i].polygon, rule_.validity) != PolygonDefect::None) {
+  for (int i = static_cast<int>(linkers.size()) - 1; i >= 0; --i) {
+    const PolygonDefect defect = linkers[i].vertices.size() < 3 ? PolygonDefect::TooFewEdges : polygon_defect(m, linkers[i].polygon, rule_.validity);
+    if (defect != PolygonDefect::None) {
       term.remove(i);
       ++counts.invalid;
+      ++counts.invalid_by_defect[static_cast<int>(defect)];
     }
+  }
   const int wanted = target_ - static_cast<int>(linkers.size());
   if (wanted <= 0) return counts;
   LinkerOccupancy occupancy{std::vector<std::uint8_t>(num_fiber_nodes_, 0), std::vector<std::uint8_t>(mesh.num_polygons(), 0),

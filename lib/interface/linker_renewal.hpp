@@ -5,6 +5,7 @@
 // (polygon_validity.hpp); the pairing then restores the target from the remaining eligible
 // nodes and valid polygons (linker_assignment.hpp). New linkers are force free. The counter of
 // new assignments is what A_L and chi_L are computed from.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -17,6 +18,7 @@ struct RenewalCounts {
   int vanished = 0; // polygon eliminated by a reconnection
   int invalid = 0;  // polygon failed a validity rule
   int added = 0;    // new node-polygon assignments
+  std::array<int, kPolygonDefects> invalid_by_defect{}; // which rule (index: PolygonDefect)
   bool changed() const { return vanished + invalid + added > 0; }
 };
 

@@ -14,6 +14,7 @@ struct PolygonValidityRule {
 };
 
 enum class PolygonDefect { None, TooFewEdges, SmallArea, ShortEdge, LongEdge, DegenerateTriangle };
+constexpr int kPolygonDefects = 6;
 const char *polygon_defect_name(PolygonDefect d);
 
 // The first rule polygon p breaks, in the order listed above, or None.

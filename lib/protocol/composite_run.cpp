@@ -2,6 +2,7 @@
 
 #include <petsctao.h>
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -194,11 +195,20 @@ PetscErrorCode pretreat(Composite &c, const std::function<PetscErrorCode()> &che
 // What happens inside one FIRE relaxation besides the solver's own steps.
 struct StageCounters {
   long new_assignments = 0, vanished = 0, invalid = 0, restarts = 0, contraction_updates = 0; // vanished: polygon gone in a reconnection
+  std::array<long, kPolygonDefects> invalid_by_defect{};
   void count(const RenewalCounts &r)
   {
     new_assignments += r.added;
     vanished += r.vanished;
     invalid += r.invalid;
+    for (int d = 0; d < kPolygonDefects; ++d) invalid_by_defect[d] += r.invalid_by_defect[d];
+  }
+  std::string invalid_reasons() const // e.g. "edge below the minimum 12, area below the minimum 3"
+  {
+    std::string text;
+    for (int d = 1; d < kPolygonDefects; ++d)
+      if (invalid_by_defect[d]) text += (text.empty() ? "" : ", ") + std::string(polygon_defect_name(static_cast<PolygonDefect>(d))) + " " + std::to_string(invalid_by_defect[d]);
+    return text.empty() ? "none" : text;
   }
 };
 
@@ -231,9 +241,10 @@ PetscErrorCode relax_stage_fire(Composite &c, StageCounters *counters, RelaxStat
       PetscFunctionReturn(0);
     }
     if (its > 0 && iteration % sph.progress_interval == 0 && c.spec.progress)
-      PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%s]   ... %ld iterations  E_FB %.8e  linkers %zu (new %ld, removed %ld vanished + %ld invalid)  restarts %ld  contraction updates %ld\n",
+      PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%s]   ... %ld iterations  E_FB %.8e  linkers %zu (new %ld, removed %ld vanished + %ld invalid: %s)  restarts %ld  contraction updates %ld\n",
                             c.path.c_str(), iteration, c.scene.energy().group_energy(TermGroup::Fiber), c.scene.linkers->linkers().size(),
-                            counters->new_assignments, counters->vanished, counters->invalid, counters->restarts, counters->contraction_updates));
+                            counters->new_assignments, counters->vanished, counters->invalid, counters->invalid_reasons().c_str(), counters->restarts,
+                            counters->contraction_updates));
     // Reconnections are tried on a copy: a change ends this solve, the protocol rebuilds.
     if (its > 0 && iteration % sph.fire_reconnect_interval == 0 && c.shortening_ongoing()) {
       pending_mesh = c.scene.mesh;
