@@ -8,18 +8,18 @@
 # --jobs restricts the run to some jobs (default: all twenty); the report shows what exists.
 set -uo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
-cd "$top"
-all_jobs="table1-prestress fig1-deformation fig2-large-strain fig3-single-spheroid fig4-radius fig5-multiple
+cd "$top" || exit 1
+all_jobs=(table1-prestress fig1-deformation fig2-large-strain fig3-single-spheroid fig4-radius fig5-multiple
   figS1-translation-maps figS2-prestress-snapshots figS3-toy-model figS4-linker-lability-sigma figS5-cell-layers
   figS6-pretension-single figS7-lability-radius figS8-aggregated-dispersed figS9-pretension-multiple
   figS10-lability-number figS11-large-strain-forces figS12-voided-networks figS13-nonaffinity-energy
-  figS14-linker-contraction"
-args=() report="" quick=0 runs="" jobs=$all_jobs
+  figS14-linker-contraction)
+args=() report="" quick=0 runs="" jobs=("${all_jobs[@]}") chosen=""
 while [ $# -gt 0 ]; do
   case $1 in
     --report) report=$2; shift ;;
-    --jobs) jobs=$2; shift
-      for job in $jobs; do [[ " $(echo $all_jobs) " == *" $job "* ]] || { echo "reproduction-report: unknown job '$job'" >&2; exit 2; }; done ;;
+    --jobs) read -ra jobs <<<"$2"; chosen=" --jobs \"$2\""; shift
+      for job in "${jobs[@]}"; do [[ " ${all_jobs[*]} " == *" $job "* ]] || { echo "reproduction-report: unknown job '$job'" >&2; exit 2; }; done ;;
     --quick) quick=1; args+=("$1") ;;
     --runs) runs=$2; args+=("$1" "$2"); shift ;;
     -m|-n|--out|--gamma-max|--states) args+=("$1" "$2"); shift ;;
@@ -32,9 +32,9 @@ out=$runs/figures
 for ((k = 0; k < ${#args[@]}; ++k)); do [ "${args[k]}" = --out ] && out=${args[k + 1]}; done
 [ -n "$report" ] || report=$([ "$quick" = 1 ] && echo "$runs/reproduction.md" || echo docs/reproduction.md)
 failed=()
-for job in $jobs; do
+for job in "${jobs[@]}"; do
   bash "jobs/$job.sh" "${args[@]}" || failed+=("$job")
 done
-/usr/bin/python3 analysis/report.py "$out" "$report" --command "jobs/reproduction-report.sh ${args[*]}$([ "$jobs" = "$all_jobs" ] || echo " --jobs \"$(echo $jobs)\"")" || failed+=(report)
+/usr/bin/python3 analysis/report.py "$out" "$report" --command "jobs/reproduction-report.sh ${args[*]}$chosen" || failed+=(report)
 if [ ${#failed[@]} -gt 0 ]; then echo "reproduction-report: incomplete: ${failed[*]}"; exit 1; fi
 echo "reproduction-report: complete: $report"

@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # What every figure job shares (sourced by jobs/fig*.sh and jobs/table*.sh, not run itself).
 #
 # A figure job names the conditions (scenes) its panels need and the analysis that draws
@@ -65,8 +66,9 @@ box_of() {
   [ "$QUICK" = 1 ] || { echo 32; return; }
   case $1 in *R4.77) echo 24 ;; *R6) echo 28 ;; *) echo 20 ;; esac
 }
-shrink_options() { # geometry: what quick mode changes in every scene
-  [ "$QUICK" = 1 ] && echo "-box_side $(box_of "$1")"
+shrink() { # geometry: SHRINK holds what quick mode changes in every scene of it
+  SHRINK=()
+  [ "$QUICK" = 1 ] && SHRINK=(-box_side "$(box_of "$1")")
   return 0
 }
 
@@ -78,14 +80,13 @@ condition() {
   mkdir -p "$dir"
   CONDITIONS+=("$name")
   echo "[$JOB] $name: $M realisation(s) (progress: tail -f $dir/log)"
-  # shellcheck disable=SC2068 # the scene options are a word list on purpose
-  if mpiexec -n "$RANKS" "$RUN" $@ ${GAMMA_MAX:+-shear_gamma_max "$GAMMA_MAX"} -snapshot_strains "$SNAPSHOTS" -realizations "$M" -scene_name "$name" \
+  if mpiexec -n "$RANKS" "$RUN" "$@" ${GAMMA_MAX:+-shear_gamma_max "$GAMMA_MAX"} -snapshot_strains "$SNAPSHOTS" -realizations "$M" -scene_name "$name" \
        -output "$dir/run.h5" >>"$dir/log" 2>&1; then
     echo "[$JOB] $name: done"
   else
     FAILED+=("$name")
     echo "[$JOB] $name: FAILED, some realisations did not finish:"
-    grep -h "FAILED\|error" "$dir/log" | tail -3 | sed 's/^/    /'
+    { grep -h "FAILED\|error" "$dir/log" || true; } | tail -3 | sed 's/^/    /'
   fi
 }
 
@@ -94,10 +95,12 @@ condition() {
 intact() { # [geometry whose box to use: only matters in quick mode]
   local name=intact
   [ "$QUICK" = 1 ] && name=intact-L$(box_of "${1:-1xR3}")
-  condition "$name" -options_file options/intact.opts $(shrink_options "${1:-1xR3}")
+  shrink "${1:-1xR3}"
+  condition "$name" -options_file options/intact.opts "${SHRINK[@]}"
 }
 voided() { # geometry
-  condition "voided-$1" -options_file options/intact.opts -options_file "options/cavities-$1.opts" $(shrink_options "$1")
+  shrink "$1"
+  condition "voided-$1" -options_file options/intact.opts -options_file "options/cavities-$1.opts" "${SHRINK[@]}"
 }
 # spheroids STATE LINKERS GEOMETRY [TAG OPTIONS...]: the composite. An active condition starts
 # from the pretreated state of the matched passive one when that has run (same pretreatment,
@@ -111,14 +114,16 @@ spheroids() {
   if [ "$linkers" = active ] && ls "$passive"/*.h5 >/dev/null 2>&1; then from=(-pretreated_from "$passive/run.h5"); fi
   local quick=()
   [ "$QUICK" = 1 ] && quick=(-spheroid_prerelax_time 0.5 -pretreat_time 1 -pretreat_record_interval 0.5 -stage_max_iterations 2000)
+  shrink "$geometry"
   condition "$name" -options_file options/composite.opts -options_file "options/cavities-$geometry.opts" \
     -options_file "options/spheroid-$state.opts" -options_file "options/linkers-$linkers.opts" \
-    $(shrink_options "$geometry") "${quick[@]}" "${from[@]}" "$@"
+    "${SHRINK[@]}" "${quick[@]}" "${from[@]}" "$@"
 }
 toy() { # inclusion (floppy|rigid) linkers (noncontractile|active)
   local quick=()
   [ "$QUICK" = 1 ] && quick=(-relax_force_sq_atol 1e-6)
-  condition "toy-$1-$2" -options_file "options/toy-$1-$2.opts" -options_file options/solver-fire-toy.opts $(shrink_options 1xR6) "${quick[@]}"
+  shrink 1xR6
+  condition "toy-$1-$2" -options_file "options/toy-$1-$2.opts" -options_file options/solver-fire-toy.opts "${SHRINK[@]}" "${quick[@]}"
 }
 
 # analyse: draws the job's figure from its conditions, then reports failures (exit 1).
