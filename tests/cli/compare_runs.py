@@ -16,7 +16,8 @@ for name in sorted(a["steps"]):
 compared = ("configuration/latest", "configuration/reference", "network/bonds", "linkers/rest_lengths", "linkers/pairs",
             "linkers/rest_length", "linkers/fiber_node", "linkers/polygon_id", "tissue/polygon_vertices", "tissue/cell_polygons",
             "pretreatment/E_VM", "pretreatment/N_LS", "snapshots/steps", "snapshots/step_0000/positions",
-            "snapshots/step_0002/tissue/polygon_vertices", "snapshots/step_0002/linker_nodes")
+            "snapshots/step_0002/tissue/polygon_vertices", "snapshots/step_0002/linker_nodes", "cells_at_zero/layer",
+            "cells_at_zero/tau_max", "cells_at_zero/anisotropy")
 for name in compared:
     if (name in a) != (name in b) or (name in a and not np.array_equal(a[name][()], b[name][()])):
         print(f"{name} differs")

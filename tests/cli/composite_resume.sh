@@ -29,6 +29,15 @@ assert (s['N_new'][()] == n_new).all() and np.allclose(s['chi_L'][()], n_new / s
 # Linker bookkeeping: each stage's count is the last one plus new minus removed.
 n = s['N_LS'][()]
 assert (n[1:] == n[:-1] + new[1:] - s['removed_vanished'][1:] - s['removed_invalid'][1:]).all()
+# The gamma = 0 cell table: one row per cell of the tissue then, layers from 1 (exterior cells),
+# volumes near V0 = 1, tau_max >= 0 and 0 <= Delta <= 1.
+c = f['cells_at_zero']
+cells = f['snapshots/step_0000/tissue/cell_offsets'].shape[0] - 1
+assert all(c[k].shape == (cells,) for k in c), 'one row per cell'
+layer = c['layer'][()]
+assert layer.min() == 1 and set(range(1, layer.max() + 1)) == set(layer), 'layers 1, 2, ... without gaps'
+assert abs(c['volume'][()].mean() - 1) < 0.2 and (c['tau_max'][()] >= 0).all()
+assert ((c['anisotropy'][()] >= 0) & (c['anisotropy'][()] <= 1)).all()
 " "$WORK/full.h5" || fail "the composite run did not record reconnections, its tissue or consistent turnover columns"
 
 "$RUN" $COMPOSITE -output "$WORK/killed.h5" -abort_after_step 1

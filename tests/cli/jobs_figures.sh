@@ -28,6 +28,23 @@ $COMPARE "$WORK/kept.h5" "$cond/run-r0001.h5" || fail "the redone realisation di
 [ "$(stat -c '%n %Y' "$WORK"/q/*/*.h5 | grep -v voided-8xR3/run-r0001 | sort)" = "$(echo "$before" | sort)" ] || fail "the rerun rewrote finished realisations"
 echo "ok: the rerun redid only the removed realisation"
 
+# A job killed mid-run (after its first condition finished) completes when restarted, without
+# redoing the finished condition.
+complete_files() { /usr/bin/python3 -c "import glob, h5py, sys; print(sum(bool(h5py.File(p, 'r').attrs.get('complete', 0)) for p in glob.glob(sys.argv[1] + '/*.h5')))" "$1" 2>/dev/null || echo 0; }
+setsid bash "$top/jobs/figS11-large-strain-forces.sh" --quick -n 2 --runs "$WORK/k" >"$WORK/k1.log" 2>&1 &
+killed=$!
+until [ "$(complete_files "$WORK/k/intact-L20")" = 2 ] || ! kill -0 "$killed" 2>/dev/null; do sleep 0.2; done
+kill -KILL -- "-$killed" 2>/dev/null
+wait "$killed" 2>/dev/null
+first=$(stat -c '%n %Y' "$WORK"/k/intact-L20/*.h5)
+sleep 1
+bash "$top/jobs/figS11-large-strain-forces.sh" --quick -n 2 --runs "$WORK/k" >"$WORK/k2.log" 2>&1 || { fail "the restarted job did not complete"; tail -5 "$WORK/k2.log"; }
+[ "$(stat -c '%n %Y' "$WORK"/k/intact-L20/*.h5)" = "$first" ] || fail "the restarted job redid a finished condition"
+for f in "$WORK"/k/*/*.h5; do
+  $COMPARE "$f" "$WORK/q/${f#"$WORK"/k/}" || fail "${f#"$WORK"/k/} differs after the kill and restart"
+done
+echo "ok: a killed job resumed without redoing finished realisations, with the same results"
+
 # One rank against two: same files, same figure numbers.
 bash "$top/jobs/figS1-translation-maps.sh" --quick -n 1 --runs "$WORK/n1" >"$WORK/n1.log" 2>&1 || fail "figS1 on one rank"
 for f in "$WORK"/n1/*/*.h5; do
