@@ -63,7 +63,7 @@ def modulus_against_prestress(ax, conditions, fit_to):
     if len(chosen) >= 4:  # three parameters: a fit needs more points than that
         x = np.array([p["abs_sigma"] for p in chosen])
         fit = fits.fit_prestress_stiffening(x, np.array([p["G_m"] for p in chosen]))
-        xs = np.linspace(0, x.max() * 1.1, 100)
+        xs = np.linspace(x.min(), x.max(), 100)  # the fitted range only
         ax.plot(xs, fit["g_pass"] + fit["c"] * xs ** fit["alpha"], "k--", lw=1,
                 label=rf"fit $\alpha$ = {fit['alpha']:.2f}, MSE {fit['mse']:.1e}")
     ax.legend(fontsize=6)

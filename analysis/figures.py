@@ -122,6 +122,8 @@ def fig4(conditions, out):
             phi = count_of(c.name) * 4 / 3 * np.pi * radius_of(c.name) ** 3 / r.v_norm
             xs.append(r.box - 2 * radius_of(c.name))
             ys.append(abs(np.mean(c.sigma0())) / phi ** (2 / 3))
+        order = np.argsort(xs)
+        xs, ys = [xs[k] for k in order], [ys[k] for k in order]
         axes[3].plot(xs, ys, "o-", label=state)
         spacing[state] = {"xi_p": xs, "abs_sigma_over_phi23": ys}
     axes[3].set_xlabel(r"$\xi_p = L - 2R$")
