@@ -26,7 +26,7 @@ class Realisation:
             self.box = float(net.attrs["L"])
             self.height = float(net.attrs["H"])
             self.cavities = net["cavities"][()].reshape(-1, 4) if "cavities" in net else np.zeros((0, 4))
-        if self.steps:
+        if len(self.steps.get("gamma", ())) >= 2:  # a run still at gamma = 0 has no modulus yet
             self.steps["G"] = apparent_modulus(self.steps["gamma"], self.steps["E_FB"], self.v_norm)
 
     def snapshot_steps(self):
