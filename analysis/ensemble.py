@@ -92,11 +92,10 @@ class Condition:
         out = {"M": len(self), "incomplete": self.incomplete}
         if not self.realisations:
             return out
-        for key, values in (("sigma0", self.sigma0()), ("G_m", self.at("G", gamma_m))):
-            m, s = mean_se(values)
-            out[key], out[key + "_se"] = float(m), float(s)
+        m, s = mean_se(self.sigma0())
+        out["sigma0"], out["sigma0_se"] = float(m), float(s)
         out["gamma_m"] = float(self.gamma()[int(np.argmin(np.abs(self.gamma() - gamma_m)))])
-        for name in ("F_L", "chi_L"):
+        for name in ("G", "F_L", "chi_L"):
             if self.has_column(name):
                 m, s = mean_se(self.at(name, gamma_m))
                 out[name + "_m"], out[name + "_m_se"] = float(m), float(s)
