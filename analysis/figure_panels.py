@@ -37,7 +37,10 @@ def column_curves(ax, conditions, column, ylabel, skip_zero=False, logy=False):
     ax.set_ylabel(ylabel)
     if logy:
         ax.set_yscale("log")
-    ax.legend(fontsize=6)
+    if drawn:
+        ax.legend(fontsize=6)
+    else:
+        ax.text(0.5, 0.5, "no condition of this panel was run", transform=ax.transAxes, ha="center", fontsize=7)
     return drawn
 
 

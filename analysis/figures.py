@@ -82,7 +82,7 @@ def fig3(conditions, out):
     fig, axes = grid(4)
     curves = fp.modulus_curves(axes[0], conditions)
     composites = [c for c in conditions if c.name.startswith(("solid", "fluid"))]
-    points = fp.modulus_against_prestress(axes[1], composites, fit_to="solid-active")
+    points = fp.modulus_against_prestress(axes[1], composites, fit_to="solid-")  # passive anchors G_pass
     profiles = fp.tension_profiles(axes[2], composites)
     axes[3].set_xlabel(r"$\chi_L(\gamma_m)$")
     axes[3].set_ylabel(r"$\ln(\Delta G / |\sigma|^{1.4})$")
