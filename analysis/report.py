@@ -9,6 +9,7 @@ the paper's by more than 2 standard errors (or, with no SE, when it is off by mo
 """
 import argparse
 import datetime
+import glob
 import json
 import os
 
@@ -111,6 +112,14 @@ def generated(figures, command):
     for name, r in ((load("figS12-voided-networks") or {}).get("ratio") or {}).items():
         if r["ratio"]:
             lines.append(f"| {name} | {r['gamma'][-1]:.3g} | {r['ratio'][-1]:.3g} |")
+    conditions = {}
+    for path in sorted(glob.glob(os.path.join(figures, "*.json"))):
+        conditions.update(json.load(open(path))["numbers"].get("conditions", {}))
+    lines += ["", "### Every condition measured (σ at γ = 0, G and F_L at γ_m = 0.01)", "",
+              "| condition | M | σ(0) | G(0.01) | F_L(0.01) |", "|---|---|---|---|---|"]
+    for name, s in sorted(conditions.items()):
+        lines.append(f"| {name} | {s.get('M', 0)} | {fmt(s.get('sigma0'), s.get('sigma0_se'))} | "
+                     f"{fmt(s.get('G_m'), s.get('G_m_se'))} | {fmt(s.get('F_L_m'), s.get('F_L_m_se'))} |")
     return "\n".join(lines)
 
 
