@@ -35,6 +35,16 @@ def by_state(conditions, state):
     return [c for c in conditions if c.name.startswith(state + "-")]
 
 
+def composites(conditions):
+    """The spheroid conditions (not intact, voided or toy)."""
+    return [c for c in conditions if c.name.startswith(("solid", "fluid"))]
+
+
+def volume_fraction(condition):
+    """phi = N_s (4/3) pi R^3 / V_norm of a spheroid condition."""
+    return count_of(condition.name) * 4 / 3 * np.pi * radius_of(condition.name) ** 3 / condition.first.v_norm
+
+
 def grid(n, width=4.0):
     """n panels: one row up to three, else two rows."""
     rows = 1 if n <= 3 else 2
@@ -73,23 +83,18 @@ def fig1(conditions, out):
     return fig, {"paraview": [os.path.basename(f) for f in files], "conditions": summaries(conditions)}
 
 
-def fig2(conditions, out):
-    fig, (ax,) = grid(1, 5)
-    return fig, {"G": fp.modulus_curves(ax, conditions), "conditions": summaries(conditions)}
-
-
 def fig3(conditions, out):
     fig, axes = grid(4)
     curves = fp.modulus_curves(axes[0], conditions)
-    composites = [c for c in conditions if c.name.startswith(("solid", "fluid"))]
-    points = fp.modulus_against_prestress(axes[1], composites, fit_to="solid-")  # passive anchors G_pass
-    profiles = fp.tension_profiles(axes[2], composites)
+    spheroids = composites(conditions)
+    points = fp.modulus_against_prestress(axes[1], spheroids, fit_to="solid-")  # passive anchors G_pass
+    profiles = fp.tension_profiles(axes[2], spheroids)
     axes[3].set_xlabel(r"$\chi_L(\gamma_m)$")
     axes[3].set_ylabel(r"$\ln(\Delta G / |\sigma|^{1.4})$")
     turnover = {}
     for state in ("solid", "fluid"):
-        passive = [c for c in composites if c.name.startswith(state + "-passive")]
-        active = [c for c in composites if c.name.startswith(state + "-active")]
+        passive = [c for c in spheroids if c.name.startswith(state + "-passive")]
+        active = [c for c in spheroids if c.name.startswith(state + "-active")]
         if not passive or not len(passive[0]) or not active:
             continue
         g_pass = np.mean(passive[0].at("G", fp.GAMMA_M))
@@ -108,58 +113,55 @@ def fig3(conditions, out):
                  "conditions": summaries(conditions)}
 
 
-def fig4(conditions, out):
+def scan_figure(conditions, scan_panel):
+    """Figs. 4 and 5: (a, b) G(gamma) of the solid- and fluid-like scans, (c) G(0.01) against
+    |sigma| with the alpha fit, (d) the scan's own panel, (e) the pre-shear tension profile,
+    (f) F_L against gamma."""
     fig, axes = grid(6)
     curves = {s: fp.modulus_curves(ax, by_state(conditions, s)) for ax, s in zip(axes[:2], ("solid", "fluid"))}
     points = fp.modulus_against_prestress(axes[2], conditions, fit_to="solid-active")
-    spacing = {}
-    for state in ("solid", "fluid"):
-        xs, ys = [], []
-        for c in by_state(conditions, state):
-            if not len(c):
-                continue
-            r = c.first
-            phi = count_of(c.name) * 4 / 3 * np.pi * radius_of(c.name) ** 3 / r.v_norm
-            xs.append(r.box - 2 * radius_of(c.name))
-            ys.append(abs(np.mean(c.sigma0())) / phi ** (2 / 3))
-        order = np.argsort(xs)
-        xs, ys = [xs[k] for k in order], [ys[k] for k in order]
-        axes[3].plot(xs, ys, "o-", label=state)
-        spacing[state] = {"xi_p": xs, "abs_sigma_over_phi23": ys}
-    axes[3].set_xlabel(r"$\xi_p = L - 2R$")
-    axes[3].set_ylabel(r"$|\sigma| / \phi^{2/3}$")
+    scan = {state: scan_panel(axes[3], state, [c for c in by_state(conditions, state) if len(c)])
+            for state in ("solid", "fluid")}
     axes[3].legend(fontsize=6)
     profiles = fp.tension_profiles(axes[4], conditions)
     force = fp.column_curves(axes[5], conditions, "F_L", r"linker force $F_L$")
-    return fig, {"G": curves, "G_vs_sigma": points, "spacing": spacing, "tension_profiles": profiles, "F_L": force,
-                 "conditions": summaries(conditions)}
+    return fig, {"G": curves, "G_vs_sigma": points, "scan": {k: v for k, v in scan.items() if v},
+                 "tension_profiles": profiles, "F_L": force, "conditions": summaries(conditions)}
+
+
+def spacing_panel(ax, state, done):
+    """Fig. 4d: |sigma| / phi^(2/3) against the periodic spacing xi_p = L - 2R."""
+    ax.set_xlabel(r"$\xi_p = L - 2R$")
+    ax.set_ylabel(r"$|\sigma| / \phi^{2/3}$")
+    if not done:
+        return None
+    points = sorted((c.first.box - 2 * radius_of(c.name), abs(np.mean(c.sigma0())) / volume_fraction(c) ** (2 / 3)) for c in done)
+    xs, ys = [p[0] for p in points], [p[1] for p in points]
+    ax.plot(xs, ys, "o-", label=state)
+    return {"xi_p": xs, "abs_sigma_over_phi23": ys}
+
+
+def additivity_panel(ax, state, done):
+    """Fig. 5d: |sigma| against phi with the beta fit, and E_sigma(N_s)."""
+    ax.set_xlabel(r"$\phi$")
+    ax.set_ylabel(r"$|\sigma|$")
+    if len(done) < 2:
+        return None
+    n = np.array([count_of(c.name) for c in done])
+    phi = np.array([volume_fraction(c) for c in done])
+    sig = np.array([abs(np.mean(c.sigma0())) for c in done])
+    _, beta = fits.fit_power_law(phi, sig)
+    ratio = fits.additivity_ratio(sig, n, sig[n == 1][0] if np.any(n == 1) else np.nan)
+    ax.loglog(phi, sig, "o", label=rf"{state}: $\beta$ = {beta:.2f}")
+    return {"N_s": n.tolist(), "phi": phi.tolist(), "abs_sigma": sig.tolist(), "beta": beta, "E_sigma": ratio.tolist()}
+
+
+def fig4(conditions, out):
+    return scan_figure(conditions, spacing_panel)
 
 
 def fig5(conditions, out):
-    fig, axes = grid(6)
-    curves = {s: fp.modulus_curves(ax, by_state(conditions, s)) for ax, s in zip(axes[:2], ("solid", "fluid"))}
-    points = fp.modulus_against_prestress(axes[2], conditions, fit_to="solid-active")
-    scaling = {}
-    for state in ("solid", "fluid"):
-        done = [c for c in by_state(conditions, state) if len(c)]
-        if len(done) < 2:
-            continue
-        n = np.array([count_of(c.name) for c in done])
-        phi = np.array([count_of(c.name) * 4 / 3 * np.pi * radius_of(c.name) ** 3 / c.first.v_norm for c in done])
-        sig = np.array([abs(np.mean(c.sigma0())) for c in done])
-        amplitude, beta = fits.fit_power_law(phi, sig)
-        one = sig[n == 1][0] if np.any(n == 1) else np.nan
-        ratio = fits.additivity_ratio(sig, n, one)
-        axes[3].loglog(phi, sig, "o", label=rf"{state}: $\beta$ = {beta:.2f}")
-        scaling[state] = {"N_s": n.tolist(), "phi": phi.tolist(), "abs_sigma": sig.tolist(), "beta": beta,
-                          "E_sigma": ratio.tolist()}
-    axes[3].set_xlabel(r"$\phi$")
-    axes[3].set_ylabel(r"$|\sigma|$")
-    axes[3].legend(fontsize=6)
-    profiles = fp.tension_profiles(axes[4], conditions)
-    force = fp.column_curves(axes[5], conditions, "F_L", r"linker force $F_L$")
-    return fig, {"G": curves, "G_vs_sigma": points, "scaling": scaling, "tension_profiles": profiles, "F_L": force,
-                 "conditions": summaries(conditions)}
+    return scan_figure(conditions, additivity_panel)
 
 
 def translation_maps(conditions, out):
@@ -180,11 +182,6 @@ def buckling_snapshots(conditions, out):
     return fig, {"R_b": radii, "paraview": files, "conditions": summaries(conditions)}
 
 
-def toy_model(conditions, out):
-    fig, (ax,) = grid(1, 5)
-    return fig, {"G": fp.modulus_curves(ax, conditions), "conditions": summaries(conditions)}
-
-
 def lability(conditions, out):
     fig, axes = grid(3)
     force = fp.column_curves(axes[0], conditions, "F_L", r"linker force $F_L$")
@@ -199,6 +196,7 @@ def cell_layers(conditions, out):
 
 
 def moduli(conditions, out):
+    """One panel: G(gamma) of every condition (Figs. 2, S3, S8)."""
     fig, (ax,) = grid(1, 5)
     return fig, {"G": fp.modulus_curves(ax, conditions), "conditions": summaries(conditions)}
 
@@ -206,7 +204,7 @@ def moduli(conditions, out):
 def large_strain_forces(conditions, out):
     fig, axes = grid(2)
     tension = fp.column_curves(axes[0], conditions, "T_FB", r"fiber tension $T_{FB}$")
-    force = fp.column_curves(axes[1], [c for c in conditions if c.name.startswith(("solid", "fluid"))], "F_L",
+    force = fp.column_curves(axes[1], composites(conditions), "F_L",
                              r"linker force $F_L$")
     return fig, {"T_FB": tension, "F_L": force, "conditions": summaries(conditions)}
 
@@ -246,15 +244,15 @@ def nonaffinity_energy(conditions, out):
 def linker_contraction(conditions, out):
     fig, axes = grid(2)
     curves = fp.modulus_curves(axes[0], conditions)
-    force = fp.column_curves(axes[1], [c for c in conditions if c.name.startswith(("solid", "fluid"))], "F_L",
+    force = fp.column_curves(axes[1], composites(conditions), "F_L",
                              r"linker force $F_L$")
     return fig, {"G": curves, "F_L": force, "conditions": summaries(conditions)}
 
 
 FIGURES = {
-    "table1-prestress": table1, "fig1-deformation": fig1, "fig2-large-strain": fig2, "fig3-single-spheroid": fig3,
+    "table1-prestress": table1, "fig1-deformation": fig1, "fig2-large-strain": moduli, "fig3-single-spheroid": fig3,
     "fig4-radius": fig4, "fig5-multiple": fig5, "figS1-translation-maps": translation_maps,
-    "figS2-prestress-snapshots": buckling_snapshots, "figS3-toy-model": toy_model,
+    "figS2-prestress-snapshots": buckling_snapshots, "figS3-toy-model": moduli,
     "figS4-linker-lability-sigma": lability, "figS5-cell-layers": cell_layers,
     "figS6-pretension-single": buckling_snapshots, "figS7-lability-radius": lability,
     "figS8-aggregated-dispersed": moduli, "figS9-pretension-multiple": buckling_snapshots,

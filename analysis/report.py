@@ -70,9 +70,11 @@ def row(label, ours, se, paper, m):
 
 
 def generated(figures, command):
+    summaries = {os.path.basename(path)[:-5]: json.load(open(path))["numbers"]
+                 for path in sorted(glob.glob(os.path.join(figures, "*.json")))}
+
     def load(job):
-        path = os.path.join(figures, f"{job}.json")
-        return json.load(open(path))["numbers"] if os.path.exists(path) else None
+        return summaries.get(job)
 
     lines = [f"Generated {datetime.date.today()} from `{os.path.abspath(figures)}` by `{command}`.", ""]
     header = "| quantity | ours (mean ± SE) | paper | M | ours − paper |\n|---|---|---|---|---|"
@@ -95,7 +97,7 @@ def generated(figures, command):
     for state, paper in (("solid", 0.0), ("fluid", 32.7)):
         fit = turnover.get(state, {}).get("fit")
         lines.append(row(f"λ_{state[0]} (turnover fit)", fit["lam"] if fit else None, None, paper, turnover.get(state, {}).get("points_used", 0)))
-    scaling = f5.get("scaling", {})
+    scaling = f5.get("scan", {})
     for state, beta, ratio in (("solid", 0.94, 0.88), ("fluid", 0.79, 0.66)):
         s = scaling.get(state, {})
         lines.append(row(f"β ({state}, \\|σ\\| ∝ φ^β)", s.get("beta"), None, beta, len(s.get("N_s", []))))
@@ -113,8 +115,8 @@ def generated(figures, command):
         if r["ratio"]:
             lines.append(f"| {name} | {r['gamma'][-1]:.3g} | {r['ratio'][-1]:.3g} |")
     conditions = {}
-    for path in sorted(glob.glob(os.path.join(figures, "*.json"))):
-        conditions.update(json.load(open(path))["numbers"].get("conditions", {}))
+    for numbers in summaries.values():
+        conditions.update(numbers.get("conditions", {}))
     lines += ["", "### Every condition measured (σ at γ = 0, G and F_L at γ_m = 0.01)", "",
               "| condition | M | σ(0) | G(0.01) | F_L(0.01) |", "|---|---|---|---|---|"]
     for name, s in sorted(conditions.items()):
