@@ -1,10 +1,12 @@
 // Relaxation driver: the paper's energy criterion stops exactly at a check, the gradient
 // criterion reaches its tolerance, iteration caps end a solve with a clear reason, and the
-// Newton polish stage takes a first-order result to a tight gradient.
+// Newton polish stage takes a first-order result to a tight gradient; a stage split into
+// several solves is checked on the stage's iteration count.
 #include <gtest/gtest.h>
 #include <petsctao.h>
 
 #include <cmath>
+#include <map>
 
 #include "scene/fiber_scene.hpp"
 #include "solve/relaxer.hpp"
@@ -93,6 +95,70 @@ TEST(Relaxer, NewtonPolishReachesTightGradient)
   EXPECT_EQ(stats.reason, TAO_CONVERGED_GATOL);
   EXPECT_LE(stats.gnorm, 1e-9);
   EXPECT_GT(stats.polish_iterations, 0);
+}
+
+// A stage whose solves are interrupted every 70 iterations (as a reconnection interrupts FIRE)
+// with check_interval 200. Each solve alone never reaches a check; given the interrupted
+// solve's clock, the stage is checked at its own multiples of 200 against its own last check,
+// and ends at the first of them where the paper's criterion holds.
+struct InterruptedStage {
+  bool converged = false;
+  long iterations = 0;
+  std::map<long, double> checked; // stage iteration -> E_FB there
+  double final_energy = 0;
+};
+
+PetscErrorCode run_interrupted_stage(bool keep_clock, InterruptedStage *out)
+{
+  FiberScene scene = sheared_scene();
+  RelaxSpec spec;
+  spec.check_interval = 200;
+  Relaxer::StageClock clock;
+  PetscFunctionBeginUser;
+  PetscCall(PetscOptionsClear(nullptr));
+  PetscCall(PetscOptionsInsertString(nullptr, "-tao_type fire"));
+  for (int solve = 0; solve < 300 && !out->converged; ++solve) {
+    Relaxer relaxer(*scene.energy, spec);
+    PetscCall(relaxer.setup());
+    relaxer.set_iteration_hook([&](PetscInt its, Relaxer::HookOutcome *o) -> PetscErrorCode {
+      const long n = clock.iterations + its;
+      if (n % 200 == 0) out->checked.emplace(n, scene.energy->group_energy(TermGroup::Fiber));
+      o->interrupt = its == 70;
+      return 0;
+    });
+    if (keep_clock) relaxer.continue_stage(clock);
+    RelaxStats stats;
+    PetscCall(relaxer.relax(&stats));
+    clock.iterations += stats.iterations;
+    if (keep_clock) clock = relaxer.stage_clock();
+    out->converged = stats.converged() && !stats.interrupted;
+  }
+  out->iterations = clock.iterations;
+  out->final_energy = scene.energy->group_energy(TermGroup::Fiber);
+  PetscCall(PetscOptionsClear(nullptr));
+  PetscFunctionReturn(0);
+}
+
+TEST(Relaxer, InterruptedStageIsCheckedOnItsOwnCount)
+{
+  InterruptedStage fresh_clocks;
+  ASSERT_EQ(run_interrupted_stage(false, &fresh_clocks), 0);
+  EXPECT_FALSE(fresh_clocks.converged) << "each 70-iteration solve alone never reaches a check";
+
+  InterruptedStage stage;
+  ASSERT_EQ(run_interrupted_stage(true, &stage), 0);
+  ASSERT_TRUE(stage.converged);
+  ASSERT_EQ(stage.iterations % 200, 0);
+  // Independently: the first multiple of 200 whose E_FB differs from the previous multiple's
+  // by < 1e-5 or by a relative 1e-3 (E_FB at 0: the stage's start).
+  stage.checked[stage.iterations] = stage.final_energy;
+  long expected = -1;
+  for (auto it = std::next(stage.checked.begin()); it != stage.checked.end() && expected < 0; ++it) {
+    const double previous = std::prev(it)->second, change = std::fabs(it->second - previous);
+    if (change < 1e-5 || change / std::fabs(previous) < 1e-3) expected = it->first;
+  }
+  EXPECT_EQ(stage.iterations, expected);
+  EXPECT_GT(stage.iterations, 200) << "the stage must have been checked across interruptions";
 }
 
 } // namespace

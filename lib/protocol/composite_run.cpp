@@ -229,13 +229,15 @@ void accumulate(const RelaxStats &stats, RelaxStats *total)
 PetscErrorCode relax_stage_fire(Composite &c, StageCounters *counters, RelaxStats *total)
 {
   const SpheroidSpec &sph = c.spec.spheroids;
-  long base = 0; // iterations of earlier solves of this stage (a reconnection restarts the solve)
   VertexMesh pending_mesh;
   std::vector<double> pending_x;
   bool capped = false;
+  // Iterations of the earlier solves of this stage (a reconnection restarts the solve) and the
+  // last energy check: cadences and the energy criterion run on the stage's count.
+  Relaxer::StageClock clock;
   auto hook = [&](PetscInt its, Relaxer::HookOutcome *out) -> PetscErrorCode {
     PetscFunctionBeginUser;
-    const long iteration = base + its;
+    const long iteration = clock.iterations + its;
     if (iteration >= sph.stage_max_iterations) { // restarts reset TAO's own cap: this one holds
       capped = out->interrupt = true;
       PetscFunctionReturn(0);
@@ -272,10 +274,11 @@ PetscErrorCode relax_stage_fire(Composite &c, StageCounters *counters, RelaxStat
     Relaxer relaxer(c.scene.energy(), c.spec.relax);
     PetscCall(relaxer.setup());
     relaxer.set_iteration_hook(hook);
+    relaxer.continue_stage(clock);
     RelaxStats stats;
     PetscCall(relaxer.relax(&stats));
+    clock = relaxer.stage_clock();
     accumulate(stats, total);
-    base += stats.iterations;
     if (capped) {
       total->reason = TAO_DIVERGED_MAXITS;
       break;

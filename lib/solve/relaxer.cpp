@@ -84,7 +84,7 @@ PetscErrorCode Relaxer::stop_test(Tao tao, PetscInt its, bool *met)
 {
   PetscFunctionBeginUser;
   *met = false;
-  if (spec_.criterion == Criterion::Energy && its > 0 && its % spec_.check_interval == 0) {
+  if (spec_.criterion == Criterion::Energy && its > 0 && (clock_.iterations + its) % spec_.check_interval == 0) {
     Vec x;
     PetscCall(TaoGetSolution(tao, &x));
     PetscCall(energy_.scatter(x));
@@ -113,7 +113,7 @@ PetscErrorCode Relaxer::convergence_test(Tao tao, void *ctx)
   PetscCall(TaoGetIterationNumber(tao, &its));
   // A tolerance met too early, or while the hook is still changing the objective, does not
   // count; failures and caps (reason < 0) stand.
-  const bool may_stop = its >= self->spec_.min_iterations && !self->hook_changed_;
+  const bool may_stop = self->clock_.iterations + its >= self->spec_.min_iterations && !self->hook_changed_;
   self->hook_changed_ = false; // consumed: the next iteration's hook (if any) sets it again
   if (reason > 0 && !may_stop) {
     PetscCall(TaoSetConvergedReason(tao, TAO_CONTINUE_ITERATING));
@@ -152,7 +152,7 @@ PetscErrorCode Relaxer::relax(RelaxStats *stats)
   PetscFunctionBeginUser;
   PetscCall(PetscTime(&t0));
   const long evals0 = energy_.evaluations();
-  previous_fiber_energy_ = energy_.group_energy(TermGroup::Fiber);
+  previous_fiber_energy_ = std::isnan(clock_.checked_fiber_energy) ? energy_.group_energy(TermGroup::Fiber) : clock_.checked_fiber_energy;
   PetscCall(energy_.gather(x_));
   hook_changed_ = static_cast<bool>(hook_); // a hook not yet run may still change the objective
   hook_changes_ = 0;
@@ -163,6 +163,8 @@ PetscErrorCode Relaxer::relax(RelaxStats *stats)
   stats->interrupted = interrupted_;
   PetscCall(TaoGetConvergedReason(tao_, &stats->reason));
   PetscCall(TaoGetIterationNumber(tao_, &stats->iterations));
+  finished_clock_ = {clock_.iterations + stats->iterations, previous_fiber_energy_};
+  clock_ = {};
   if (polish_ && !interrupted_) {
     PetscInt its;
     PetscCall(TaoSolve(polish_));

@@ -54,6 +54,20 @@ public:
   using IterationHook = std::function<PetscErrorCode(PetscInt iteration, HookOutcome *outcome)>;
   void set_iteration_hook(IterationHook hook) { hook_ = std::move(hook); }
 
+  // Where a stage made of several solves stands (FIRE restarts after a reconnection): its
+  // iterations so far and E_FB at its last energy check. A solve given the clock of the
+  // interrupted one assesses the energy criterion every check_interval iterations of the
+  // stage, against the stage's last check, as if the solve had not been interrupted;
+  // without it a stage that restarts more often than check_interval would never be checked.
+  struct StageClock {
+    long iterations = 0;
+    double checked_fiber_energy = std::numeric_limits<double>::quiet_NaN(); // NaN: no check yet
+  };
+  // For the next relax() only; any other relax() starts a stage of its own.
+  void continue_stage(const StageClock &clock) { clock_ = clock; }
+  // After relax(): the clock to hand to the solve that continues this stage.
+  StageClock stage_clock() const { return finished_clock_; }
+
 private:
   static PetscErrorCode convergence_test(Tao tao, void *ctx);
   static PetscErrorCode iteration_update(Tao tao, PetscInt its, void *ctx);
@@ -68,7 +82,8 @@ private:
   Vec x_ = nullptr, g_ = nullptr;
   Mat hessian_ = nullptr;
   ShiftedCholesky certificate_;
-  double previous_fiber_energy_ = 0;
+  StageClock clock_, finished_clock_; // before the coming solve / after the last one
+  double previous_fiber_energy_ = 0; // E_FB at the last energy check
   IterationHook hook_;
   bool hook_changed_ = false; // in the current iteration
   bool interrupted_ = false;
