@@ -24,7 +24,8 @@ for scene in options/toy-*-*.opts; do
 done
 # The composite files: every geometry as a composite (solid, passive) and as its matched
 # voided control (intact.opts + the geometry); the fluid state and the active and slow
-# contraction files once (no pretreatment, gamma = 0 only, to stay short).
+# contraction files once (no pretreatment, gamma = 0 only, the stage capped at 4000 FIRE
+# iterations: to stay short; a fluid-like stage from the unrelaxed cut takes ~30 000).
 check_complete() { /usr/bin/python3 -c "import h5py,sys; assert h5py.File(sys.argv[1]).attrs['complete'] == 1" "$1" || fail "$1: no complete output"; }
 for geometry in options/cavities-*.opts; do
   name=$(basename "$geometry" .opts)
@@ -38,8 +39,8 @@ for geometry in options/cavities-*.opts; do
 done
 for slow in "" options/linkers-slow2x.opts options/linkers-slow4x.opts; do
   "$RUN" -options_file options/composite.opts -options_file options/cavities-1xR3.opts -options_file options/spheroid-fluid.opts \
-    -options_file options/linkers-active.opts ${slow:+-options_file "$slow"} -spheroid_prerelax_time 0 -pretreat_time 0 -shear_gamma_max 0 -progress 0 \
-    -output "$WORK/active.h5" -resume 0 >"$WORK/active.log" 2>&1 || { fail "active composite ${slow} rejected:"; tail -3 "$WORK/active.log"; }
+    -options_file options/linkers-active.opts ${slow:+-options_file "$slow"} -spheroid_prerelax_time 0 -pretreat_time 0 -shear_gamma_max 0 -stage_max_iterations 4000 \
+    -progress 0 -output "$WORK/active.h5" -resume 0 >"$WORK/active.log" 2>&1 || { fail "active composite ${slow} rejected:"; tail -3 "$WORK/active.log"; }
 done
 for wrapper in options/*-newton.opts; do
   "$RUN" -options_file "$wrapper" -shear_gamma_max 0 -progress 0 -output "$WORK/w.h5" -resume 0 >"$WORK/w.log" 2>&1 \
