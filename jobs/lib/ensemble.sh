@@ -103,15 +103,21 @@ voided() { # geometry
   condition "voided-$1" -options_file options/intact.opts -options_file "options/cavities-$1.opts" "${SHRINK[@]}"
 }
 # spheroids STATE LINKERS GEOMETRY [TAG OPTIONS...]: the composite. An active condition starts
-# from the pretreated state of the matched passive one when that has run (same pretreatment,
-# done once; the result does not depend on it, see tests/cli/composite_resume.sh).
+# from the pretreated state of the matched passive one when that has run, a tagged variant
+# (prestress or contraction scan) otherwise from the untagged active one's: the pretreatment
+# does not depend on the linker activity, l_aim or q, so it is done once (the result does not
+# depend on where it comes from, see tests/cli/composite_resume.sh).
 spheroids() {
   local state=$1 linkers=$2 geometry=$3 tag=${4:-}
   shift $(($# < 4 ? $# : 4))
   [[ " $STATES " == *" $state "* ]] || return 0
-  local name=$state-$linkers-$geometry${tag:+-$tag} from=()
-  local passive=$RUNS/$state-passive-$geometry
-  if [ "$linkers" = active ] && ls "$passive"/*.h5 >/dev/null 2>&1; then from=(-pretreated_from "$passive/run.h5"); fi
+  local name=$state-$linkers-$geometry${tag:+-$tag} from=() source
+  for source in "$RUNS/$state-passive-$geometry" ${tag:+"$RUNS/$state-active-$geometry"}; do
+    if [ "$linkers" = active ] && ls "$source"/*.h5 >/dev/null 2>&1; then
+      from=(-pretreated_from "$source/run.h5")
+      break
+    fi
+  done
   local quick=()
   [ "$QUICK" = 1 ] && quick=(-spheroid_prerelax_time 0.5 -pretreat_time 1 -pretreat_record_interval 0.5 -stage_max_iterations 2000)
   shrink "$geometry"
