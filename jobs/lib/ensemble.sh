@@ -41,12 +41,15 @@ while [ $# -gt 0 ]; do
   esac
   shift
 done
+# Snapshots (ParaView files, Figs. 1, S2, S6, S9): gamma = 0, SNAPSHOT_MID when below the last
+# strain, and the last strain (--gamma-max, or the scene's own SCENE_GAMMA_MAX).
+SCENE_GAMMA_MAX=0.5
 if [ "$QUICK" = 1 ]; then
   : "${M:=2}" "${RUNS:=runs/quick}" "${GAMMA_MAX:=0.015}"
-  SNAPSHOTS=0,0.01,$GAMMA_MAX
+  SNAPSHOT_MID=0.01
 else
   : "${M:=100}" "${RUNS:=runs/ensemble}"
-  SNAPSHOTS=0,0.03,${GAMMA_MAX:-0.5}
+  SNAPSHOT_MID=0.03
 fi
 : "${OUT:=$RUNS/figures}"
 [[ $M =~ ^[1-9][0-9]*$ ]] || { echo "$JOB: -m needs a positive integer, got '$M'" >&2; exit 2; }
@@ -80,7 +83,9 @@ condition() {
   mkdir -p "$dir"
   CONDITIONS+=("$name")
   echo "[$JOB] $name: $M realisation(s) (progress: tail -f $dir/log)"
-  if mpiexec -n "$RANKS" "$RUN" "$@" ${GAMMA_MAX:+-shear_gamma_max "$GAMMA_MAX"} -snapshot_strains "$SNAPSHOTS" -realizations "$M" -scene_name "$name" \
+  local snapshots
+  snapshots=$(awk -v last="${GAMMA_MAX:-$SCENE_GAMMA_MAX}" -v mid="$SNAPSHOT_MID" 'BEGIN { printf "0"; if (mid + 0 < last + 0) printf ",%s", mid; printf ",%s", last }')
+  if mpiexec -n "$RANKS" "$RUN" "$@" ${GAMMA_MAX:+-shear_gamma_max "$GAMMA_MAX"} -snapshot_strains "$snapshots" -realizations "$M" -scene_name "$name" \
        -output "$dir/run.h5" >>"$dir/log" 2>&1; then
     echo "[$JOB] $name: done"
   else
@@ -126,7 +131,7 @@ spheroids() {
     "${SHRINK[@]}" "${quick[@]}" "${from[@]}" "$@"
 }
 toy() { # inclusion (floppy|rigid) linkers (noncontractile|active)
-  local quick=()
+  local quick=() SCENE_GAMMA_MAX=0.1 # options/toy-control.opts
   [ "$QUICK" = 1 ] && quick=(-relax_force_sq_atol 1e-6)
   shrink 1xR6
   condition "toy-$1-$2" -options_file "options/toy-$1-$2.opts" -options_file options/solver-fire-toy.opts "${SHRINK[@]}" "${quick[@]}"
