@@ -89,9 +89,9 @@ PetscErrorCode Relaxer::stop_test(Tao tao, PetscInt its, bool *met)
     PetscCall(TaoGetSolution(tao, &x));
     PetscCall(energy_.scatter(x));
     const double e = energy_.group_energy(TermGroup::Fiber);
-    const double change = std::fabs(e - previous_fiber_energy_);
-    const double prev = std::fabs(previous_fiber_energy_);
-    previous_fiber_energy_ = e;
+    const double change = std::fabs(e - clock_.checked_fiber_energy);
+    const double prev = std::fabs(clock_.checked_fiber_energy);
+    clock_.checked_fiber_energy = e;
     *met = change < spec_.energy_atol || (prev > 0 && change / prev < spec_.energy_rtol);
   }
   if (spec_.criterion == Criterion::Force) {
@@ -152,7 +152,7 @@ PetscErrorCode Relaxer::relax(RelaxStats *stats)
   PetscFunctionBeginUser;
   PetscCall(PetscTime(&t0));
   const long evals0 = energy_.evaluations();
-  previous_fiber_energy_ = std::isnan(clock_.checked_fiber_energy) ? energy_.group_energy(TermGroup::Fiber) : clock_.checked_fiber_energy;
+  if (std::isnan(clock_.checked_fiber_energy)) clock_.checked_fiber_energy = energy_.group_energy(TermGroup::Fiber); // a new stage
   PetscCall(energy_.gather(x_));
   hook_changed_ = static_cast<bool>(hook_); // a hook not yet run may still change the objective
   hook_changes_ = 0;
@@ -163,7 +163,7 @@ PetscErrorCode Relaxer::relax(RelaxStats *stats)
   stats->interrupted = interrupted_;
   PetscCall(TaoGetConvergedReason(tao_, &stats->reason));
   PetscCall(TaoGetIterationNumber(tao_, &stats->iterations));
-  finished_clock_ = {clock_.iterations + stats->iterations, previous_fiber_energy_};
+  finished_clock_ = {clock_.iterations + stats->iterations, clock_.checked_fiber_energy};
   clock_ = {};
   if (polish_ && !interrupted_) {
     PetscInt its;

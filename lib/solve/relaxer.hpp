@@ -82,8 +82,8 @@ private:
   Vec x_ = nullptr, g_ = nullptr;
   Mat hessian_ = nullptr;
   ShiftedCholesky certificate_;
-  StageClock clock_, finished_clock_; // before the coming solve / after the last one
-  double previous_fiber_energy_ = 0; // E_FB at the last energy check
+  // The running stage (its energy entry updated at every check) / the one after the last solve.
+  StageClock clock_, finished_clock_;
   IterationHook hook_;
   bool hook_changed_ = false; // in the current iteration
   bool interrupted_ = false;
