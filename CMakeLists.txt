@@ -24,14 +24,24 @@ include(CTest)
 find_package(CGAL REQUIRED) # header-only; its target brings GMP/MPFR (lib/tissue/voronoi_tissue.cpp)
 
 file(GLOB_RECURSE SPHEROFIBER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lib/*.cpp)
+# The one CGAL user compiles on its own, so that CGAL's -frounding-math (which its exact
+# predicates need) stays off the numerical kernels.
+set(CGAL_SOURCES ${CMAKE_SOURCE_DIR}/lib/tissue/voronoi_tissue.cpp)
+list(REMOVE_ITEM SPHEROFIBER_SOURCES ${CGAL_SOURCES})
+add_library(spherofiber_cgal OBJECT ${CGAL_SOURCES})
 add_library(spherofiber STATIC ${SPHEROFIBER_SOURCES})
-target_include_directories(spherofiber PUBLIC ${CMAKE_SOURCE_DIR}/lib ${METIS_INCLUDE_DIR}
+foreach(target spherofiber spherofiber_cgal)
+  target_include_directories(${target} PUBLIC ${CMAKE_SOURCE_DIR}/lib ${METIS_INCLUDE_DIR}
                                               ${MPI_CXX_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
-target_compile_options(spherofiber PRIVATE -Wall -Wextra)
-target_link_libraries(spherofiber PUBLIC PkgConfig::PETSC MPI::MPI_CXX MPI::MPI_C
+  target_compile_options(${target} PRIVATE -Wall -Wextra)
+  target_link_libraries(${target} PUBLIC PkgConfig::PETSC MPI::MPI_CXX MPI::MPI_C
                                          ${HDF5_C_LIBRARIES} ${METIS_LIBRARY})
-# PRIVATE keeps CGAL's compile flags (-frounding-math) off the apps and tests.
-target_link_libraries(spherofiber PRIVATE CGAL::CGAL)
+endforeach()
+target_link_libraries(spherofiber_cgal PRIVATE CGAL::CGAL)
+target_link_libraries(spherofiber PRIVATE spherofiber_cgal)
+# The batched fan-area kernel vectorises only when floating-point operations may be executed
+# speculatively; no trap is enabled anywhere, and the values are unchanged.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/lib/tissue/fan_area_batch.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 
 add_subdirectory(app)
 

@@ -14,6 +14,7 @@
 #include "core/rng.hpp"
 #include "term_checks.hpp"
 #include "energy/energy.hpp"
+#include "tissue/fan_area_batch.hpp"
 #include "tissue/fan_kernels.hpp"
 #include "tissue/mesh_geometry.hpp"
 #include "tissue/vertex_terms.hpp"
@@ -215,8 +216,11 @@ namespace {
 TEST(FanKernels, CoincidentVerticesGiveFiniteAreaDerivatives)
 {
   const Vec3 doubled[5] = {{0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  std::vector<double> x;
+  for (const Vec3 &v : doubled) x.insert(x.end(), {v.x, v.y, v.z});
   Vec3 grad[5];
-  const double area = fan_area_gradient(5, doubled, grad);
+  double area = 0;
+  FanAreaBatch({0, 5}, {0, 1, 2, 3, 4}).evaluate(kBox, x.data(), &area, grad);
   EXPECT_NEAR(area, 1.0, 1e-15);
   for (const Vec3 &g : grad)
     for (int c = 0; c < 3; ++c) EXPECT_TRUE(std::isfinite(g[c]));
@@ -226,6 +230,47 @@ TEST(FanKernels, CoincidentVerticesGiveFiniteAreaDerivatives)
   for (double h : hess) EXPECT_TRUE(std::isfinite(h));
   for (int k = 0; k < 5; ++k)
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(hgrad[k][c], grad[k][c], 1e-14);
+}
+
+// One batch of 105 non-planar polygons of 3 to 9 vertices (630 loop entries, so the batch
+// works in several chunks): each polygon's area is exactly fan_area's of its vertices relative
+// to the first one (same operations in the same order), its gradient is the Hessian kernel's
+// (independent per-triangle derivation), and polygons in one batch, or at the edge of a chunk,
+// do not see each other.
+TEST(FanKernels, BatchOfPolygonsMatchesThePerPolygonKernels)
+{
+  Rng rng(7, 0);
+  std::vector<int> offsets{0};
+  std::vector<Vec3> u;
+  for (int m = 0; m < 105; ++m) {
+    const int n = 3 + m % 7;
+    for (int k = 0; k < n; ++k) {
+      const double phi = 2 * M_PI * k / n;
+      u.push_back({std::cos(phi) + 0.2 * rng.uniform(), std::sin(phi) + 0.2 * rng.uniform(), 0.3 * rng.uniform()});
+    }
+    offsets.push_back(static_cast<int>(u.size()));
+  }
+  const int polygons = static_cast<int>(offsets.size()) - 1;
+  std::vector<double> area(polygons);
+  std::vector<Vec3> grad(u.size());
+  std::vector<int> nodes(u.size());
+  std::vector<double> x;
+  for (std::size_t j = 0; j < u.size(); ++j) {
+    nodes[j] = static_cast<int>(j);
+    x.insert(x.end(), {u[j].x, u[j].y, u[j].z});
+  }
+  FanAreaBatch(offsets, nodes).evaluate(kBox, x.data(), area.data(), grad.data());
+  for (int p = 0; p < polygons; ++p) {
+    const int n = offsets[p + 1] - offsets[p];
+    std::vector<Vec3> up(n); // relative to the first vertex, as the batch unwraps
+    for (int k = 0; k < n; ++k) up[k] = u[offsets[p] + k] - u[offsets[p]];
+    EXPECT_EQ(area[p], fan_area(n, up.data())) << "polygon " << p;
+    std::vector<Vec3> hgrad(n);
+    std::vector<double> hess(9 * n * n);
+    fan_area_hessian(n, up.data(), hgrad.data(), hess.data());
+    for (int k = 0; k < n; ++k)
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(grad[offsets[p] + k][c], hgrad[k][c], 1e-14) << "polygon " << p;
+  }
 }
 
 } // namespace

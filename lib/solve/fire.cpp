@@ -161,7 +161,7 @@ PetscErrorCode TaoSolve_FIRE(Tao tao)
   TaoFire *fire = static_cast<TaoFire *>(tao->data);
   Vec x = tao->solution, g = tao->gradient, dx = tao->stepdirection, v = fire->v;
   PetscReal f, gnorm, gv, dt = fire->dt_start, alpha = fire->alpha_start;
-  PetscInt npos = 0, nneg = 0, block;
+  PetscInt npos = 0, nneg = 0, block = 3;
 
   PetscFunctionBegin;
   if (tao->XL || tao->XU || tao->ops->computebounds) PetscCall(PetscInfo(tao, "WARNING: variable bounds are ignored by FIRE\n"));
@@ -187,7 +187,7 @@ PetscErrorCode TaoSolve_FIRE(Tao tao)
     if (tao->niter > 0) {
       PetscBool downhill = (PetscBool)(-gv > 0.0);
       if (fire->local_power) {
-        PetscReal uphill_nodes, nodes;
+        PetscReal uphill_nodes = 0, nodes = 0;
         PetscCall(LocalPower(g, v, block, &uphill_nodes, &nodes));
         downhill = (PetscBool)(uphill_nodes <= 0.5 * nodes);
       }
@@ -317,7 +317,7 @@ PetscErrorCode TaoView_FIRE(Tao tao, PetscViewer viewer)
 
 PetscErrorCode TaoCreate_FIRE(Tao tao)
 {
-  TaoFire *fire;
+  TaoFire *fire = nullptr;
 
   PetscFunctionBegin;
   PetscCall(PetscNew(&fire));
@@ -390,7 +390,7 @@ PetscErrorCode TaoFireSetLocalPower(Tao tao, PetscBool local_power)
 
 PetscErrorCode TaoFireGetLocalPower(Tao tao, PetscBool *local_power)
 {
-  TaoFire *fire;
+  TaoFire *fire = nullptr;
 
   PetscFunctionBegin;
   PetscCall(FireData(tao, "TaoFireGetLocalPower", &fire));
@@ -400,7 +400,7 @@ PetscErrorCode TaoFireGetLocalPower(Tao tao, PetscBool *local_power)
 
 PetscErrorCode TaoFireGetStats(Tao tao, FireStats *stats)
 {
-  TaoFire *fire;
+  TaoFire *fire = nullptr;
 
   PetscFunctionBegin;
   PetscCall(FireData(tao, "TaoFireGetStats", &fire));

@@ -8,7 +8,8 @@ namespace sf {
 
 AreaSumTerm::AreaSumTerm(std::string name, CellLoops loops, PolygonGroups polygons, GroupPenalty penalty)
   : GroupSumTerm(std::move(name), std::move(loops), FanQuantity::Area, penalty, polygons.max_face), polygons_(std::move(polygons)),
-    area_(polygons_.num_polygons()), sigma_(polygons_.num_polygons()), grad_(polygons_.loop_nodes.size())
+    batch_(polygons_.loop_offsets, polygons_.loop_nodes), area_(polygons_.num_polygons()),
+    sigma_(polygons_.num_polygons()), grad_(polygons_.loop_nodes.size())
 {
 }
 
@@ -43,14 +44,8 @@ double AreaSumTerm::energy(const Box &box, const double *x) const
 double AreaSumTerm::energy_gradient(const Box &box, const double *__restrict x, double *__restrict g) const
 {
   const PolygonGroups &P = polygons_;
-  Vec3 u[kMaxPolygonVertices];
   Vec3 *grad = grad_.data();
-  for (int p = 0; p < P.num_polygons(); ++p) {
-    const int begin = P.loop_offsets[p], n = P.loop_offsets[p + 1] - begin;
-    unwrap_nodes(box, x, P.loop_nodes.data() + begin, n, u);
-    std::fill(grad + begin, grad + begin + n, Vec3{});
-    area_[p] = fan_area_gradient(n, u, grad + begin);
-  }
+  batch_.evaluate(box, x, area_.data(), grad);
   std::fill(sigma_.begin(), sigma_.end(), 0.0);
   const double e = group_energy(area_.data(), sigma_.data());
   for (int p = 0; p < P.num_polygons(); ++p) {

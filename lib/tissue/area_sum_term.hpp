@@ -1,7 +1,8 @@
 #pragma once
 // Group sums of polygon areas (cell areas, or single exterior polygons). Energy and gradient
-// visit each polygon once: its area and area gradient are summed into the groups it belongs
-// to, then scattered with the summed coefficients f'(A_j).
+// visit each polygon once: its area and area gradient (all polygons at once, FanAreaBatch) are
+// summed into the groups it belongs to, then scattered with the summed coefficients f'(A_j).
+#include "tissue/fan_area_batch.hpp"
 #include "tissue/group_sum_term.hpp"
 
 namespace sf {
@@ -19,6 +20,7 @@ private:
   double group_energy(const double *area, double *sigma) const;
 
   PolygonGroups polygons_;
+  FanAreaBatch batch_;
   mutable std::vector<double> area_, sigma_; // per polygon: area, summed f'(A_j)
   mutable std::vector<Vec3> grad_;           // per loop entry: d area / d vertex
 };

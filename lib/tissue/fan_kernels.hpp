@@ -35,29 +35,6 @@ inline double fan_volume(int n, const Vec3 *u)
   return v / 6.0;
 }
 
-// Returns the area and adds its gradient to g[0..n).
-inline double fan_area_gradient(int n, const Vec3 *u, Vec3 *g)
-{
-  const Vec3 c = loop_mean(n, u);
-  double a = 0;
-  Vec3 gc; // d area / d c
-  for (int k = 0, i = n - 1; k < n; i = k++) {
-    const Vec3 e1 = u[i] - c, e2 = u[k] - c, nv = cross(e1, e2);
-    const double len = norm(nv);
-    a += len;
-    // n_hat / 2; a fan triangle of exactly zero area (two coincident vertices) is a kink of
-    // the area, and 0 is a valid subgradient there (NaN otherwise).
-    const Vec3 h = len > 0 ? (0.5 / len) * nv : Vec3{};
-    const Vec3 gi = cross(e2, h), gk = cross(h, e1);
-    g[i] += gi;
-    g[k] += gk;
-    gc -= gi + gk;
-  }
-  const Vec3 share = (1.0 / n) * gc;
-  for (int k = 0; k < n; ++k) g[k] += share;
-  return 0.5 * a;
-}
-
 // Value, gradient grad[a] and Hessian hess[(a * n + b) * 9 + 3 p + q] = d^2 / du_a,p du_b,q
 // (both overwritten) of the fan area / volume contribution.
 double fan_area_hessian(int n, const Vec3 *u, Vec3 *grad, double *hess);
