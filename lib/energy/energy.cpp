@@ -82,9 +82,14 @@ PetscErrorCode Energy::check_finite(double total, const double *g)
   PetscFunctionBeginUser;
   bool finite = std::isfinite(total);
   if (finite && g) {
-    double s = 0;
-    for (double v : g_) s += v;
-    finite = std::isfinite(s);
+    // A NaN or Inf entry makes its partial sum non-finite; four sums keep the adds independent.
+    double s[4] = {0, 0, 0, 0};
+    const std::size_t n = g_.size();
+    std::size_t i = 0;
+    for (; i + 4 <= n; i += 4)
+      for (int k = 0; k < 4; ++k) s[k] += g_[i + k];
+    for (; i < n; ++i) s[0] += g_[i];
+    finite = std::isfinite(s[0] + s[1] + s[2] + s[3]);
   }
   if (finite) PetscFunctionReturn(0);
   // Locate the first term whose energy or gradient is not finite.
