@@ -40,7 +40,7 @@ triangle_gradients(int count, const double *__restrict e1x, const double *__rest
 
 } // namespace
 
-// Loop entries per chunk: 13 doubles of scratch each, 26 kB in all.
+// Loop entries per chunk: 16 doubles of scratch each (with the unwrapped vertices), 32 kB in all.
 constexpr int kChunkEntries = 256;
 
 FanAreaBatch::FanAreaBatch(std::vector<int> loop_offsets, std::vector<int> loop_nodes)

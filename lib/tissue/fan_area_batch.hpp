@@ -20,7 +20,7 @@ public:
   void evaluate(const Box &box, const double *x, double *area, Vec3 *grad) const;
 
 private:
-  // Polygons [first, last), whose loop entries fit the scratch (which then stays in L1), with
+  // Polygons [first, last), whose loop entries fit the scratch (small enough to stay cached), with
   // their unwrapped vertices u (u[0]: the chunk's first loop entry).
   void evaluate_chunk(int first, int last, const Vec3 *u, double *area, Vec3 *grad) const;
 
