@@ -19,6 +19,9 @@ foreach(script spheroid jobs_quick jobs_figures)
                        ENVIRONMENT "SPHEROFIBER_RUN=$<TARGET_FILE:spherofiber-run>;SPHEROFIBER_SPHEROID=$<TARGET_FILE:spherofiber-spheroid>")
 endforeach()
 set_tests_properties(cli.jobs_figures PROPERTIES TIMEOUT 2400) # every figure job in quick mode
+# Under ctest -j the longest tests start first (COST orders them), so the rest fill the other core.
+set_tests_properties(cli.jobs_figures PROPERTIES COST 1000)
+set_tests_properties(cli.options_files PROPERTIES COST 500)
 
 # The analysis functions of the figure jobs, on synthetic data with known answers.
 add_test(NAME analysis.fits COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_fits.py)
