@@ -9,6 +9,9 @@
 #   geometry: 1xR3 1xR3.78 1xR4.77 1xR6 2xR3 4xR3 8xR3 (options/cavities-*.opts); state: solid | fluid
 # Extra options go to every composite run, e.g. -linker_aim_length 0.1 (prestress scan) or
 # -options_file options/linkers-slow2x.opts (contraction-protocol control).
+# Environment: NETWORK_OPTIONS go to every run, the voided control included (a network reading,
+# e.g. NETWORK_OPTIONS="-options_file options/network-cut-fibers.opts"); OUT replaces the
+# output directory.
 # Writes runs/composite-<geometry>-<state>/ (resumable: finished realisations are skipped) and
 # prints the table of analysis/composite.py.
 set -euo pipefail
@@ -22,15 +25,17 @@ gamma_max=${5:-0.5}
 shift $(($# < 5 ? $# : 5))
 export extra="$*"
 run=${SPHEROFIBER_RUN:-build/app/spherofiber-run}
-out=runs/composite-$geometry-$state
+out=${OUT:-runs/composite-$geometry-$state}
 mkdir -p "$out"
+export NETWORK_OPTIONS=${NETWORK_OPTIONS:-}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 run out geometry state gamma_max
 
 # The -output (and -pretreated_from) argument that names condition $1, realisation $2 as
 # $out/$1-rNNNN.h5: the program adds the suffix itself except for realisation 0 of a single run.
 output_of() { if [ "$2" -eq 0 ]; then echo "$out/$1-r0000.h5"; else echo "$out/$1.h5"; fi; }
 one_run() { # condition index
-  local common=(-options_file "options/cavities-$geometry.opts" -first_realization "$2" -realizations 1
+  # shellcheck disable=SC2206 # $NETWORK_OPTIONS is a list of options
+  local common=(-options_file "options/cavities-$geometry.opts" $NETWORK_OPTIONS -first_realization "$2" -realizations 1
                 -shear_gamma_max "$gamma_max" -output "$(output_of "$1" "$2")" -scene_name "$1-$geometry-$state")
   if [ "$1" = voided ]; then
     mpiexec -n 1 "$run" -options_file options/intact.opts "${common[@]}" >> "$out/$1-r$2.log" 2>&1
