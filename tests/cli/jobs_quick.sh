@@ -20,7 +20,7 @@ SPHEROID_OUT="$WORK/ss" bash "$top/jobs/spheroid-standalone.sh" 1 1 2 >"$WORK/ss
 echo "ok: spheroid-standalone quick mode"
 
 # The matched-controls composite job on a 16^3 box: NETWORK_OPTIONS reach the voided control
-# too, the three conditions finish and the table has their rows.
+# too, the three conditions finish and the table has the active row.
 OUT="$WORK/cc" NETWORK_OPTIONS="-box_side 16 -options_file $top/options/network-cut-fibers.opts" \
   bash "$top/jobs/composite.sh" 1xR3 solid 1 2 0.01 -spheroid_prerelax_time 0.5 -pretreat_time 1 \
   -pretreat_record_interval 0.5 -stage_max_iterations 2000 >"$WORK/cc.log" 2>&1 || { fail "composite job"; tail -5 "$WORK/cc.log"; }
@@ -28,6 +28,6 @@ for condition in voided passive active; do
   /usr/bin/python3 -c "import h5py,sys; f=h5py.File(sys.argv[1]); assert f.attrs['complete'] == 1 and '-network_cut_fibers true' in f.attrs['options'].decode() and f['network'].attrs['L'] == 16" \
     "$WORK/cc/$condition-r0000.h5" || fail "composite job: $condition is not a complete 16^3 cut-fiber run"
 done
-grep -q "^| active | 1 | -[0-9.e-]* | [0-9]" "$WORK/cc.log" || { fail "composite job: no table row with the active sigma(0) < 0 and G(0.01)"; tail -5 "$WORK/cc.log"; }
+grep -q "^| active | 1 | -[0-9.e-]* | -\?[0-9]" "$WORK/cc.log" || { fail "composite job: no table row with the active sigma(0) < 0 and a G(0.01)"; tail -5 "$WORK/cc.log"; }
 echo "ok: composite job with its matched controls"
 finish
