@@ -25,4 +25,41 @@ inline VertexMesh cuboid(std::vector<double> &x, Vec3 sides = {1, 1, 1})
   return m;
 }
 
+// A periodic tissue of n^3 unit cubes in a box of side n periodic in x, y and z: vertex
+// (i, j, k) at (i, j, k) - n/2, cube (i, j, k) spans [i, i+1] x [j, j+1] x [k, k+1] - n/2 (cells
+// straddling the boundary are measured through Box::delta). Each cube owns its -x, -y and -z faces
+// (sign -1: the loops' normals point along +x, +y, +z); its +x, +y, +z faces are its neighbours'
+// (sign +1). Every polygon is interior.
+inline VertexMesh periodic_cubes(int n, std::vector<double> &x)
+{
+  VertexMesh m;
+  m.num_vertices = n * n * n;
+  auto vertex = [n](int i, int j, int k) { return ((i % n) * n + j % n) * n + k % n; };
+  x.clear();
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k)
+        for (int c : {i, j, k}) x.push_back(c - 0.5 * n);
+  // Face of cube (i, j, k) normal to `axis` at its low side, counterclockwise about +axis.
+  std::vector<int> face(3 * n * n * n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) {
+        const int v = vertex(i, j, k);
+        face[3 * v + 0] = m.add_polygon({vertex(i, j, k), vertex(i, j + 1, k), vertex(i, j + 1, k + 1), vertex(i, j, k + 1)});
+        face[3 * v + 1] = m.add_polygon({vertex(i, j, k), vertex(i, j, k + 1), vertex(i + 1, j, k + 1), vertex(i + 1, j, k)});
+        face[3 * v + 2] = m.add_polygon({vertex(i, j, k), vertex(i + 1, j, k), vertex(i + 1, j + 1, k), vertex(i, j + 1, k)});
+      }
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) {
+        const int v = vertex(i, j, k);
+        m.add_cell({face[3 * v], face[3 * v + 1], face[3 * v + 2], face[3 * vertex(i + 1, j, k)], face[3 * vertex(i, j + 1, k) + 1],
+                    face[3 * vertex(i, j, k + 1) + 2]},
+                   {-1, -1, -1, 1, 1, 1});
+      }
+  m.build_incidence();
+  return m;
+}
+
 } // namespace sf::test

@@ -358,7 +358,8 @@ PetscErrorCode run_composite_realization(const SceneSpec &spec, int index, const
   }
   PetscLogDouble setup_start, setup_end;
   PetscCall(PetscTime(&setup_start));
-  Composite c{spec, build_spheroid_scene(spec, seed), Reconnector(spec.spheroids.reconnection), std::move(existing), {}, outcome->path, {}, {}};
+  const bool tissue_from_file = resuming || !pretreated_source.empty();
+  Composite c{spec, build_spheroid_scene(spec, seed, tissue_from_file), Reconnector(spec.spheroids.reconnection), std::move(existing), {}, outcome->path, {}, {}};
   PetscCall(PetscTime(&setup_end));
   bool checked = false;
   auto check_options = [&]() -> PetscErrorCode {

@@ -42,6 +42,7 @@ void validate_spheroids(const SceneSpec &s)
     return t >= 0 && std::abs(steps - std::round(steps)) <= 1e-6 * std::max(1.0, steps);
   };
   require(multiple_of_dt(sph.pretreat_time), "-pretreat_time", sph.pretreat_time, "must be a non-negative multiple of -pretreat_dt");
+  require(multiple_of_dt(sph.bulk_relax_time), "-spheroid_bulk_relax_time", sph.bulk_relax_time, "must be a non-negative multiple of -pretreat_dt");
   require(multiple_of_dt(sph.prerelax_time), "-spheroid_prerelax_time", sph.prerelax_time, "must be a non-negative multiple of -pretreat_dt");
   const double record = sph.record_interval / sph.dt;
   require(sph.record_interval > 0 && std::abs(record - std::round(record)) <= 1e-6 * std::max(1.0, record),
@@ -69,6 +70,8 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscInt min_its = s->relax.min_iterations, nlinkers = s->linkers.count;
   PetscBool active = s->linkers.active ? PETSC_TRUE : PETSC_FALSE;
   PetscInt criterion = static_cast<PetscInt>(s->relax.criterion);
+  const char *sources[] = {"voronoi", "bulk"};
+  PetscInt source = static_cast<PetscInt>(s->spheroids.source);
   SpheroidSpec &sph = s->spheroids;
   PetscBool spheroids = sph.enabled ? PETSC_TRUE : PETSC_FALSE;
   PetscBool renew = sph.renewal ? PETSC_TRUE : PETSC_FALSE;
@@ -146,6 +149,8 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscCall(PetscOptionsReal("-spheroid_kv", "Cell volume stiffness K_V (>= 0)", "", sph.mechanics.k_v, &sph.mechanics.k_v, nullptr));
   PetscCall(PetscOptionsReal("-spheroid_ka", "Cell area stiffness K_A (>= 0)", "", sph.mechanics.k_a, &sph.mechanics.k_a, nullptr));
   PetscCall(PetscOptionsReal("-spheroid_gamma", "Boundary-face tension Gamma (>= 0)", "", sph.mechanics.gamma, &sph.mechanics.gamma, nullptr));
+  PetscCall(PetscOptionsEList("-spheroid_source", "Cells of each spheroid: voronoi (cut from an unrelaxed Voronoi tissue) or bulk (cut from a periodic bulk tissue relaxed for -spheroid_bulk_relax_time)", "", sources, 2, sources[source], &source, nullptr));
+  PetscCall(PetscOptionsReal("-spheroid_bulk_relax_time", "Source bulk: overdamped dynamics with reconnections of each spheroid's bulk tissue before the cut (t0, a multiple of -pretreat_dt; 0: none)", "", sph.bulk_relax_time, &sph.bulk_relax_time, nullptr));
   PetscCall(PetscOptionsReal("-spheroid_prerelax_time", "Standalone overdamped dynamics of each cut spheroid (with reconnections) before it is linked to the network (t0, a multiple of -pretreat_dt; 0: none)", "", sph.prerelax_time, &sph.prerelax_time, nullptr));
   PetscCall(PetscOptionsReal("-pretreat_time", "Overdamped pretreatment before contraction (t0, a multiple of -pretreat_dt; 0: none)", "", sph.pretreat_time, &sph.pretreat_time, nullptr));
   PetscCall(PetscOptionsReal("-pretreat_dt", "Overdamped forward-Euler time step (t0)", "", sph.dt, &sph.dt, nullptr));
@@ -164,6 +169,7 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscCall(PetscOptionsInt("-linker_target", "Target linker number N_LS^tar (0: 80 per R = 4.77 spheroid surface area)", "", target, &target, nullptr));
   PetscOptionsEnd();
   sph.enabled = spheroids;
+  sph.source = static_cast<SpheroidSource>(source);
   sph.reconnect_interval = static_cast<int>(rec_interval);
   sph.fire_reconnect_interval = static_cast<int>(fire_rec);
   sph.renewal_interval = static_cast<int>(renewal);

@@ -69,11 +69,16 @@ struct LinkerSpec {
   ContractionRule contraction;
 };
 
+// Where the spheroids' cells come from (lib/scene/spheroid_tissue.hpp).
+enum class SpheroidSource { Voronoi, Bulk };
+
 // Vertex-model spheroids filling the cavities, joined to the network by dynamic linkers
 // (the paper's composite scenes; docs/composite.md).
 struct SpheroidSpec {
   bool enabled = false;
   CellMechanics mechanics;        // s0 = 5.0 solid-like, 5.8 fluid-like
+  SpheroidSource source = SpheroidSource::Voronoi;
+  double bulk_relax_time = 100;   // t0 of dynamics of the periodic bulk tissue before the cut (source bulk)
   double prerelax_time = 100;     // t0 of standalone dynamics of the cut spheroid before linking
   double pretreat_time = 600;     // t0 of overdamped dynamics before contraction
   double dt = 0.005;              // overdamped time step (t0)

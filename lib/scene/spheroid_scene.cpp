@@ -1,13 +1,10 @@
 #include "scene/spheroid_scene.hpp"
 
 #include <algorithm>
-#include <stdexcept>
 
 #include "core/rng.hpp"
-#include "tissue/reconnection_surface.hpp"
-#include "tissue/tissue_dynamics.hpp"
+#include "scene/spheroid_tissue.hpp"
 #include "tissue/vertex_terms.hpp"
-#include "tissue/voronoi_tissue.hpp"
 
 namespace sf {
 
@@ -33,25 +30,6 @@ std::unique_ptr<Energy> composite_energy(SpheroidScene &scene, std::vector<std::
   fixed.resize(offset + nv, 0);
   used.resize(offset + nv, 1);
   return std::make_unique<Energy>(scene.fibers.network.box, std::move(terms), make_dof_layout(fixed, used), std::move(x));
-}
-
-// The paper cuts its spheroids from a relaxed bulk tissue; ours are cut from an unrelaxed
-// Voronoi tissue, so each first relaxes on its own (same dynamics and reconnections, no
-// network) before the linkers are made. Its counters are not carried into the run.
-void prerelax(const Box &box, const SpheroidSpec &sph, VoronoiTissue &tissue)
-{
-  if (sph.prerelax_time <= 0) return;
-  TissueDynamicsSpec dyn;
-  dyn.mechanics = sph.mechanics;
-  dyn.overdamped = {sph.dt, 1.0};
-  dyn.total_time = dyn.record_interval = sph.prerelax_time;
-  dyn.reconnect_interval = sph.reconnect_interval;
-  dyn.reconnection = sph.reconnection;
-  Reconnector reconnector(sph.reconnection);
-  std::vector<TissueSample> series;
-  TissueDynamicsStats stats;
-  if (evolve_tissue(box, dyn, tissue.mesh, tissue.positions, reconnector, nullptr, &series, &stats))
-    throw std::runtime_error("the pre-relaxation of the spheroids failed (PETSc error above)");
 }
 
 // Eligible: free fiber nodes that lost a bond when the cavities were carved and still have one.
@@ -88,7 +66,7 @@ double SpheroidScene::vertex_model_energy() const
   return e;
 }
 
-SpheroidScene build_spheroid_scene(const SceneSpec &spec, std::uint64_t seed)
+SpheroidScene build_spheroid_scene(const SceneSpec &spec, std::uint64_t seed, bool placeholder_tissue)
 {
   auto [net, cavities, carving] = build_carved_network(spec, seed);
   SpheroidScene scene;
@@ -105,11 +83,11 @@ SpheroidScene build_spheroid_scene(const SceneSpec &spec, std::uint64_t seed)
     placements.push_back({c.centre, c.radius});
     radii.push_back(c.radius);
   }
-  VoronoiTissue tissue = build_voronoi_tissue(scene.fibers.network.box, placements, mix64(seed ^ static_cast<std::uint64_t>(Stream::Tissue)));
-  merge_exterior_patches(tissue.mesh, tissue.positions);
-  prerelax(scene.fibers.network.box, spec.spheroids, tissue);
+  SpheroidSpec source = spec.spheroids;
+  if (placeholder_tissue) source.bulk_relax_time = source.prerelax_time = 0;
+  VoronoiTissue tissue = build_spheroid_tissue(scene.fibers.network.box, source, placements,
+                                               mix64(seed ^ static_cast<std::uint64_t>(Stream::Tissue)), spec.progress);
   scene.mesh = std::move(tissue.mesh);
-  scene.cell_spheroid = std::move(tissue.cell_spheroid);
 
   auto linkers = std::make_unique<PolygonLinkerTerm>(spec.linkers.k);
   scene.linkers = linkers.get();

@@ -16,7 +16,6 @@ struct SpheroidScene {
   FiberScene fibers;                     // network, cavities, fiber terms, the composite Energy
   VertexMesh mesh;
   CellMechanics mechanics;
-  std::vector<int> cell_spheroid;        // spheroid (cavity) index of each cell
   PolygonLinkerTerm *linkers = nullptr;  // owned by fibers.energy
   std::unique_ptr<LinkerRenewal> renewal;
   std::vector<std::uint8_t> fiber_used;  // fiber nodes that touch a bond
@@ -34,8 +33,9 @@ struct SpheroidScene {
 };
 
 // Builds realisation `seed` of a composite scene: the same network and cavities as the
-// matched intact and voided scenes, a Voronoi spheroid of radius R cut around each cavity
-// centre (surface patches merged), and the initial force-free linkers assigned.
-SpheroidScene build_spheroid_scene(const SceneSpec &spec, std::uint64_t seed);
+// matched intact and voided scenes, a spheroid of radius R in each cavity (build_spheroid_tissue),
+// and the initial force-free linkers assigned. `placeholder_tissue`: the caller replaces the
+// tissue with a saved one (resume, -pretreated_from), so the spheroids' relaxations are skipped.
+SpheroidScene build_spheroid_scene(const SceneSpec &spec, std::uint64_t seed, bool placeholder_tissue = false);
 
 } // namespace sf

@@ -58,19 +58,8 @@ Sym3 cell_shape_tensor(const MeshPositions &m, int c)
   const VertexMesh &mesh = m.mesh;
   const Vec3 ref = cell_reference(m, c);
   std::vector<Vec3> points;
-  std::vector<int> seen;
-  for (int f = mesh.cell_offsets[c]; f < mesh.cell_offsets[c + 1]; ++f) {
-    const int p = mesh.cell_polygons[f];
-    points.push_back(centroid_of(m, ref, p));
-    for (int k = 0; k < mesh.polygon_size(p); ++k) {
-      const int v = mesh.polygon_loop(p)[k];
-      bool known = false;
-      for (int s : seen) known = known || s == v;
-      if (known) continue;
-      seen.push_back(v);
-      points.push_back(unwrapped(m, ref, v));
-    }
-  }
+  for (int f = mesh.cell_offsets[c]; f < mesh.cell_offsets[c + 1]; ++f) points.push_back(centroid_of(m, ref, mesh.cell_polygons[f]));
+  for (int v : mesh.cell_vertices(c)) points.push_back(unwrapped(m, ref, v));
   Vec3 centre;
   for (const Vec3 &q : points) centre += q;
   centre = (1.0 / points.size()) * centre;

@@ -52,4 +52,13 @@ double cell_volume(const MeshPositions &m, int c)
   return v;
 }
 
+Vec3 cell_vertex_mean(const MeshPositions &m, int c)
+{
+  const Vec3 origin = first_vertex(m, m.mesh.cell_polygons[m.mesh.cell_offsets[c]]);
+  const std::vector<int> vertices = m.mesh.cell_vertices(c);
+  Vec3 sum{0, 0, 0};
+  for (int v : vertices) sum += m.box.delta(origin, load(m.x, m.node_offset + v));
+  return origin + (1.0 / static_cast<double>(vertices.size())) * sum;
+}
+
 } // namespace sf

@@ -19,6 +19,7 @@ Vec3 polygon_centroid(const MeshPositions &m, int p); // vertex mean (unwrapped 
 double polygon_area(const MeshPositions &m, int p);   // fan triangles around the centroid
 double cell_area(const MeshPositions &m, int c);
 double cell_volume(const MeshPositions &m, int c);    // divergence theorem over the outward fans
+Vec3 cell_vertex_mean(const MeshPositions &m, int c);  // each vertex once, unwrapped next to the reference
 inline double shape_index(double area, double volume) { return area / std::cbrt(volume * volume); }
 
 } // namespace sf

@@ -132,6 +132,19 @@ std::string check_cell_pairs(const VertexMesh &m, const std::vector<int> &polygo
 
 } // namespace
 
+std::vector<int> VertexMesh::cell_vertices(int c) const
+{
+  std::vector<int> vertices;
+  for (int i = cell_offsets[c]; i < cell_offsets[c + 1]; ++i) {
+    const int p = cell_polygons[i];
+    for (int k = 0; k < polygon_size(p); ++k) {
+      const int v = polygon_loop(p)[k];
+      if (std::find(vertices.begin(), vertices.end(), v) == vertices.end()) vertices.push_back(v);
+    }
+  }
+  return vertices;
+}
+
 int VertexMesh::add_polygon(const std::vector<int> &loop)
 {
   polygon_vertices.insert(polygon_vertices.end(), loop.begin(), loop.end());

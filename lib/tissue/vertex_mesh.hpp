@@ -40,6 +40,8 @@ struct VertexMesh {
   int polygon_size(int p) const { return polygon_offsets[p + 1] - polygon_offsets[p]; }
   const int *polygon_loop(int p) const { return polygon_vertices.data() + polygon_offsets[p]; }
   int cell_size(int c) const { return cell_offsets[c + 1] - cell_offsets[c]; }
+  // The distinct vertices of cell c, in the order its polygons first reach them.
+  std::vector<int> cell_vertices(int c) const;
 
   int add_polygon(const std::vector<int> &loop);
   int add_cell(const std::vector<int> &polygons, const std::vector<std::int8_t> &signs);

@@ -41,6 +41,8 @@ expect_rejected spheroids_alone "-spheroids = true" -spheroids
 expect_rejected spheroids_and_inclusion "choose one" -cavity_count 1 -cavity_radius 2.5 -spheroids -inclusion_type rigid
 expect_rejected pretreat_time "-pretreat_time = 0.0123" -cavity_count 1 -cavity_radius 2.5 -spheroids -pretreat_time 0.0123
 expect_rejected spheroid_s0 "-spheroid_s0 = -5" -cavity_count 1 -cavity_radius 2.5 -spheroids -spheroid_s0 -5
+expect_rejected spheroid_source "Unknown option crystal for -spheroid_source" -cavity_count 1 -cavity_radius 2.5 -spheroids -spheroid_source crystal
+expect_rejected bulk_relax_time "-spheroid_bulk_relax_time = -1" -cavity_count 1 -cavity_radius 2.5 -spheroids -spheroid_source bulk -spheroid_bulk_relax_time -1
 expect_rejected pretreated_from "cannot open" -cavity_count 1 -cavity_radius 2.5 -spheroids -pretreat_time 0 -pretreated_from "$WORK/missing.h5"
 expect_rejected snapshot_strain "-snapshot_strains = 0.0123" -snapshot_strains 0,0.0123
 expect_rejected force_tolerance "-relax_force_sq_atol = -1" -relax_force_sq_atol -1

@@ -51,6 +51,17 @@ grep -q "already complete" "$WORK/skip.log" || fail "a finished composite file w
 
 "$RUN" $COMPOSITE -output "$WORK/branch.h5" -pretreated_from "$WORK/full.h5" >"$WORK/branch.log" 2>&1 || fail "run from a pretreated state failed"
 $COMPARE "$WORK/full.h5" "$WORK/branch.h5" || fail "the run from the pretreated state differs from the run that made it"
+# Spheroids cut from a relaxed bulk tissue: a resumed run and a run from the pretreated state
+# build their spheroids without the bulk relaxation (the saved tissue replaces them), and still
+# continue exactly.
+BULK="$COMPOSITE -spheroid_source bulk -spheroid_bulk_relax_time 0.5 -spheroid_prerelax_time 0"
+"$RUN" $BULK -output "$WORK/bulk.h5" || fail "composite run with the bulk source failed"
+$COMPARE "$WORK/full.h5" "$WORK/bulk.h5" >/dev/null 2>&1 && fail "-spheroid_source bulk changed nothing"
+"$RUN" $BULK -output "$WORK/bulk-killed.h5" -abort_after_step 1
+"$RUN" $BULK -output "$WORK/bulk-killed.h5" >"$WORK/bulk-resume.log" 2>&1 || fail "resumed bulk-source run failed"
+$COMPARE "$WORK/bulk.h5" "$WORK/bulk-killed.h5" || fail "resumed bulk-source run differs from the uninterrupted one"
+"$RUN" $BULK -output "$WORK/bulk-branch.h5" -pretreated_from "$WORK/bulk.h5" >"$WORK/bulk-branch.log" 2>&1 || fail "bulk-source run from a pretreated state failed"
+$COMPARE "$WORK/bulk.h5" "$WORK/bulk-branch.h5" || fail "the bulk-source run from the pretreated state differs from the run that made it"
 "$RUN" $COMPOSITE -linker_active 0 -output "$WORK/passive.h5" -pretreated_from "$WORK/full.h5" >"$WORK/passive.log" 2>&1 \
   || fail "passive run from a pretreated state failed"
 # The fixed objective of the solver study: no contraction, renewal or reconnection in any stage.

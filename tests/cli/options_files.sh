@@ -46,6 +46,11 @@ for wrapper in options/*-newton.opts; do
   "$RUN" -options_file "$wrapper" -shear_gamma_max 0 -progress 0 -output "$WORK/w.h5" -resume 0 >"$WORK/w.log" 2>&1 \
     || { fail "$wrapper rejected:"; tail -3 "$WORK/w.log"; }
 done
+# Spheroids cut from a relaxed bulk tissue (1 t0 of bulk relaxation here, to stay short).
+"$RUN" -options_file options/composite.opts -options_file options/cavities-1xR3.opts -options_file options/spheroid-solid.opts \
+  -options_file options/linkers-passive.opts -options_file options/spheroid-from-bulk.opts -spheroid_bulk_relax_time 1 -pretreat_time 0 \
+  -shear_gamma_max 0 -progress 0 -output "$WORK/bulk.h5" >"$WORK/bulk.log" 2>&1 || { fail "spheroid-from-bulk rejected:"; tail -3 "$WORK/bulk.log"; }
+check_complete "$WORK/bulk.h5"
 "$RUN" -options_file options/intact.opts -options_file options/network-cut-fibers.opts -shear_gamma_max 0 -progress 0 -output "$WORK/cut.h5" \
   >"$WORK/cut.log" 2>&1 || { fail "network-cut-fibers rejected:"; tail -3 "$WORK/cut.log"; }
 # The same options as YAML (PETSc's -options_file_yaml).

@@ -1,0 +1,26 @@
+#pragma once
+// The cells that fill the cavities of a composite scene, one spheroid per placement
+// (-spheroid_source; docs/composite.md, "Where the spheroids come from"):
+//   voronoi  each spheroid is cut from an unrelaxed Poisson-Voronoi tissue around its centre;
+//   bulk     each is cut from its own periodic bulk tissue (side ceil(2R + 4), density 1) after
+//            -spheroid_bulk_relax_time of overdamped dynamics with reconnections (no exterior,
+//            so Gamma plays no part): the paper's "cut from a bulk confluent tissue".
+// Then, in both, each cell's exterior patch is merged into one polygon and the spheroids relax
+// on their own (no network) for -spheroid_prerelax_time.
+#include <cstdint>
+#include <vector>
+
+#include "scene/scene_spec.hpp"
+#include "tissue/voronoi_tissue.hpp"
+
+namespace sf {
+
+// cell_seeds stays empty for the bulk source (relaxed cells have no seed). Progress lines of the
+// bulk relaxation when `progress`.
+VoronoiTissue build_spheroid_tissue(const Box &box, const SpheroidSpec &sph, const std::vector<SpheroidPlacement> &placements,
+                                    std::uint64_t seed, bool progress);
+
+// Side of the periodic bulk tissue a spheroid of radius R is cut from.
+double bulk_side_for_radius(double radius);
+
+} // namespace sf
