@@ -46,14 +46,16 @@ VoronoiTissue cut_from_relaxed_bulk(const SpheroidSpec &sph, const std::vector<S
     bulk_box.periodic_z = true;
     VoronoiTissue bulk = build_periodic_bulk_tissue(bulk_box, mix64(seed + s));
     if (sph.bulk_relax_time > 0) {
-      auto report = [&](const TissueSample &x) -> PetscErrorCode {
+      auto report = [&](const TissueSample &sample) -> PetscErrorCode {
         PetscFunctionBeginUser;
         if (progress)
-          PetscCall(PetscPrintf(PETSC_COMM_SELF, "[spheroid %zu] bulk tissue (%d cells, side %g) t %7.2f/%g  E_VM/cell %.6e  mean s %.4f  I->H %ld  H->I %ld\n", s,
-                                x.cells, bulk_box.L, x.time, sph.bulk_relax_time, x.energy / x.cells, x.mean_shape_index, x.i_to_h, x.h_to_i));
+          PetscCall(PetscPrintf(PETSC_COMM_SELF, "[spheroid %zu] bulk tissue (%d cells, side %g) t %7.2f/%g  E_VM/cell %.6e  mean s %.4f  I->H %ld  H->I %ld\n",
+                                s, sample.cells, bulk_box.L, sample.time, sph.bulk_relax_time, sample.energy / sample.cells,
+                                sample.mean_shape_index, sample.i_to_h, sample.h_to_i));
         PetscFunctionReturn(0);
       };
-      relax_alone(bulk_box, dynamics_for(sph, sph.bulk_relax_time, std::min(sph.bulk_relax_time, sph.record_interval)), bulk.mesh, bulk.positions, report, "the relaxation of a bulk tissue");
+      const TissueDynamicsSpec dyn = dynamics_for(sph, sph.bulk_relax_time, std::min(sph.bulk_relax_time, sph.record_interval));
+      relax_alone(bulk_box, dyn, bulk.mesh, bulk.positions, report, "the relaxation of a bulk tissue");
     }
     const std::vector<int> kept = append_sphere_cut(bulk_box, bulk.mesh, bulk.positions, {0, 0, 0}, placements[s].radius,
                                                     placements[s].centre, t.mesh, t.positions);
