@@ -9,10 +9,6 @@
 
 namespace sf {
 
-namespace {
-Vec3 at(const double *x, int v) { return {x[3 * v], x[3 * v + 1], x[3 * v + 2]}; }
-} // namespace
-
 std::vector<int> append_sphere_cut(const Box &box, const VertexMesh &mesh, const std::vector<double> &x, Vec3 from, double radius,
                                    Vec3 to, VertexMesh &out, std::vector<double> &out_x)
 {
@@ -34,7 +30,7 @@ std::vector<int> append_sphere_cut(const Box &box, const VertexMesh &mesh, const
           const int old = mesh.polygon_loop(p)[k];
           if (new_vertex[old] < 0) {
             new_vertex[old] = out.num_vertices++;
-            const Vec3 d = box.delta(from, at(x.data(), old));
+            const Vec3 d = box.delta(from, load(x.data(), old));
             if (std::max({std::fabs(d.x), std::fabs(d.y), std::fabs(d.z)}) >= 0.5 * box.L)
               throw InputError("tissue cut: a cell within radius " + std::to_string(radius) + " reaches half the bulk box (side " +
                                std::to_string(box.L) + "); the bulk tissue is too small for the radius");
