@@ -1,6 +1,6 @@
 #pragma once
 // The cells that fill the cavities of a composite scene, one spheroid per placement
-// (-spheroid_source; docs/composite.md, "Where the spheroids come from"):
+// (-spheroid_source; docs/composite.md, "Scene"; docs/tissue.md, "Cut from a relaxed bulk"):
 //   voronoi  each spheroid is cut from an unrelaxed Poisson-Voronoi tissue around its centre;
 //   bulk     each is cut from its own periodic bulk tissue (side ceil(2R + 4), density 1) after
 //            -spheroid_bulk_relax_time of overdamped dynamics with reconnections (no exterior,
