@@ -26,3 +26,4 @@ set_tests_properties(cli.options_files PROPERTIES COST 500)
 # The analysis functions of the figure jobs, on synthetic data with known answers.
 add_test(NAME analysis.fits COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_fits.py)
 add_test(NAME analysis.fiber_fields COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_fiber_fields.py)
+add_test(NAME analysis.spanning_fibers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_spanning_fibers.py)

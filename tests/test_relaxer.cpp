@@ -1,12 +1,14 @@
 // Relaxation driver: the paper's energy criterion stops exactly at a check, the gradient
 // criterion reaches its tolerance, iteration caps end a solve with a clear reason, and the
 // Newton polish stage takes a first-order result to a tight gradient; a stage split into
-// several solves is checked on the stage's iteration count.
+// several solves is checked on the stage's iteration count; a relaxed sheared network carries
+// at least the stretching its unbroken plate-to-plate fibers must take.
 #include <gtest/gtest.h>
 #include <petsctao.h>
 
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "scene/fiber_scene.hpp"
 #include "solve/relaxer.hpp"
@@ -95,6 +97,53 @@ TEST(Relaxer, NewtonPolishReachesTightGradient)
   EXPECT_EQ(stats.reason, TAO_CONVERGED_GATOL);
   EXPECT_LE(stats.gnorm, 1e-9);
   EXPECT_GT(stats.polish_iterations, 0);
+}
+
+// The lattice lines along (0, 1, 1) that survive dilution unbroken from the fixed layer
+// z = -H/2 to z = +H/2 (counted here from the bond geometry alone).
+int stretched_plate_to_plate_lines(const FiberNetwork &net)
+{
+  std::set<std::pair<int, int>> up_bond; // (lower node, upper node) of each (0, +-1, +-1) bond along (0, 1, 1)
+  for (const auto &b : net.bonds) {
+    const Vec3 d = net.box.delta(net.position[b[0]], net.position[b[1]]);
+    if (std::fabs(d.x) > 1e-9 || std::fabs(d.y) < 1e-9 || d.y * d.z < 0) continue;
+    up_bond.insert(d.z > 0 ? std::pair{b[0], b[1]} : std::pair{b[1], b[0]});
+  }
+  int lines = 0;
+  for (int start = 0; start < net.num_nodes(); ++start) {
+    if (!net.fixed[start] || net.position[start].z > 0) continue;
+    int node = start;
+    for (auto it = up_bond.lower_bound({node, -1}); it != up_bond.end() && it->first == node; it = up_bond.lower_bound({node, -1}))
+      node = it->second;
+    lines += net.fixed[node] && net.position[node].z > 0;
+  }
+  return lines;
+}
+
+// Independent derivation: a fiber of n = H/2 bonds joining (y, -H/2) to (y + H, H/2) has its
+// ends moved to y +- gamma H/2 by the shear, whatever the free nodes do; its least stretching
+// energy is that of a uniformly stretched chain, K_S (L(gamma) - L(0))^2 / (2 n) with
+// L(gamma) = H sqrt((1 + gamma)^2 + 1). The relaxed network cannot go below the sum of these.
+TEST(Relaxer, ShearedNetworkCarriesItsPlateToPlateFibers)
+{
+  SceneSpec spec;
+  spec.network.L = 16;
+  FiberScene scene = build_fiber_scene(spec, 4);
+  const int lines = stretched_plate_to_plate_lines(scene.network);
+  ASSERT_GT(lines, 0) << "the test needs at least one unbroken line at p = 0.91";
+  const double gamma = 0.02, H = scene.network.box.H, n = H / 2;
+  apply_boundary_shear(scene.network, gamma, scene.energy->positions());
+  RelaxSpec relax_spec; // the paper's energy criterion
+  RelaxStats stats;
+  ASSERT_EQ(relax(scene, relax_spec, "-tao_type fire", &stats), 0);
+  ASSERT_EQ(stats.reason, TAO_CONVERGED_USER);
+  const double extension = H * std::sqrt((1 + gamma) * (1 + gamma) + 1) - H * std::sqrt(2.0);
+  const double floor = lines * spec.network.ks * extension * extension / (2 * n);
+  const double energy = scene.energy->group_energy(TermGroup::Fiber);
+  EXPECT_GE(energy, floor * (1 - 1e-9));
+  // The rest of this sub-isostatic network (z = 3.6) is floppy at first order, so the floor is
+  // nearly all of it: 0.6 % more here (18 lines), 0.3-1.7 % on L = 32 networks (docs/network.md).
+  EXPECT_LE(energy, 1.05 * floor);
 }
 
 // A stage whose solves are interrupted every 70 iterations (as a reconnection interrupts FIRE)
