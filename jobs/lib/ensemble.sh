@@ -21,14 +21,26 @@
 #   --states S     spheroid states to run: "solid fluid" (default), "solid" or "fluid"; the
 #                  other state's conditions are left out of the job and its figure
 #   --gamma-max G  shear to G (default: each scene's own, 0.5 or the toy's 0.1; quick: 0.015)
+#   --network-options FILE    an options file added to every run: a network reading such as
+#                  options/network-paper-modulus.opts (repeatable)
+#   --composite-options FILE  an options file added to the composite runs only, such as
+#                  options/spheroid-from-bulk.opts (repeatable)
+#                  With either, the default --runs directory is named after the files, and a
+#                  runs directory made with other files is refused (its conditions would mix).
 # Environment: SPHEROFIBER_RUN (default build/app/spherofiber-run).
 set -euo pipefail
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 cd "$top"
 JOB=$(basename "$0" .sh)
 QUICK=0 M="" RANKS=$(nproc) RUNS="" OUT="" GAMMA_MAX="" STATES="solid fluid"
+NETWORK_EXTRA=() COMPOSITE_EXTRA=() READING=""
+extra_options() { # option file: checks that the file can be read
+  [ -r "$2" ] && [ -f "$2" ] || { echo "$JOB: $1 needs a readable options file, got '$2'" >&2; exit 2; }
+}
 while [ $# -gt 0 ]; do
   case $1 in
+    --network-options) extra_options "$1" "${2:-}"; NETWORK_EXTRA+=(-options_file "$2"); READING+="+$(basename "$2" .opts)"; shift ;;
+    --composite-options) extra_options "$1" "${2:-}"; COMPOSITE_EXTRA+=(-options_file "$2"); READING+="+$(basename "$2" .opts)"; shift ;;
     --quick) QUICK=1 ;;
     -m) M=$2; shift ;;
     -n) RANKS=$2; shift ;;
@@ -45,10 +57,10 @@ done
 # strain, and the last strain (--gamma-max, or the scene's own SCENE_GAMMA_MAX).
 SCENE_GAMMA_MAX=0.5
 if [ "$QUICK" = 1 ]; then
-  : "${M:=2}" "${RUNS:=runs/quick}" "${GAMMA_MAX:=0.015}"
+  : "${M:=2}" "${RUNS:=runs/quick${READING}}" "${GAMMA_MAX:=0.015}"
   SNAPSHOT_MID=0.01
 else
-  : "${M:=100}" "${RUNS:=runs/ensemble}"
+  : "${M:=100}" "${RUNS:=runs/ensemble${READING}}"
   SNAPSHOT_MID=0.03
 fi
 : "${OUT:=$RUNS/figures}"
@@ -62,6 +74,14 @@ RUN=${SPHEROFIBER_RUN:-build/app/spherofiber-run}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 CONDITIONS=() FAILED=()
 mkdir -p "$RUNS" "$OUT"
+# The extra options files a runs directory was made with ("literal": none), kept in the directory.
+reading=${READING#+}
+reading=${reading:-literal}
+if [ -s "$RUNS/reading" ] && [ "$(cat "$RUNS/reading")" != "$reading" ]; then
+  echo "$JOB: $RUNS was made with the options '$(cat "$RUNS/reading")', not '$reading': pass another --runs" >&2
+  exit 2
+fi
+echo "$reading" >"$RUNS/reading"
 echo "[$JOB] $M realisation(s) per condition on $RANKS rank(s), runs in $RUNS, figures in $OUT$([ "$QUICK" = 1 ] && echo ' (quick mode)')"
 
 # Box side of a geometry: the paper's 32, or in quick mode the smallest that holds its cavities.
@@ -85,7 +105,7 @@ condition() {
   echo "[$JOB] $name: $M realisation(s) (progress: tail -f $dir/log)"
   local snapshots
   snapshots=$(awk -v last="${GAMMA_MAX:-$SCENE_GAMMA_MAX}" -v mid="$SNAPSHOT_MID" 'BEGIN { printf "0"; if (mid + 0 < last + 0) printf ",%s", mid; printf ",%s", last }')
-  if mpiexec -n "$RANKS" "$RUN" "$@" ${GAMMA_MAX:+-shear_gamma_max "$GAMMA_MAX"} -snapshot_strains "$snapshots" -realizations "$M" -scene_name "$name" \
+  if mpiexec -n "$RANKS" "$RUN" "$@" "${NETWORK_EXTRA[@]}" ${GAMMA_MAX:+-shear_gamma_max "$GAMMA_MAX"} -snapshot_strains "$snapshots" -realizations "$M" -scene_name "$name" \
        -output "$dir/run.h5" >>"$dir/log" 2>&1; then
     echo "[$JOB] $name: done"
   else
@@ -128,7 +148,7 @@ spheroids() {
   shrink "$geometry"
   condition "$name" -options_file options/composite.opts -options_file "options/cavities-$geometry.opts" \
     -options_file "options/spheroid-$state.opts" -options_file "options/linkers-$linkers.opts" \
-    "${SHRINK[@]}" "${quick[@]}" "${from[@]}" "$@"
+    "${SHRINK[@]}" "${quick[@]}" "${from[@]}" "${COMPOSITE_EXTRA[@]}" "$@"
 }
 toy() { # inclusion (floppy|rigid) linkers (noncontractile|active)
   local quick=() SCENE_GAMMA_MAX=0.1 # options/toy-control.opts

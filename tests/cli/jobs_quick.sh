@@ -30,4 +30,25 @@ for condition in voided passive active; do
 done
 grep -q "^| active | 1 | -[0-9.e-]* | -\?[0-9]" "$WORK/cc.log" || { fail "composite job: no table row with the active sigma(0) < 0 and a G(0.01)"; tail -5 "$WORK/cc.log"; }
 echo "ok: composite job with its matched controls"
+
+# Extra options files of the figure jobs, through a stand-in executable that records its
+# arguments: the network reading reaches every run, the composite file the composites only;
+# a runs directory made with another reading is refused; an unreadable file is refused.
+cat >"$WORK/record-run" <<'SH'
+#!/usr/bin/env bash
+echo "$*" >>"$(dirname "$0")/calls"
+SH
+chmod +x "$WORK/record-run"
+SPHEROFIBER_RUN="$WORK/record-run" bash "$top/jobs/fig3-single-spheroid.sh" --quick -n 1 --runs "$WORK/r" --states solid \
+  --network-options "$top/options/network-paper-modulus.opts" --composite-options "$top/options/spheroid-from-bulk.opts" >"$WORK/r.log" 2>&1
+[ "$(grep -c . "$WORK/calls")" = 6 ] || { fail "fig3 with extra options: expected 6 runs (intact, voided, 4 solid composites)"; cat "$WORK/calls"; }
+[ "$(grep -c "network-paper-modulus.opts" "$WORK/calls")" = 6 ] || fail "the network reading did not reach every run"
+[ "$(grep -c "spheroid-from-bulk.opts" "$WORK/calls")" = 4 ] || fail "the composite options did not reach exactly the 4 composites"
+grep "spheroid-from-bulk.opts" "$WORK/calls" | grep -vq "options/composite.opts" && fail "the composite options reached a run that is not a composite"
+SPHEROFIBER_RUN="$WORK/record-run" bash "$top/jobs/fig3-single-spheroid.sh" --quick -n 1 --runs "$WORK/r" >"$WORK/r2.log" 2>&1
+[ $? = 2 ] && grep -q "was made with the options 'network-paper-modulus+spheroid-from-bulk', not 'literal'" "$WORK/r2.log" \
+  || { fail "a runs directory of another reading was not refused"; cat "$WORK/r2.log"; }
+bash "$top/jobs/fig3-single-spheroid.sh" --quick --network-options "$WORK/missing.opts" >"$WORK/r3.log" 2>&1
+[ $? = 2 ] && grep -q "needs a readable options file" "$WORK/r3.log" || { fail "an unreadable options file was not refused"; cat "$WORK/r3.log"; }
+echo "ok: the figure jobs' extra options files"
 finish

@@ -51,8 +51,11 @@ done
   -options_file options/linkers-passive.opts -options_file options/spheroid-from-bulk.opts -spheroid_bulk_relax_time 1 -pretreat_time 0 \
   -shear_gamma_max 0 -progress 0 -output "$WORK/bulk.h5" >"$WORK/bulk.log" 2>&1 || { fail "spheroid-from-bulk rejected:"; tail -3 "$WORK/bulk.log"; }
 check_complete "$WORK/bulk.h5"
-"$RUN" -options_file options/intact.opts -options_file options/network-cut-fibers.opts -shear_gamma_max 0 -progress 0 -output "$WORK/cut.h5" \
-  >"$WORK/cut.log" 2>&1 || { fail "network-cut-fibers rejected:"; tail -3 "$WORK/cut.log"; }
+for reading in options/network-*.opts; do
+  name=$(basename "$reading" .opts)
+  "$RUN" -options_file options/intact.opts -options_file "$reading" -shear_gamma_max 0 -progress 0 -output "$WORK/$name.h5" \
+    >"$WORK/$name.log" 2>&1 || { fail "$name rejected:"; tail -3 "$WORK/$name.log"; }
+done
 # The same options as YAML (PETSc's -options_file_yaml).
 printf 'box_side: 12\nnetwork_p: 0.8\nshear_gamma_max: 0.01\nprogress: false\n' >"$WORK/scene.yaml"
 "$RUN" -options_file_yaml "$WORK/scene.yaml" -output "$WORK/yaml.h5" >"$WORK/yaml.log" 2>&1 || fail "YAML options rejected"
