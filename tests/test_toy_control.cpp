@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <petsctao.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -143,6 +144,26 @@ TEST(ToyControl, ContractionRuleFollowsTheGeometricUpdate)
   EXPECT_FALSE(contraction_finished(rule, rest, 3));
   double done[2] = {0.2, 0.209};
   EXPECT_TRUE(contraction_finished(rule, done, 2));
+}
+
+// Repeated updates follow l0(m) = l_aim + q^m (l0(0) - l_aim), m counting the unpaused updates,
+// until l0 <= l_aim + 1e-3: from l0(0) = 1.1 with q = 0.97 that is m = ceil(ln(0.9 / 1e-3) /
+// ln(1 / 0.97)) = ceil(223.3) = 224. The second linker is held stretched by 0.3 > 0.2 for its
+// first 40 updates, so it pauses and then follows the same law 40 updates late.
+TEST(ToyControl, ContractionRuleMatchesTheClosedFormAndPauses)
+{
+  const ContractionRule rule{0.2, 0.97, 1e-3, 0.2};
+  const double start = 1.1;
+  const auto closed_form = [&](int m) { return rule.aim + std::pow(rule.q, std::min(m, 224)) * (start - rule.aim); };
+  double rest[2] = {start, start};
+  for (int update = 1; update <= 400; ++update) {
+    const bool held = update <= 40;
+    const double lengths[2] = {rest[0] - 0.1, held ? rest[1] + 0.3 : rest[1] + 0.15};
+    EXPECT_EQ(contract_rest_lengths(rule, lengths, rest, 2), (update <= 224 ? 1u : 0u) + (!held && update <= 264 ? 1u : 0u));
+    EXPECT_NEAR(rest[0], closed_form(update), 1e-14) << "update " << update;
+    EXPECT_NEAR(rest[1], closed_form(held ? 0 : update - 40), 1e-14) << "update " << update;
+    EXPECT_EQ(contraction_finished(rule, rest, 2), update >= 264) << "update " << update;
+  }
 }
 
 PetscErrorCode relax_with(Energy &energy, const RelaxSpec &spec, const char *options, Relaxer::IterationHook hook,

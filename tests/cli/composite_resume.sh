@@ -46,6 +46,18 @@ assert ((c['anisotropy'][()] >= 0) & (c['anisotropy'][()] <= 1)).all()
   || fail "killed run did not leave 2 finished steps in an unfinished file"
 "$RUN" $COMPOSITE -output "$WORK/killed.h5" >"$WORK/resume.log" 2>&1 || fail "resumed composite run failed"
 $COMPARE "$WORK/full.h5" "$WORK/killed.h5" || fail "resumed composite run differs from the uninterrupted one"
+# A real SIGKILL, as soon as the first shear step is reported: it lands at an arbitrary point of
+# the later relaxations or file writes, and the resumed run must still end bit-identically.
+"$RUN" $COMPOSITE -progress 1 -output "$WORK/sigkilled.h5" >"$WORK/sigkilled.log" 2>&1 &
+victim=$!
+for _ in $(seq 6000); do grep -q "step   1/3" "$WORK/sigkilled.log" && break; kill -0 $victim 2>/dev/null || break; sleep 0.05; done
+kill -KILL $victim 2>/dev/null
+wait $victim 2>/dev/null
+[ $? -eq 137 ] || fail "the composite run was not killed by SIGKILL during the shear stage (it ended first)"
+/usr/bin/python3 -c "import h5py,sys; f=h5py.File(sys.argv[1]); assert f.attrs['complete']==0 and len(f['steps/gamma'])>=2" "$WORK/sigkilled.h5" \
+  || fail "the SIGKILLed run did not leave an unfinished file with its first shear step"
+"$RUN" $COMPOSITE -output "$WORK/sigkilled.h5" >"$WORK/sigkilled-resume.log" 2>&1 || fail "resumed SIGKILLed composite run failed"
+$COMPARE "$WORK/full.h5" "$WORK/sigkilled.h5" || fail "resumed SIGKILLed composite run differs from the uninterrupted one"
 "$RUN" $COMPOSITE -output "$WORK/full.h5" >"$WORK/skip.log" 2>&1 || fail "rerun of a finished composite file failed"
 grep -q "already complete" "$WORK/skip.log" || fail "a finished composite file was not skipped"
 
