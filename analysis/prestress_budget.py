@@ -25,14 +25,16 @@ def option(f, name, default):
     return float(found.group(1)) if found else default
 
 
-def budget(path):
+def budget(path, state="latest"):
+    """sigma as recorded for the state and its parts; state: latest (the last step) or
+    reference (the relaxed gamma = 0 state)."""
     with h5py.File(path, "r") as f:
         net = f["network"]
         box, v_norm = float(net.attrs["L"]), float(net.attrs["V_norm"])
         ks = option(f, "network_ks", 10.0)
         bonds, x0, fixed = net["bonds"][()], net["positions"][()], net["fixed"][()].astype(bool)
-        x = f["configuration/latest"][()][: len(x0)]
-        recorded = float(f["steps/sigma"][-1])
+        x = f[f"configuration/{state}"][()][: len(x0)]
+        recorded = float(f["steps/sigma"][-1 if state == "latest" else 0])
     def minimum_image(d):
         d = d.copy()
         d[:, :2] -= box * np.round(d[:, :2] / box)

@@ -21,6 +21,7 @@
 #include "network/cavities.hpp"
 #include "network/fcc_builder.hpp"
 #include "network/ordering.hpp"
+#include "network/spanning_fibers.hpp"
 #include "scene/fiber_scene.hpp"
 
 namespace {
@@ -177,27 +178,155 @@ TEST(NetworkBuilder, UndilutedLatticeCounts)
   for (int a = 2; a < 6; ++a) EXPECT_EQ(per_axis[a], 1920) << "axis " << a;
 }
 
-// With -network_cut_fibers every straight lattice line loses exactly one bond. A line is named
-// by the coordinates that do not change along it (x - y for axis (1,1,0), taken modulo L, ...).
-TEST(NetworkBuilder, CutFibersRemovesOneBondFromEveryLine)
+// A straight lattice line is named by its axis and the two coordinates that do not change along
+// it (x - y for axis (1,1,0), taken modulo L, ...); a bond's position along its line is its
+// x step for the in-plane axes and its z step (the lower site's layer) for the others.
+using LineKey = std::array<int, 3>; // {axis, invariant 1, invariant 2}
+LineKey line_of(const BondKey &k, int L)
 {
-  const FiberNetwork net = build_fcc_network({32.0, 1.0, 1, true});
-  // 6 axes x 128 lines (in-plane: 2048 sites / 16 per closed line; z axes: one per bottom site).
-  EXPECT_EQ(net.num_bonds(), 11776 - 6 * 128);
-  std::map<std::array<int, 3>, int> bonds_of_line; // {axis, invariant 1, invariant 2}
+  const int x = k[0], y = k[1], z = k[2];
+  const std::array<std::array<int, 2>, 6> invariant = {{{mod_l(x - y, L), z}, {mod_l(x + y, L), z}, {mod_l(x - z, L), y},
+                                                        {mod_l(x + z, L), y}, {mod_l(y - z, L), x}, {mod_l(y + z, L), x}}};
+  return {k[3], invariant[k[3]][0], invariant[k[3]][1]};
+}
+int position_on_line(const BondKey &k, int L)
+{
+  const int n = L / 2;
+  return kFccAxes[k[3]][2] == 0 ? mod_l(k[0], L) / 2 : (k[2] - 1 + n - 1) / 2;
+}
+std::map<LineKey, std::vector<BondKey>> bonds_by_line(const FiberNetwork &net)
+{
+  std::map<LineKey, std::vector<BondKey>> lines;
   for (const auto &b : net.bonds) {
     const BondKey k = bond_key(net, b);
-    const int x = k[0], y = k[1], z = k[2];
-    const std::array<std::array<int, 2>, 6> invariant = {{{mod_l(x - y, 32), z}, {mod_l(x + y, 32), z}, {mod_l(x - z, 32), y},
-                                                          {mod_l(x + z, 32), y}, {mod_l(y - z, 32), x}, {mod_l(y + z, 32), x}}};
-    ++bonds_of_line[{k[3], invariant[k[3]][0], invariant[k[3]][1]}];
+    lines[line_of(k, static_cast<int>(net.box.L))].push_back(k);
   }
+  return lines;
+}
+
+// With cut_every_fiber every straight lattice line loses exactly one bond.
+TEST(NetworkBuilder, CutFibersRemovesOneBondFromEveryLine)
+{
+  const FiberNetwork net = build_fcc_network({32.0, 1.0, 1, FiberConstruction::CutEveryFiber});
+  // 6 axes x 128 lines (in-plane: 2048 sites / 16 per closed line; z axes: one per bottom site).
+  EXPECT_EQ(net.num_bonds(), 11776 - 6 * 128);
   std::array<int, 6> lines{};
-  for (const auto &[line, count] : bonds_of_line) {
+  for (const auto &[line, bonds] : bonds_by_line(net)) {
     ++lines[line[0]];
-    EXPECT_EQ(count, line[0] < 2 ? 16 - 1 : 15 - 1) << "axis " << line[0]; // closed lines have 16 bonds, open ones 15
+    EXPECT_EQ(bonds.size(), line[0] < 2 ? 16u - 1 : 15u - 1) << "axis " << line[0]; // closed lines have 16 bonds, open ones 15
   }
   for (int a = 0; a < 6; ++a) EXPECT_EQ(lines[a], 128) << "axis " << a;
+}
+
+// loop_cut on the undiluted lattice. Periodic in z as well, every one of the 6 x 128 lines is a
+// closed loop of 16 bonds (2048 sites, 16 per line), so every line is cut once: 768 loops. An
+// in-plane line keeps 15 of its 16 bonds. A line with a z component has 15 bonds in the slab and
+// a 16th across the z boundary, which the slab drops: it keeps 14 of them, or all 15 when the cut
+// fell on the boundary bond (probability 1/16).
+TEST(NetworkBuilder, LoopCutOnTheUndilutedLatticeCutsEveryLineOnce)
+{
+  const FiberNetwork net = build_fcc_network({32.0, 1.0, 1, FiberConstruction::LoopCut});
+  EXPECT_EQ(net.construction.name, "loop_cut");
+  EXPECT_EQ(net.construction.loops_cut, 6 * 128);
+  EXPECT_EQ(net.construction.lattice_bonds, 11776);
+  EXPECT_EQ(net.construction.built_bonds, net.num_bonds());
+  std::array<int, 6> lines{};
+  int cut_at_boundary = 0, cut_at_boundary_stretched = 0;
+  for (const auto &[line, bonds] : bonds_by_line(net)) {
+    ++lines[line[0]];
+    if (line[0] < 2) {
+      EXPECT_EQ(bonds.size(), 15u) << "in-plane line";
+    } else {
+      ASSERT_TRUE(bonds.size() == 14u || bonds.size() == 15u) << "axis " << line[0] << ": " << bonds.size() << " bonds";
+      cut_at_boundary += bonds.size() == 15u;
+      cut_at_boundary_stretched += bonds.size() == 15u && line[0] == 4;
+    }
+  }
+  for (int a = 0; a < 6; ++a) EXPECT_EQ(lines[a], 128) << "axis " << a;
+  EXPECT_EQ(net.num_bonds(), 11776 - 6 * 128 + cut_at_boundary);
+  // Binomial(512, 1/16): mean 32, SD 5.5; this seed's count within 4 SD.
+  EXPECT_NEAR(cut_at_boundary, 32, 22);
+  // The unbroken (0, 1, 1) lines are the plate-to-plate ropes the run file reports as N_plus.
+  const PlateToPlateLines ropes = count_plate_to_plate_lines(net);
+  EXPECT_EQ(ropes.stretched, cut_at_boundary_stretched);
+  EXPECT_EQ(count_plate_to_plate_lines(build_fcc_network({32.0, 1.0, 1})).stretched, 128);
+  EXPECT_EQ(count_plate_to_plate_lines(build_fcc_network({32.0, 1.0, 1})).shortened, 128);
+}
+
+// At p < 1 the literal draws come first, so the loop-cut network of a seed is the literal one
+// less one bond of some lines that the literal network has complete (16 in-plane bonds; 15 slab
+// bonds for a z line, whose boundary bond is drawn separately): every complete in-plane line
+// loses exactly one bond, no line loses two, nothing else changes, triplets follow the bonds.
+TEST(NetworkBuilder, LoopCutRemovesOneBondFromExactlyTheCompleteLines)
+{
+  for (std::uint64_t seed : {3, 4}) {
+    const FiberNetwork literal = build_fcc_network({32.0, 0.91, seed});
+    const FiberNetwork cut = build_fcc_network({32.0, 0.91, seed, FiberConstruction::LoopCut});
+    EXPECT_EQ(cut.num_nodes(), literal.num_nodes());
+    const auto before = bonds_by_line(literal), after = bonds_by_line(cut);
+    const std::set<BondKey> literal_keys = bond_keys(literal), cut_keys = bond_keys(cut);
+    std::set<BondKey> removed;
+    for (const BondKey &k : literal_keys)
+      if (!cut_keys.count(k)) removed.insert(k);
+    for (const BondKey &k : cut_keys) EXPECT_TRUE(literal_keys.count(k)) << "a bond that the literal network lacks";
+    int complete_in_plane = 0, complete_z = 0, lost_in_plane = 0, lost_z = 0;
+    for (const auto &[line, bonds] : before) {
+      const bool in_plane = line[0] < 2;
+      const bool complete = bonds.size() == (in_plane ? 16u : 15u);
+      const std::size_t kept = after.count(line) ? after.at(line).size() : 0;
+      ASSERT_LE(bonds.size() - kept, 1u) << "a line lost two bonds";
+      if (!complete) {
+        EXPECT_EQ(kept, bonds.size()) << "a line with an end was cut";
+        continue;
+      }
+      (in_plane ? complete_in_plane : complete_z) += 1;
+      (in_plane ? lost_in_plane : lost_z) += static_cast<int>(bonds.size() - kept);
+      if (in_plane) EXPECT_EQ(kept, 15u) << "a closed in-plane loop was not cut";
+    }
+    EXPECT_EQ(static_cast<int>(removed.size()), lost_in_plane + lost_z);
+    EXPECT_GT(complete_in_plane, 0);
+    EXPECT_GT(lost_z, 0);
+    // The z lines that were cut: those whose boundary bond also survived (p), each cut inside
+    // the slab with probability 15/16, so lost_z <= loops_cut - complete_in_plane <= complete_z.
+    EXPECT_LE(lost_z, cut.construction.loops_cut - complete_in_plane);
+    EXPECT_LE(cut.construction.loops_cut - complete_in_plane, complete_z);
+    // Triplets: the literal ones less those that use a removed bond.
+    std::size_t expected_triplets = 0;
+    for (const auto &t : literal.triplets) {
+      const BondKey a = bond_key(literal, {t[0], t[1]}), b = bond_key(literal, {t[1], t[2]});
+      expected_triplets += !removed.count(a) && !removed.count(b);
+    }
+    EXPECT_EQ(cut.triplets.size(), expected_triplets);
+    EXPECT_EQ(cut.construction.retained_fraction(), static_cast<double>(cut.num_bonds()) / 11776);
+  }
+}
+
+// The removed bond is uniform along its loop: at p = 1 on an L = 16 lattice every line is a loop
+// of 8 bonds; the position of the missing bond (the boundary slot, position 7, for a z line that
+// keeps all its slab bonds) over 100 seeds x 192 lines, a chi-squared test with 7 degrees of
+// freedom at the 0.1 % level (critical value 24.32).
+TEST(NetworkBuilder, LoopCutRemovesABondUniformAlongItsLoop)
+{
+  const int L = 16, n = L / 2;
+  std::vector<int> counts(n, 0);
+  int samples = 0;
+  for (std::uint64_t seed = 1; seed <= 100; ++seed) {
+    const FiberNetwork net = build_fcc_network({static_cast<double>(L), 1.0, seed, FiberConstruction::LoopCut});
+    ASSERT_EQ(net.construction.loops_cut, 6 * 32);
+    for (const auto &[line, bonds] : bonds_by_line(net)) {
+      std::vector<int> present(n, 0);
+      for (const BondKey &k : bonds) present[position_on_line(k, L)] = 1;
+      if (kFccAxes[line[0]][2] != 0) present[n - 1] = bonds.size() == static_cast<std::size_t>(n - 2); // boundary slot
+      const int missing = static_cast<int>(std::find(present.begin(), present.end(), 0) - present.begin());
+      ASSERT_LT(missing, n);
+      ++counts[missing];
+      ++samples;
+    }
+  }
+  ASSERT_EQ(samples, 100 * 192);
+  double chi2 = 0;
+  for (int c : counts) chi2 += (c - samples / double(n)) * (c - samples / double(n)) / (samples / double(n));
+  EXPECT_LT(chi2, 24.32);
 }
 
 TEST(NetworkBuilder, UndilutedLatticeGeometry)
@@ -439,9 +568,36 @@ TEST(NetworkBuilder, CavityNetworkSharesIntactBonds)
   EXPECT_TRUE(a.cavities.empty());
   ASSERT_EQ(b.cavities.size(), 1u);
   expect_matched(a.network, b.network, b.cavities);
-  // And the intact scene is the built network, relabelled.
-  EXPECT_EQ(bond_keys(a.network), bond_keys(intact));
-  EXPECT_EQ(node_identities(a.network), node_identities(intact));
+  // And the intact scene is the built network of the scene's construction, relabelled.
+  const FiberNetwork built = build_fcc_network({32.0, 0.91, seed, intact_spec.network.construction});
+  EXPECT_EQ(bond_keys(a.network), bond_keys(built));
+  EXPECT_EQ(node_identities(a.network), node_identities(built));
+}
+
+// Matched controls: with the lattice first (the default order) carving removes only cavity
+// bonds, so the voided loop-cut network shares every other bond with the intact one; with the
+// cavities first a line through a cavity has an end and keeps the bond the intact network lost.
+TEST(NetworkBuilder, LoopCutOrderAgainstCavities)
+{
+  const std::uint64_t seed = 21;
+  SceneSpec intact, voided, holes_first;
+  for (SceneSpec *s : {&intact, &voided, &holes_first}) s->network.construction = FiberConstruction::LoopCut;
+  voided.cavities.count = holes_first.cavities.count = 1;
+  holes_first.network.loop_cut_cavities_first = true;
+  const FiberScene a = build_fiber_scene(intact, seed), b = build_fiber_scene(voided, seed), c = build_fiber_scene(holes_first, seed);
+  expect_matched(a.network, b.network, b.cavities);
+  const std::set<BondKey> lattice_first = bond_keys(b.network), cavities_first = bond_keys(c.network);
+  EXPECT_TRUE(std::includes(cavities_first.begin(), cavities_first.end(), lattice_first.begin(), lattice_first.end()));
+  EXPECT_GT(cavities_first.size(), lattice_first.size());
+  EXPECT_LT(c.network.construction.loops_cut, b.network.construction.loops_cut);
+  // Every extra bond lies on a line that passes through the cavity.
+  std::set<LineKey> through_cavity;
+  FiberNetwork lattice = build_fcc_network({32.0, 1.0, seed});
+  for (const auto &bnd : lattice.bonds)
+    if (inside_any(lattice.box, lattice.position[bnd[0]], b.cavities) || inside_any(lattice.box, lattice.position[bnd[1]], b.cavities))
+      through_cavity.insert(line_of(bond_key(lattice, bnd), 32));
+  for (const BondKey &k : cavities_first)
+    if (!lattice_first.count(k)) EXPECT_TRUE(through_cavity.count(line_of(k, 32))) << "an extra bond off the cavity's lines";
 }
 
 // ---------------------------------------------------------------------------------------------

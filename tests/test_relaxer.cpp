@@ -18,11 +18,14 @@ namespace {
 using namespace sf;
 
 // A 12^3 intact network sheared to gamma = 0.02 with free nodes left in place: the start of
-// a real strain increment, small enough for a unit test.
+// a real strain increment, small enough for a unit test. The literal construction: its
+// plate-to-plate fibers make the increment well conditioned, which the solver tolerances
+// below were set on.
 FiberScene sheared_scene()
 {
   SceneSpec spec;
   spec.network.L = 12;
+  spec.network.construction = FiberConstruction::Literal;
   FiberScene scene = build_fiber_scene(spec, 4);
   apply_boundary_shear(scene.network, 0.02, scene.energy->positions());
   return scene;

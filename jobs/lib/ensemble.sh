@@ -74,9 +74,9 @@ RUN=${SPHEROFIBER_RUN:-build/app/spherofiber-run}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 CONDITIONS=() FAILED=()
 mkdir -p "$RUNS" "$OUT"
-# The extra options files a runs directory was made with ("literal": none), kept in the directory.
+# The extra options files a runs directory was made with ("loop_cut": none, the default reading), kept in the directory.
 reading=${READING#+}
-reading=${reading:-literal}
+reading=${reading:-loop_cut}
 if [ -s "$RUNS/reading" ] && [ "$(cat "$RUNS/reading")" != "$reading" ]; then
   echo "$JOB: $RUNS was made with the options '$(cat "$RUNS/reading")', not '$reading': pass another --runs" >&2
   exit 2

@@ -30,7 +30,7 @@ private:
 };
 
 // Named streams, so that adding a consumer never shifts another consumer's numbers.
-enum class Stream : std::uint64_t { Network = 1, Cavities = 2, Tissue = 3, Linkers = 4, Inclusion = 5 };
+enum class Stream : std::uint64_t { Network = 1, Cavities = 2, Tissue = 3, Linkers = 4, Inclusion = 5, NetworkLoops = 6 };
 inline Rng make_rng(std::uint64_t seed, Stream s) { return Rng(seed, static_cast<std::uint64_t>(s)); }
 
 // Seed of realisation `index` of an ensemble with base seed `seed` (independent of ranks).

@@ -67,14 +67,19 @@ std::vector<Cavity> place_cavities(const Box &box, int count, double radius, std
   return cavities;
 }
 
+bool inside_a_cavity(const Box &box, Vec3 r, const std::vector<Cavity> &cavities)
+{
+  for (const auto &c : cavities)
+    if (distance_to_centre(box, r, c) < c.radius) return true;
+  return false;
+}
+
 Carving carve_cavities(FiberNetwork &net, const std::vector<Cavity> &cavities)
 {
   Carving carving;
   if (cavities.empty()) return carving;
   std::vector<std::uint8_t> remove(net.num_nodes(), 0);
-  for (int i = 0; i < net.num_nodes(); ++i)
-    for (const auto &c : cavities)
-      if (distance_to_centre(net.box, net.position[i], c) < c.radius) remove[i] = 1;
+  for (int i = 0; i < net.num_nodes(); ++i) remove[i] = inside_a_cavity(net.box, net.position[i], cavities);
   // Several phantom nodes share a site; a cavity holds few sites, so a linear search is enough.
   for (int i = 0; i < net.num_nodes(); ++i) {
     if (!remove[i]) continue;

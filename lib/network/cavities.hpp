@@ -36,5 +36,7 @@ Carving carve_cavities(FiberNetwork &net, const std::vector<Cavity> &cavities);
 
 // Minimum-image distance from a point to a cavity centre.
 double distance_to_centre(const Box &box, Vec3 r, const Cavity &c);
+// Whether a point lies strictly inside any of the cavities (what carving removes).
+bool inside_a_cavity(const Box &box, Vec3 r, const std::vector<Cavity> &cavities);
 
 } // namespace sf

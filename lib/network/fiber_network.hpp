@@ -3,14 +3,26 @@
 // angular term's "same fiber" pairs), which nodes are fixed, and the box.
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/box.hpp"
 
 namespace sf {
 
+// How a network was made, for the run file: the construction's name, the bonds of the
+// undiluted slab lattice and those built (both before any cavity), and the loops cut.
+struct ConstructionRecord {
+  std::string name = "lammps";
+  int lattice_bonds = 0; // 0 when the network was read, not built
+  int built_bonds = 0;
+  int loops_cut = 0;
+  double retained_fraction() const { return lattice_bonds ? static_cast<double>(built_bonds) / lattice_bonds : 0.0; }
+};
+
 struct FiberNetwork {
   Box box;
+  ConstructionRecord construction;
   double rest_length = 2.0 * 1.4142135623730951; // l_f0 = 2 sqrt(2)
   std::vector<Vec3> position;                    // reference (unsheared) positions
   std::vector<std::uint8_t> fixed;               // 1: node of a fixed layer (z = +-H/2)

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "network/spanning_fibers.hpp"
 #include "observe/h5.hpp"
 #include "observe/modulus.hpp"
 
@@ -104,6 +105,16 @@ void write_run_file(const std::string &path, const RunRecord &run, const FiberSc
     f.attribute("/network", "L", net.box.L);
     f.attribute("/network", "H", net.box.H);
     f.attribute("/network", "V_norm", net.box.norm_volume());
+    f.attribute("/network", "construction", net.construction.name);
+    if (net.construction.lattice_bonds > 0) {
+      f.attribute("/network", "lattice_bonds", static_cast<std::int64_t>(net.construction.lattice_bonds));
+      f.attribute("/network", "built_bonds", static_cast<std::int64_t>(net.construction.built_bonds));
+      f.attribute("/network", "retained_fraction", net.construction.retained_fraction());
+      f.attribute("/network", "loops_cut", static_cast<std::int64_t>(net.construction.loops_cut));
+    }
+    const PlateToPlateLines ropes = count_plate_to_plate_lines(net);
+    f.attribute("/network", "N_plus", static_cast<std::int64_t>(ropes.stretched));
+    f.attribute("/network", "N_minus", static_cast<std::int64_t>(ropes.shortened));
     f.write("/network/positions", net.flat_positions(), {n, 3});
     f.write("/network/bonds", flatten(net.bonds), {static_cast<hsize_t>(net.bonds.size()), 2});
     f.write("/network/triplets", flatten(net.triplets), {static_cast<hsize_t>(net.triplets.size()), 3});

@@ -68,10 +68,18 @@ FiberScene make_fiber_scene(FiberNetwork network, double ks, double kb, Attachme
 
 CarvedNetwork build_carved_network(const SceneSpec &spec, std::uint64_t seed)
 {
-  CarvedNetwork c{spec.network.read_lammps.empty() ? build_fcc_network({spec.network.L, spec.network.p, seed, spec.network.cut_fibers})
-                                                   : read_lammps_data(spec.network.read_lammps),
-                  {}, {}};
-  c.cavities = place_cavities(c.network.box, spec.cavities.count, spec.cavities.radius, seed, spec.cavities.packed);
+  CarvedNetwork c;
+  if (spec.network.read_lammps.empty()) {
+    // Cavity placement depends on the box and the seed only, so it may come first.
+    const Box box{spec.network.L, spec.network.L - 2.0};
+    c.cavities = place_cavities(box, spec.cavities.count, spec.cavities.radius, seed, spec.cavities.packed);
+    FccParams params{spec.network.L, spec.network.p, seed, spec.network.construction, {}};
+    if (spec.network.loop_cut_cavities_first) params.hole = [&](Vec3 r) { return inside_a_cavity(box, r, c.cavities); };
+    c.network = build_fcc_network(params);
+  } else {
+    c.network = read_lammps_data(spec.network.read_lammps);
+    c.cavities = place_cavities(c.network.box, spec.cavities.count, spec.cavities.radius, seed, spec.cavities.packed);
+  }
   c.carving = carve_cavities(c.network, c.cavities);
   const std::vector<int> order = node_ordering(c.network, parse_node_ordering(spec.network.ordering), seed);
   c.network.renumber(order);

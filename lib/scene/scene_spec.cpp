@@ -98,9 +98,21 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscCall(PetscOptionsReal("-network_p", "Bond retention probability p in (0, 1]", "", s->network.p, &s->network.p, nullptr));
   PetscCall(PetscOptionsReal("-network_ks", "Fiber stretching stiffness K_S (>= 0)", "", s->network.ks, &s->network.ks, nullptr));
   PetscCall(PetscOptionsReal("-network_kb", "Fiber bending stiffness K_B of (K_B/2)(1 + cos theta)^2 (>= 0)", "", s->network.kb, &s->network.kb, nullptr));
-  PetscBool cut_fibers = s->network.cut_fibers ? PETSC_TRUE : PETSC_FALSE;
-  PetscCall(PetscOptionsBool("-network_cut_fibers", "Cut every fiber (straight lattice line) at one random bond before dilution: no fiber spans the box (Broedersz et al. 2011); default: the literal construction", "", cut_fibers, &cut_fibers, nullptr));
-  s->network.cut_fibers = cut_fibers;
+  const char *constructions[] = {construction_name(FiberConstruction::Literal), construction_name(FiberConstruction::CutEveryFiber),
+                                 construction_name(FiberConstruction::LoopCut)};
+  PetscInt construction = static_cast<PetscInt>(s->network.construction);
+  PetscCall(PetscOptionsEList("-network_construction",
+                              "Fiber lines besides dilution: literal (none cut), cut_every_fiber (each lattice line cut at one random bond), "
+                              "loop_cut (the authors' generator: lattice periodic in x, y, z; each line left complete loses one random bond)",
+                              "", constructions, 3, constructions[construction], &construction, nullptr));
+  s->network.construction = static_cast<FiberConstruction>(construction);
+  const char *orders[] = {"lattice_first", "cavities_first"};
+  PetscInt order = s->network.loop_cut_cavities_first ? 1 : 0;
+  PetscCall(PetscOptionsEList("-network_loop_cut_order",
+                              "loop_cut: lattice_first (loops found on the whole lattice, then cavities carved: voided scenes share every other bond "
+                              "with the intact one) or cavities_first (as the authors' generator: a line through a cavity has an end)",
+                              "", orders, 2, orders[order], &order, nullptr));
+  s->network.loop_cut_cavities_first = order == 1;
   PetscCall(get_string(PetscOptionsObject, "-network_ordering", "Node ordering for locality: nd (METIS nested dissection), natural, random", &s->network.ordering));
   PetscCall(get_string(PetscOptionsObject, "-network_read_lammps", "Read the network from a LAMMPS data file instead of building it", &s->network.read_lammps));
   PetscCall(get_string(PetscOptionsObject, "-network_write_lammps", "Write the network realisation as a LAMMPS data file", &s->network.write_lammps));
@@ -201,6 +213,10 @@ void validate_scene_spec(const SceneSpec &s)
   require(s.first_realization >= 0, "-first_realization", s.first_realization, "must be non-negative");
   require(!s.output.empty(), "-output", "\"\"", "must name a file");
   require(s.network.p > 0 && s.network.p <= 1, "-network_p", s.network.p, "must lie in (0, 1]");
+  require(!s.network.loop_cut_cavities_first || s.network.construction == FiberConstruction::LoopCut, "-network_loop_cut_order",
+          "cavities_first", "needs -network_construction loop_cut");
+  require(s.network.read_lammps.empty() || s.network.construction == FiberConstruction::Literal, "-network_construction",
+          construction_name(s.network.construction), "cannot apply to a network read with -network_read_lammps");
   require(s.network.ks >= 0, "-network_ks", s.network.ks, "a stiffness cannot be negative");
   require(s.network.kb >= 0, "-network_kb", s.network.kb, "a stiffness cannot be negative");
   require(s.network.L >= 8 && std::fmod(s.network.L, 4.0) == 0.0, "-box_side", s.network.L,

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "interface/active_contraction.hpp"
+#include "network/fcc_builder.hpp"
 #include "tissue/cell_observables.hpp"
 #include "tissue/reconnection.hpp"
 
@@ -23,7 +24,10 @@ struct NetworkSpec {
   double ks = 10.0;
   double kb = 0.001;
   std::string ordering = "nd";
-  bool cut_fibers = false;  // cut every lattice line at one random bond (no system-spanning fibers)
+  // How lattice lines are cut besides dilution; the authors' loop cut reproduces the paper's p, z
+  // and intact modulus together (docs/network.md, "The readings compared").
+  FiberConstruction construction = FiberConstruction::LoopCut;
+  bool loop_cut_cavities_first = false; // loop_cut only: find the loops after carving (a line through a cavity has an end)
   std::string read_lammps;  // read the network from this LAMMPS data file instead of building it
   std::string write_lammps; // write the built network (reference state) to this file
 };

@@ -25,7 +25,7 @@ OUT="$WORK/cc" NETWORK_OPTIONS="-box_side 16 -options_file $top/options/network-
   bash "$top/jobs/composite.sh" 1xR3 solid 1 2 0.01 -spheroid_prerelax_time 0.5 -pretreat_time 1 \
   -pretreat_record_interval 0.5 -stage_max_iterations 2000 >"$WORK/cc.log" 2>&1 || { fail "composite job"; tail -5 "$WORK/cc.log"; }
 for condition in voided passive active; do
-  /usr/bin/python3 -c "import h5py,sys; f=h5py.File(sys.argv[1]); assert f.attrs['complete'] == 1 and '-network_cut_fibers true' in f.attrs['options'].decode() and f['network'].attrs['L'] == 16" \
+  /usr/bin/python3 -c "import h5py,sys; f=h5py.File(sys.argv[1]); assert f.attrs['complete'] == 1 and '-network_construction cut_every_fiber' in f.attrs['options'].decode() and f['network'].attrs['L'] == 16" \
     "$WORK/cc/$condition-r0000.h5" || fail "composite job: $condition is not a complete 16^3 cut-fiber run"
 done
 grep -q "^| active | 1 | -[0-9.e-]* | -\?[0-9]" "$WORK/cc.log" || { fail "composite job: no table row with the active sigma(0) < 0 and a G(0.01)"; tail -5 "$WORK/cc.log"; }
@@ -46,7 +46,7 @@ SPHEROFIBER_RUN="$WORK/record-run" bash "$top/jobs/fig3-single-spheroid.sh" --qu
 [ "$(grep -c "spheroid-from-bulk.opts" "$WORK/calls")" = 4 ] || fail "the composite options did not reach exactly the 4 composites"
 grep "spheroid-from-bulk.opts" "$WORK/calls" | grep -vq "options/composite.opts" && fail "the composite options reached a run that is not a composite"
 SPHEROFIBER_RUN="$WORK/record-run" bash "$top/jobs/fig3-single-spheroid.sh" --quick -n 1 --runs "$WORK/r" >"$WORK/r2.log" 2>&1
-[ $? = 2 ] && grep -q "was made with the options 'network-paper-modulus+spheroid-from-bulk', not 'literal'" "$WORK/r2.log" \
+[ $? = 2 ] && grep -q "was made with the options 'network-paper-modulus+spheroid-from-bulk', not 'loop_cut'" "$WORK/r2.log" \
   || { fail "a runs directory of another reading was not refused"; cat "$WORK/r2.log"; }
 bash "$top/jobs/fig3-single-spheroid.sh" --quick --network-options "$WORK/missing.opts" >"$WORK/r3.log" 2>&1
 [ $? = 2 ] && grep -q "needs a readable options file" "$WORK/r3.log" || { fail "an unreadable options file was not refused"; cat "$WORK/r3.log"; }

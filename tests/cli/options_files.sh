@@ -55,6 +55,23 @@ for reading in options/network-*.opts; do
   name=$(basename "$reading" .opts)
   "$RUN" -options_file options/intact.opts -options_file "$reading" -shear_gamma_max 0 -progress 0 -output "$WORK/$name.h5" \
     >"$WORK/$name.log" 2>&1 || { fail "$name rejected:"; tail -3 "$WORK/$name.log"; }
+  # /network reports the construction, the retained fraction, z and the plate-to-plate ropes,
+  # the latter as analysis/spanning_fibers.py counts them from the stored bonds.
+  /usr/bin/python3 - "$WORK/$name.h5" "$top/analysis" <<'PY' || fail "$name: /network does not report its construction"
+import sys; sys.path.insert(0, sys.argv[2])
+import h5py, numpy as np
+from spanning_fibers import plate_to_plate_lines
+f = h5py.File(sys.argv[1]); net = f["network"]; a = net.attrs
+x0 = net["positions"][()]; bonds = net["bonds"][()]; fixed = net["fixed"][()].astype(bool)
+lines = plate_to_plate_lines(bonds, x0, fixed, a["L"], a["H"])
+assert (a["N_plus"], a["N_minus"]) == (lines[1], lines[-1]), (a["N_plus"], a["N_minus"], lines)
+assert a["lattice_bonds"] == 11776 and a["built_bonds"] == a["N_b"] and np.isclose(a["retained_fraction"], a["N_b"] / 11776)
+assert np.isclose(a["z"], 2 * a["N_b"] / a["N_n"])
+import re
+chosen = re.findall(r"-network_construction (\S+)", f.attrs["options"].decode())  # the last one wins
+name = (chosen[-1] if chosen else "loop_cut").encode()
+assert a["construction"] == name and (a["loops_cut"] > 0) == (name == b"loop_cut"), (a["construction"], a["loops_cut"])
+PY
 done
 # The same options as YAML (PETSc's -options_file_yaml).
 printf 'box_side: 12\nnetwork_p: 0.8\nshear_gamma_max: 0.01\nprogress: false\n' >"$WORK/scene.yaml"

@@ -1,0 +1,250 @@
+#!/usr/bin/python3
+"""The network readings side by side (docs/network.md, "The readings compared").
+
+usage: analysis/network_readings.py [--runs DIR] --json SUMMARY.json [--markdown REPORT.md]
+
+With --runs, every complete run file under DIR/<reading>/ is summarised (a few scalars per
+realisation) into SUMMARY.json, merged with what it already holds, so the committed summary keeps
+realisations whose run files are gone. The report is then rendered from SUMMARY.json alone:
+  DIR/<reading>/intact-rNNNN.h5                      intact network (runs to gamma = 0.015)
+  DIR/<reading>/<geometry>-<state>/<cond>-rNNNN.h5   cond = voided, passive, active (paired by NNNN)
+  DIR/<reading>/tight-<geometry>-<state>/active-rNNNN.h5
+                                                     the same active state under a tight gamma = 0
+                                                     stage criterion (jobs/network-readings.sh)
+Every comparison gives M, mean +- SE over realisations, and for ratios a bootstrap 95 % interval
+over realisations (indices resampled with pairs kept together).
+"""
+import argparse
+import glob
+import json
+import os
+import re
+
+import h5py
+import numpy as np
+
+from fits import apparent_modulus, mean_se
+from prestress_budget import budget
+from spanning_fibers import option
+
+READINGS = {"literal": "literal (p = 0.91)", "paper_modulus": "p = 0.80", "loop_cut": "loop cut (p = 0.91)"}
+PAPER = {  # Wang, Schwarz & Zhang, Table I and Methods
+    ("1xR4.77", "solid"): {"passive": -3.30e-5, "active": -2.11e-3},
+    ("1xR4.77", "fluid"): {"passive": -3.33e-5, "active": -1.34e-3},
+    ("1xR3", "solid"): {"active": -1.01e-3}, ("1xR3", "fluid"): {"active": -8.78e-4},
+    ("8xR3", "solid"): {"active": -7.14e-3}, ("8xR3", "fluid"): {"active": -4.66e-3},
+}
+PAPER_Z, PAPER_P, PAPER_INTACT_G = 3.6, 0.91, 0.05
+BOOTSTRAP = 4000
+
+
+def value_at(gamma, values, target):
+    k = int(np.argmin(np.abs(gamma - target)))
+    return float(values[k]) if abs(gamma[k] - target) < 1e-9 else None
+
+
+def summarise_run(path):
+    """The scalars of one complete run file, or None for an unfinished one."""
+    with h5py.File(path, "r") as f:
+        if not f.attrs["complete"]:
+            return None
+        net, steps = f["network"].attrs, f["steps"]
+        gamma = steps["gamma"][()]
+        g = apparent_modulus(gamma, steps["E_FB"][()], float(net["V_norm"]))
+        row = {"seed": int(f.attrs["seed"]), "sigma0": float(steps["sigma"][0]), "G01": value_at(gamma, g, 0.01),
+               "z": float(net["z"]), "N_b": int(net["N_b"]), "p": option(f, "network_p", 0.91)}
+        for name in ("N_plus", "N_minus", "loops_cut", "retained_fraction"):
+            if name in net:
+                row[name] = float(net[name])
+        if "N_LS" in steps:
+            row["N_LS0"] = float(steps["N_LS"][0])
+        # The paper's z = 2 N_b / N_n counts the fixed layers' nodes, which lack their bonds
+        # across the layer; the mean degree of the other nodes is the bulk coordination 4 p_b.
+        bonds, fixed = f["network/bonds"][()], f["network/fixed"][()].astype(bool)
+        degree = np.bincount(bonds.ravel(), minlength=len(fixed))
+        row["z_bulk"] = float(degree[~fixed].mean())
+    # The prestress budget of the gamma = 0 state: the free-node part is the dipole of the
+    # linker and bending forces that the matrix carries; sigma / that part is its amplification.
+    _, parts = budget(path, "reference")
+    row["budget"] = dict(zip(("free", "fixed", "periodic"), (float(v) for v in parts.values())))
+    return row
+
+
+def summarise(runs, summary):
+    for reading in sorted(os.listdir(runs)):
+        base = os.path.join(runs, reading)
+        if not os.path.isdir(base):
+            continue
+        entry = summary.setdefault(reading, {})
+        for path in sorted(glob.glob(os.path.join(base, "**", "*-r[0-9][0-9][0-9][0-9].h5"), recursive=True)):
+            group = os.path.relpath(os.path.dirname(path), base)
+            condition, index = re.match(r"(.*)-r(\d+)\.h5$", os.path.basename(path)).groups()
+            row = summarise_run(path)
+            if row is not None:
+                key = condition if group == "." else f"{group}/{condition}"
+                entry.setdefault(key, {})[str(int(index))] = row
+    return summary
+
+
+def bootstrap_ratio(num, den, rng):
+    """Ratio of means and its bootstrap 95 % interval, realisations resampled in pairs."""
+    num, den = np.asarray(num), np.asarray(den)
+    picks = rng.integers(0, len(num), size=(BOOTSTRAP, len(num)))
+    ratios = num[picks].mean(axis=1) / den[picks].mean(axis=1)
+    return num.mean() / den.mean(), np.percentile(ratios, [2.5, 97.5])
+
+
+def fmt(values, digits=3):
+    values = [v for v in values if v is not None]
+    if not values:
+        return "–"
+    m, se = mean_se(values)
+    return f"{m:.{digits}g} ± {se:.2g}" if len(values) > 1 else f"{m:.{digits}g}"
+
+
+def fmt_ratio(r, ci):
+    return f"{r:.3g} [{ci[0]:.3g}, {ci[1]:.3g}]"
+
+
+def paired(runs, conditions):
+    """Realisation indices present in every condition, in order."""
+    common = set.intersection(*(set(runs.get(c, {})) for c in conditions)) if conditions else set()
+    return sorted(common, key=int)
+
+
+def intact_table(summary):
+    out = ["| reading | M | p | retained fraction | z = 2 N_b / N_n | z away from the fixed layers | N₊ | loops cut | G(0.01) |",
+           "|---|---|---|---|---|---|---|---|---|"]
+    for reading, label in READINGS.items():
+        rows = list(summary.get(reading, {}).get("intact", {}).values())
+        if not rows:
+            continue
+        col = lambda k: [r.get(k) for r in rows]
+        out.append(f"| {label} | {len(rows)} | {rows[0]['p']:g} | {fmt(col('retained_fraction'))} | {fmt(col('z'))} | "
+                   f"{fmt(col('z_bulk'))} | {fmt(col('N_plus'))} | {fmt(col('loops_cut'))} | {fmt(col('G01'))} |")
+    out.append(f"| paper (Methods; implied by Fig. 3) | | {PAPER_P} | | ≃ {PAPER_Z} | | | | ≈ {PAPER_INTACT_G} |")
+    return out
+
+
+def composite_table(summary, geometry, rng):
+    out = ["| reading | state | M | σ_pass(0) | σ_act(0) | σ_act/σ_pass [95 % CI] | G_void(0.01) | G_pass(0.01) | "
+           "G_act(0.01) | G_pass − G_void | G_act − G_pass |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for state in ("solid", "fluid"):
+        for reading, label in READINGS.items():
+            runs = {c: summary.get(reading, {}).get(f"{geometry}-{state}/{c}", {}) for c in ("voided", "passive", "active")}
+            idx = paired(runs, ["voided", "passive", "active"])
+            if not idx:
+                continue
+            get = lambda c, k: [runs[c][i][k] for i in idx]
+            ratio = bootstrap_ratio(get("active", "sigma0"), get("passive", "sigma0"), rng)
+            diff = lambda a, b: [x - y for x, y in zip(get(a, "G01"), get(b, "G01"))]
+            out.append(f"| {label} | {state} | {len(idx)} | {fmt(get('passive', 'sigma0'))} | {fmt(get('active', 'sigma0'))} | "
+                       f"{fmt_ratio(*ratio)} | {fmt(get('voided', 'G01'))} | {fmt(get('passive', 'G01'))} | "
+                       f"{fmt(get('active', 'G01'))} | {fmt(diff('passive', 'voided'), 2)} | {fmt(diff('active', 'passive'), 2)} |")
+        paper = PAPER.get((geometry, state), {})
+        if "passive" in paper:
+            out.append(f"| paper (Table I) | {state} | | {paper['passive']:.3g} | {paper['active']:.3g} | "
+                       f"{paper['active'] / paper['passive']:.3g} | | | | | |")
+    return out
+
+
+def budget_table(summary, geometry):
+    out = ["| reading | state | linkers | M | σ(0) | free nodes (linker + bending dipole) | fixed layers | periodic x/y bonds | "
+           "σ / free-node part |", "|---|---|---|---|---|---|---|---|---|"]
+    for state in ("solid", "fluid"):
+        for reading, label in READINGS.items():
+            for cond in ("passive", "active"):
+                rows = list(summary.get(reading, {}).get(f"{geometry}-{state}/{cond}", {}).values())
+                if not rows:
+                    continue
+                part = lambda k: [r["budget"][k] for r in rows]
+                amp = [r["sigma0"] / r["budget"]["free"] for r in rows if r["budget"]["free"] != 0]
+                out.append(f"| {label} | {state} | {cond} | {len(rows)} | {fmt([r['sigma0'] for r in rows])} | {fmt(part('free'))} | "
+                           f"{fmt(part('fixed'))} | {fmt(part('periodic'))} | {fmt(amp)} |")
+    return out
+
+
+def additivity_table(summary, rng):
+    out = ["| reading | state | M (1 × R3, 8 × R3) | σ_act(0) 1 × R3 | σ_act(0) 8 × R3 | E_σ(8) [95 % CI] | paper E_σ(8) |",
+           "|---|---|---|---|---|---|---|"]
+    for state in ("solid", "fluid"):
+        for reading, label in READINGS.items():
+            one = summary.get(reading, {}).get(f"1xR3-{state}/active", {})
+            eight = summary.get(reading, {}).get(f"8xR3-{state}/active", {})
+            idx = sorted(set(one) & set(eight), key=int)
+            if not idx:
+                continue
+            s1, s8 = [one[i]["sigma0"] for i in idx], [eight[i]["sigma0"] for i in idx]
+            r, ci = bootstrap_ratio(s8, s1, rng)
+            paper = PAPER[("8xR3", state)]["active"] / (8 * PAPER[("1xR3", state)]["active"])
+            out.append(f"| {label} | {state} | {len(idx)} | {fmt(s1)} | {fmt(s8)} | {fmt_ratio(r / 8, ci / 8)} | {paper:.2f} |")
+    return out
+
+
+def criterion_table(summary, geometry, rng):
+    out = ["| reading | state | M | σ_act(0), paper's criterion | σ_act(0), tight criterion | tight / paper [95 % CI] |",
+           "|---|---|---|---|---|---|"]
+    for state in ("solid", "fluid"):
+        for reading, label in READINGS.items():
+            loose = summary.get(reading, {}).get(f"{geometry}-{state}/active", {})
+            tight = summary.get(reading, {}).get(f"tight-{geometry}-{state}/active", {})
+            idx = sorted(set(loose) & set(tight), key=int)
+            if not idx:
+                continue
+            a, b = [loose[i]["sigma0"] for i in idx], [tight[i]["sigma0"] for i in idx]
+            out.append(f"| {label} | {state} | {len(idx)} | {fmt(a)} | {fmt(b)} | {fmt_ratio(*bootstrap_ratio(b, a, rng))} |")
+    return out
+
+
+def report(summary):
+    rng = np.random.default_rng(20261221)
+    sections = [
+        ("Intact network, L = 32 (G(0.01) by the paper's centred rule; N₊ the unbroken (0, 1, 1) plate-to-plate lines)",
+         intact_table(summary)),
+        ("1 × R4.77, paired realisations (the voided, passive and active runs of one index share the network); "
+         "σ at γ = 0, G at γ = 0.01", composite_table(summary, "1xR4.77", rng)),
+        ("Prestress budget of the γ = 0 state, 1 × R4.77 (analysis/prestress_budget.py; the parts add up to σ)",
+         budget_table(summary, "1xR4.77")),
+        ("Additivity: eight R = 3 spheroids against one (E_σ(8) = σ(8) / (8 σ(1)), paired by realisation)",
+         additivity_table(summary, rng)),
+        ("The γ = 0 stage criterion: the paper's against a tight one, 1 × R4.77 active (paired by realisation)",
+         criterion_table(summary, "1xR4.77", rng)),
+    ]
+    lines = ["<!-- generated by analysis/network_readings.py from docs/reports/network-readings.json; do not edit -->",
+             "# The network readings compared", "",
+             "Mean ± SE over M realisations (seed 1, realisation i for every reading and condition); ratios with a "
+             "bootstrap 95 % interval over realisations. Runs: `jobs/network-readings.sh`; tables: "
+             "`analysis/network_readings.py --runs runs/readings --json docs/reports/network-readings.json "
+             "--markdown docs/reports/network-readings.md`. The reading is named in every row.", ""]
+    for title, table in sections:
+        if len(table) > 2 and not all(r.startswith("| paper") for r in table[2:]):
+            lines += [f"## {title}", ""] + table + [""]
+    return "\n".join(lines)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--runs", help="directory of run files to summarise into --json")
+    ap.add_argument("--json", required=True, help="summary file (read, merged with --runs, written)")
+    ap.add_argument("--markdown", help="write the report here")
+    args = ap.parse_args()
+    summary = {}
+    if os.path.exists(args.json):
+        with open(args.json) as f:
+            summary = json.load(f)
+    if args.runs:
+        summary = summarise(args.runs, summary)
+        tmp = args.json + ".tmp"
+        with open(tmp, "w") as f:
+            json.dump(summary, f, indent=1, sort_keys=True)
+        os.replace(tmp, args.json)
+    text = report(summary)
+    if args.markdown:
+        with open(args.markdown, "w") as f:
+            f.write(text + "\n")
+    else:
+        print(text)
+
+
+if __name__ == "__main__":
+    main()
