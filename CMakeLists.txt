@@ -14,6 +14,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -ffp-contract=off -fno-math-errno")
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET petsc)
+pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1) # locating the errors of YAML options files
 find_package(MPI REQUIRED COMPONENTS C CXX)
 set(HDF5_PREFER_PARALLEL TRUE)
 find_package(HDF5 REQUIRED COMPONENTS C)
@@ -34,7 +35,7 @@ foreach(target spherofiber spherofiber_cgal)
   target_include_directories(${target} PUBLIC ${CMAKE_SOURCE_DIR}/lib ${METIS_INCLUDE_DIR}
                                               ${MPI_CXX_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
   target_compile_options(${target} PRIVATE -Wall -Wextra)
-  target_link_libraries(${target} PUBLIC PkgConfig::PETSC MPI::MPI_CXX MPI::MPI_C
+  target_link_libraries(${target} PUBLIC PkgConfig::PETSC PkgConfig::YAML MPI::MPI_CXX MPI::MPI_C
                                          ${HDF5_C_LIBRARIES} ${METIS_LIBRARY})
 endforeach()
 target_link_libraries(spherofiber_cgal PRIVATE CGAL::CGAL)

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The network readings side by side (docs/network.md, "The readings compared").
 
-usage: analysis/network_readings.py [--runs DIR] --json SUMMARY.json [--markdown REPORT.md]
+usage: analysis/network_readings.py [--runs DIR] --json SUMMARY.json [--markdown REPORT.md] [--insert DOC.md ...]
 
 With --runs, every complete run file under DIR/<reading>/ is summarised (a few scalars per
 realisation) into SUMMARY.json, merged with what it already holds, so the committed summary keeps
@@ -11,7 +11,8 @@ realisations whose run files are gone. The report is then rendered from SUMMARY.
   DIR/<reading>/tight-<geometry>-<state>/active-rNNNN.h5
                                                      the same active state under a tight gamma = 0
                                                      stage criterion (jobs/network-readings.sh)
-Every comparison gives M, mean +- SE over realisations, and for ratios a bootstrap 95 % interval
+--insert replaces, in each DOC, the text between "<!-- network-readings:intact -->" (or
+":composite") and the next "<!-- end -->" by that table. Every comparison gives M, mean +- SE over realisations, and for ratios a bootstrap 95 % interval
 over realisations (indices resampled with pairs kept together).
 """
 import argparse
@@ -127,8 +128,8 @@ def intact_table(summary):
 
 
 def composite_table(summary, geometry, rng):
-    out = ["| reading | state | M | σ_pass(0) | σ_act(0) | σ_act/σ_pass [95 % CI] | G_void(0.01) | G_pass(0.01) | "
-           "G_act(0.01) | G_pass − G_void | G_act − G_pass |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    out = ["| reading | state | M | σ_pass(0) | σ_act(0) | σ_act/σ_pass [95 % CI] | σ_pass, σ_act / paper's | G_void(0.01) | "
+           "G_pass(0.01) | G_act(0.01) | G_pass − G_void | G_act − G_pass |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for state in ("solid", "fluid"):
         for reading, label in READINGS.items():
             runs = {c: summary.get(reading, {}).get(f"{geometry}-{state}/{c}", {}) for c in ("voided", "passive", "active")}
@@ -138,13 +139,15 @@ def composite_table(summary, geometry, rng):
             get = lambda c, k: [runs[c][i][k] for i in idx]
             ratio = bootstrap_ratio(get("active", "sigma0"), get("passive", "sigma0"), rng)
             diff = lambda a, b: [x - y for x, y in zip(get(a, "G01"), get(b, "G01"))]
+            paper = PAPER.get((geometry, state), {})
+            factors = " , ".join(f"{np.mean(get(c, 'sigma0')) / paper[c]:.2g}" for c in ("passive", "active") if c in paper)
             out.append(f"| {label} | {state} | {len(idx)} | {fmt(get('passive', 'sigma0'))} | {fmt(get('active', 'sigma0'))} | "
-                       f"{fmt_ratio(*ratio)} | {fmt(get('voided', 'G01'))} | {fmt(get('passive', 'G01'))} | "
+                       f"{fmt_ratio(*ratio)} | {factors} | {fmt(get('voided', 'G01'))} | {fmt(get('passive', 'G01'))} | "
                        f"{fmt(get('active', 'G01'))} | {fmt(diff('passive', 'voided'), 2)} | {fmt(diff('active', 'passive'), 2)} |")
         paper = PAPER.get((geometry, state), {})
         if "passive" in paper:
             out.append(f"| paper (Table I) | {state} | | {paper['passive']:.3g} | {paper['active']:.3g} | "
-                       f"{paper['active'] / paper['passive']:.3g} | | | | | |")
+                       f"{paper['active'] / paper['passive']:.3g} | 1 , 1 | | | | | |")
     return out
 
 
@@ -196,6 +199,24 @@ def criterion_table(summary, geometry, rng):
     return out
 
 
+def order_table(summary):
+    runs = {o: summary.get("loop_cut", {}).get(f"voided-1xR4.77-{o}/voided", {}) for o in ("lattice_first", "cavities_first")}
+    idx = paired(runs, list(runs))
+    if not idx:
+        return []
+    g = {o: [runs[o][i]["G01"] for i in idx] for o in runs}
+    bonds = {o: [runs[o][i]["N_b"] for i in idx] for o in runs}
+    diff = [b - a for a, b in zip(g["lattice_first"], g["cavities_first"])]
+    extra = [b - a for a, b in zip(bonds["lattice_first"], bonds["cavities_first"])]
+    ropes = {o: [runs[o][i].get("N_plus") for i in idx] for o in runs}
+    return ["| order | M | N_b | N₊ | G_void(0.01) |", "|---|---|---|---|---|",
+            f"| lattice first (default) | {len(idx)} | {fmt(bonds['lattice_first'], 5)} | {fmt(ropes['lattice_first'])} | "
+            f"{fmt(g['lattice_first'])} |",
+            f"| cavities first (the authors' generator) | {len(idx)} | {fmt(bonds['cavities_first'], 5)} | "
+            f"{fmt(ropes['cavities_first'])} | {fmt(g['cavities_first'])} |",
+            f"| paired difference (cavities first − lattice first) | {len(idx)} | {fmt(extra)} | | {fmt(diff, 2)} |"]
+
+
 def report(summary):
     rng = np.random.default_rng(20261221)
     sections = [
@@ -209,17 +230,34 @@ def report(summary):
          additivity_table(summary, rng)),
         ("The γ = 0 stage criterion: the paper's against a tight one, 1 × R4.77 active (paired by realisation)",
          criterion_table(summary, "1xR4.77", rng)),
+        ("Loop cut: the order against the cavity, voided 1 × R4.77 (paired by realisation; jobs/loop-cut-order.sh)",
+         order_table(summary)),
     ]
     lines = ["<!-- generated by analysis/network_readings.py from docs/reports/network-readings.json; do not edit -->",
              "# The network readings compared", "",
              "Mean ± SE over M realisations (seed 1, realisation i for every reading and condition); ratios with a "
              "bootstrap 95 % interval over realisations. Runs: `jobs/network-readings.sh`; tables: "
              "`analysis/network_readings.py --runs runs/readings --json docs/reports/network-readings.json "
-             "--markdown docs/reports/network-readings.md`. The reading is named in every row.", ""]
+             "--markdown docs/reports/network-readings.md --insert docs/network.md`. The reading is named in every row.", ""]
     for title, table in sections:
         if len(table) > 2 and not all(r.startswith("| paper") for r in table[2:]):
             lines += [f"## {title}", ""] + table + [""]
     return "\n".join(lines)
+
+
+def insert_tables(path, tables):
+    with open(path) as f:
+        text = f.read()
+    for name, table in tables.items():
+        begin = f"<!-- network-readings:{name} -->"
+        if begin not in text:
+            continue
+        head, rest = text.split(begin, 1)
+        _, tail = rest.split("<!-- end -->", 1)
+        text = head + begin + "\n" + "\n".join(table) + "\n<!-- end -->" + tail
+    with open(path + ".tmp", "w") as f:
+        f.write(text)
+    os.replace(path + ".tmp", path)
 
 
 def main():
@@ -227,6 +265,7 @@ def main():
     ap.add_argument("--runs", help="directory of run files to summarise into --json")
     ap.add_argument("--json", required=True, help="summary file (read, merged with --runs, written)")
     ap.add_argument("--markdown", help="write the report here")
+    ap.add_argument("--insert", nargs="*", default=[], help="documents whose marked tables to replace")
     args = ap.parse_args()
     summary = {}
     if os.path.exists(args.json):
@@ -244,6 +283,9 @@ def main():
             f.write(text + "\n")
     else:
         print(text)
+    for doc in args.insert:
+        insert_tables(doc, {"intact": intact_table(summary),
+                            "composite": composite_table(summary, "1xR4.77", np.random.default_rng(20261221))})
 
 
 if __name__ == "__main__":

@@ -74,6 +74,10 @@ static PetscErrorCode run()
   // A realisation that fails at run time (a non-finite energy, a solver or file error) is
   // reported and the rank goes on with its other realisations; the program then exits non-zero
   // naming the failures. Bad input stops everything, before anything is written.
+  // Every output this rank will write or resume is checked before any work starts.
+  for (int index = spec.first_realization + rank; index < spec.first_realization + spec.realizations; index += size)
+    sf::check_realization_output(spec, index);
+
   bool checked = false;
   std::string failed;
   for (int index = spec.first_realization + rank; index < spec.first_realization + spec.realizations; index += size) {

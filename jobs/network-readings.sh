@@ -81,4 +81,4 @@ for reading in "${readings[@]}"; do
   done
 done
 /usr/bin/python3 analysis/network_readings.py --runs runs/readings --json docs/reports/network-readings.json \
-  --markdown docs/reports/network-readings.md
+  --markdown docs/reports/network-readings.md --insert docs/network.md

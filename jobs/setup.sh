@@ -7,6 +7,7 @@ packages=(
   build-essential cmake pkg-config
   petsc-dev libopenmpi-dev openmpi-bin libhdf5-openmpi-dev libmetis-dev libgtest-dev
   libcgal-dev libgmp-dev   # Voronoi tissue generation (header-only CGAL; exact predicates need GMP)
+  libyaml-dev   # the place of a syntax error in a YAML options file
   libopenblas0-serial   # sparse factorisations are several times faster than on reference BLAS
   python3-numpy python3-scipy python3-h5py python3-matplotlib   # tests and analysis
 )

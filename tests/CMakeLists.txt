@@ -6,11 +6,15 @@ target_compile_definitions(spherofiber-tests PRIVATE SPHEROFIBER_SOURCE_DIR="${C
 include(GoogleTest)
 gtest_discover_tests(spherofiber-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
-# Command-line behaviour of the main executable: bad input, resume after a kill, ranks.
-foreach(script bad_input resume composite_resume ranks options_files)
+# The fault-injection suite's write-failing shim (LD_PRELOAD).
+add_library(sf-fault-shim SHARED fault_shim.c)
+target_link_libraries(sf-fault-shim PRIVATE ${CMAKE_DL_LIBS})
+
+# Command-line behaviour of the main executable: bad input, resume after a kill, ranks, faults.
+foreach(script bad_input resume composite_resume ranks options_files fault_injection)
   add_test(NAME cli.${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}.sh)
   set_tests_properties(cli.${script} PROPERTIES TIMEOUT 900
-                       ENVIRONMENT "SPHEROFIBER_RUN=$<TARGET_FILE:spherofiber-run>")
+                       ENVIRONMENT "SPHEROFIBER_RUN=$<TARGET_FILE:spherofiber-run>;SF_FAULT_SHIM=$<TARGET_FILE:sf-fault-shim>")
 endforeach()
 
 foreach(script spheroid jobs_quick jobs_figures)

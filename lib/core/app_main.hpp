@@ -3,12 +3,21 @@
 // input, unreadable file) reported as "<program>: error: ..." with exit status 1.
 #include <petscsys.h>
 
+#include <cstdio>
 #include <exception>
+
+#include "core/yaml_check.hpp"
 
 namespace sf {
 
 template <class Run> int run_petsc_program(int argc, char **argv, const char *program, const char *help, Run &&run)
 {
+  try {
+    check_yaml_options_files(argc, argv);
+  } catch (const std::exception &e) {
+    std::fprintf(stderr, "%s: error: %s\n", program, e.what());
+    return 1;
+  }
   PetscCall(PetscInitialize(&argc, &argv, nullptr, help));
   int status = 0;
   try {

@@ -43,6 +43,7 @@ public:
   double group_energy(TermGroup group) const;
   double term_energy(std::string_view name) const;
   void set_context(std::string context) { context_ = std::move(context); }
+  const std::string &context() const { return context_; }
   // Adds mu I to every assembled Hessian (regularises exact zero modes for factorisations).
   void set_hessian_shift(double mu) { hessian_shift_ = mu; }
   long evaluations() const { return evaluations_; }

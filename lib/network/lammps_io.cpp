@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <unordered_map>
 
@@ -291,6 +292,9 @@ FiberNetwork read_lammps_data(const std::string &path, FiberModuli *moduli_out)
              r.line, {rd.real(r, 3), rd.real(r, 4), rd.real(r, 5)}};
       if (a.type > kTypeFixedCavity) rd.fail(r.line, "atom type " + std::to_string(a.type) + " has no meaning here");
       for (int d = 0; d < 3; ++d)
+        if (have_box[d] && !(a.r[d] >= lo[d] && a.r[d] <= hi[d]))
+          rd.fail(r.line, "atom " + std::to_string(a.id) + " lies outside the box in " + std::string(1, static_cast<char>('x' + d)));
+      for (int d = 0; d < 3; ++d)
         if (shift[d] != 0) a.r[d] -= shift[d];
       list.push_back(a);
     }
@@ -309,17 +313,29 @@ FiberNetwork read_lammps_data(const std::string &path, FiberModuli *moduli_out)
     return it->second;
   };
 
+  // Bonds join two distinct atoms once, closer than half the box (so the minimum image is the
+  // bond); angles are two of those bonds through their middle atom.
+  std::set<std::pair<int, int>> bonded;
   if (const Section *s = rd.section(sections, "Bonds", bonds, eof_line))
     for (const Row &r : s->rows) {
       rd.fields(r, 4, "Bonds");
       rd.ranged(r, 1, 1, bond_types, "bond type");
-      net.bonds.push_back({node(r, 2), node(r, 3)});
+      const int a = node(r, 2), b = node(r, 3);
+      if (a == b) rd.fail(r.line, "bond from atom " + r.tok[2] + " to itself");
+      if (!bonded.insert({std::min(a, b), std::max(a, b)}).second) rd.fail(r.line, "duplicate bond " + r.tok[2] + "-" + r.tok[3]);
+      const double length = norm(net.box.delta(net.position[a], net.position[b]));
+      if (!(length > 0 && length < 0.5 * net.box.L))
+        rd.fail(r.line, "bond " + r.tok[2] + "-" + r.tok[3] + " has length " + std::to_string(length) + ", outside (0, L/2)");
+      net.bonds.push_back({a, b});
     }
   if (const Section *s = rd.section(sections, "Angles", angles, eof_line))
     for (const Row &r : s->rows) {
       rd.fields(r, 5, "Angles");
       rd.ranged(r, 1, 1, angle_types, "angle type");
-      net.triplets.push_back({node(r, 2), node(r, 3), node(r, 4)});
+      const int a = node(r, 2), b = node(r, 3), c = node(r, 4);
+      if (!bonded.count({std::min(a, b), std::max(a, b)}) || !bonded.count({std::min(b, c), std::max(b, c)}) || a == c)
+        rd.fail(r.line, "angle " + r.tok[2] + "-" + r.tok[3] + "-" + r.tok[4] + " is not two distinct bonds through its middle atom");
+      net.triplets.push_back({a, b, c});
     }
 
   // Coefficients: one (K, r0) and one (K, theta0 = 180) shared by all types.
@@ -332,6 +348,7 @@ FiberNetwork read_lammps_data(const std::string &path, FiberModuli *moduli_out)
       const double ks = 2.0 * rd.real(r, 1), r0 = rd.real(r, 2);
       if (b > 0 && (ks != moduli.ks || r0 != net.rest_length))
         rd.fail(r.line, "all bond types must share K and r0");
+      if (!(ks >= 0) || !(r0 > 0)) rd.fail(r.line, "bond coefficients need K >= 0 and r0 > 0");
       moduli.ks = ks;
       net.rest_length = r0;
     }
@@ -341,6 +358,7 @@ FiberNetwork read_lammps_data(const std::string &path, FiberModuli *moduli_out)
       rd.fields(r, 3, "Angle Coeffs");
       rd.ranged(r, 0, 1, angle_types, "angle type");
       const double kb = 2.0 * rd.real(r, 1);
+      if (!(kb >= 0)) rd.fail(r.line, "angle coefficient K must be >= 0");
       if (rd.real(r, 2) != 180.0) rd.fail(r.line, "theta0 must be 180 degrees (straight fibers)");
       if (a > 0 && kb != moduli.kb) rd.fail(r.line, "all angle types must share K");
       moduli.kb = kb;

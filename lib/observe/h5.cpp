@@ -1,6 +1,12 @@
 #include "observe/h5.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <stdexcept>
 
 namespace sf::h5 {
@@ -25,6 +31,27 @@ File File::create(const std::string &path)
   const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (id < 0) throw std::runtime_error("cannot create HDF5 file " + path);
   return File(id, path);
+}
+
+File File::create_in_memory(const std::string &name)
+{
+  quiet();
+  Handle fapl{H5Pcreate(H5P_FILE_ACCESS), H5Pclose};
+  if (fapl.id < 0 || H5Pset_fapl_core(fapl.id, 1 << 20, false) < 0)
+    throw std::runtime_error("cannot set up an in-memory HDF5 file for " + name);
+  const hid_t id = H5Fcreate(name.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id);
+  if (id < 0) throw std::runtime_error("cannot create the in-memory HDF5 file for " + name);
+  return File(id, name);
+}
+
+std::vector<char> File::image()
+{
+  if (H5Fflush(id_, H5F_SCOPE_GLOBAL) < 0) fail("cannot flush");
+  const ssize_t size = H5Fget_file_image(id_, nullptr, 0);
+  if (size < 0) fail("cannot size the file image");
+  std::vector<char> bytes(static_cast<std::size_t>(size));
+  if (H5Fget_file_image(id_, bytes.data(), bytes.size()) != size) fail("cannot copy the file image");
+  return bytes;
 }
 
 File File::open_read(const std::string &path)
@@ -53,7 +80,12 @@ template <class T> static void write_dataset(const File &f, hid_t type, const st
 {
   if (shape.empty()) shape = {static_cast<hsize_t>(v.size())};
   Handle space{H5Screate_simple(static_cast<int>(shape.size()), shape.data(), nullptr), H5Sclose};
-  Handle set{H5Dcreate2(f.id(), name.c_str(), type, space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose};
+  // One chunk holding the whole dataset, with a Fletcher-32 checksum: damaged data fails to read
+  // instead of being resumed from.
+  Handle create{H5Pcreate(H5P_DATASET_CREATE), H5Pclose};
+  if (!v.empty() && (H5Pset_chunk(create.id, static_cast<int>(shape.size()), shape.data()) < 0 || H5Pset_fletcher32(create.id) < 0))
+    throw std::runtime_error("HDF5 file " + f.path() + ": cannot set up dataset " + name);
+  Handle set{H5Dcreate2(f.id(), name.c_str(), type, space.id, H5P_DEFAULT, create.id, H5P_DEFAULT), H5Dclose};
   if (set.id < 0 || (!v.empty() && H5Dwrite(set.id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0))
     throw std::runtime_error("HDF5 file " + f.path() + ": cannot write dataset " + name);
 }
@@ -147,14 +179,71 @@ std::string File::read_attribute_string(const std::string &object, const std::st
   return v.substr(0, v.find('\0'));
 }
 
+namespace {
+[[noreturn]] void os_failure(const std::string &what, const std::string &path)
+{
+  throw std::runtime_error(what + " " + path + ": " + std::strerror(errno));
+}
+
+// Writes bytes to a new file and makes them durable; any failure throws with errno's text.
+void write_durably(const std::string &path, const std::vector<char> &bytes)
+{
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) os_failure("cannot create", path);
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      if (n == 0) errno = EIO;
+      const int saved = errno;
+      ::close(fd);
+      errno = saved;
+      os_failure("cannot write", path);
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0) {
+    const int saved = errno;
+    ::close(fd);
+    errno = saved;
+    os_failure("cannot sync", path);
+  }
+  if (::close(fd) != 0) os_failure("cannot close", path);
+}
+
+// The rename is durable once the folder's entry is.
+void sync_folder(const std::string &path)
+{
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  const std::string folder = parent.empty() ? std::string(".") : parent.string();
+  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) os_failure("cannot open the folder of", path);
+  const int status = ::fsync(fd);
+  const int saved = errno;
+  ::close(fd);
+  errno = saved;
+  if (status != 0) os_failure("cannot sync the folder of", path);
+}
+} // namespace
+
 void write_atomically(const std::string &path, const std::function<void(File &)> &fill)
 {
-  const std::string tmp = path + ".tmp";
+  std::vector<char> bytes;
   {
-    File f = File::create(tmp);
+    File f = File::create_in_memory(path);
     fill(f);
+    bytes = f.image();
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp + " to " + path);
+  const std::string tmp = path + ".tmp";
+  try {
+    write_durably(tmp, bytes);
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) os_failure("cannot rename " + tmp + " to", path);
+  } catch (...) {
+    std::remove(tmp.c_str());
+    throw;
+  }
+  sync_folder(path);
 }
 
 } // namespace sf::h5

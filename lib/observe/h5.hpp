@@ -14,6 +14,10 @@ namespace sf::h5 {
 class File {
 public:
   static File create(const std::string &path); // truncates
+  // A file built in memory (HDF5's core driver, no backing store): image() returns its bytes,
+  // so that the caller does every disk write itself and sees every error.
+  static File create_in_memory(const std::string &name);
+  std::vector<char> image();
   static File open_read(const std::string &path);
   File(File &&o) noexcept : id_(o.id_), path_(std::move(o.path_)) { o.id_ = -1; }
   ~File();
@@ -42,8 +46,11 @@ private:
   std::string path_;
 };
 
-// Writes a whole file at path atomically: fill() writes path.tmp, which then replaces path, so a
-// kill never leaves a half-written file under the final name.
+// Writes a whole file at path atomically and durably: fill() builds the file in memory, its bytes
+// go to path.tmp, which is fsync'ed and then renamed over path (and the folder fsync'ed). A kill,
+// a full disk or an I/O error never leaves a half-written file under the final name: on any
+// failure path.tmp is removed, path keeps its previous content, and a runtime_error names the
+// step and the operating system's reason.
 void write_atomically(const std::string &path, const std::function<void(File &)> &fill);
 
 } // namespace sf::h5

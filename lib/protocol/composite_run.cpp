@@ -15,6 +15,7 @@
 #include "observe/h5.hpp"
 #include "observe/linker_observables.hpp"
 #include "observe/run_file.hpp"
+#include "protocol/resume_check.hpp"
 #include "scene/spheroid_scene.hpp"
 #include "solve/overdamped.hpp"
 #include "solve/relaxer.hpp"
@@ -369,6 +370,7 @@ PetscErrorCode run_composite_realization(const SceneSpec &spec, int index, const
     PetscFunctionReturn(0);
   };
   if (resuming) {
+    check_same_network(outcome->path, c.scene.fibers.network);
     c.record = read_composite(h5::File::open_read(outcome->path));
     c.restore();
     outcome->resumed_steps = static_cast<int>(c.run.steps.size());

@@ -2,6 +2,8 @@
 
 #include <petsctao.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -13,6 +15,7 @@
 #include "interface/active_contraction.hpp"
 #include "network/lammps_io.hpp"
 #include "observe/run_file.hpp"
+#include "protocol/resume_check.hpp"
 #include "scene/fiber_scene.hpp"
 #include "solve/relaxer.hpp"
 
@@ -36,12 +39,39 @@ bool snapshot_wanted(const SceneSpec &spec, double gamma)
 bool read_existing_output(const SceneSpec &spec, std::uint64_t seed, RealizationOutcome *outcome, RunRecord *run, bool *found)
 {
   *found = spec.resume && std::filesystem::exists(outcome->path);
-  if (*found) *run = read_run_file(outcome->path);
-  // A file of another seed is neither resumed nor taken as this realisation's result.
-  if (*found && run->seed != seed)
-    throw std::runtime_error("output file " + outcome->path + " belongs to a different seed: remove it or pass -resume false");
-  outcome->skipped = *found && run->complete;
+  if (!*found) return false;
+  try {
+    *run = read_run_file(outcome->path);
+  } catch (const std::exception &e) {
+    throw InputError("output file " + outcome->path + " cannot be resumed (" + e.what() +
+                     "): it is damaged or not a run file; remove it, or pass another -output or -resume false");
+  }
+  // A file of another seed or of other options is neither resumed nor taken as this
+  // realisation's result.
+  if (run->seed != seed)
+    throw InputError("output file " + outcome->path + " belongs to a different seed: remove it or pass -resume false");
+  check_same_options(run->options, all_options(), outcome->path);
+  // -shear_gamma_max may differ: a file holding at least the asked-for steps is this run's
+  // result; a finished file with fewer is extended from its last state.
+  const std::size_t wanted = shear_strains(spec.shear).size();
+  run->complete = run->steps.size() >= wanted;
+  outcome->skipped = run->complete;
   return outcome->skipped;
+}
+
+void check_realization_output(const SceneSpec &spec, int index)
+{
+  RealizationOutcome outcome;
+  outcome.path = realization_output(spec, index);
+  const std::filesystem::path path(outcome.path);
+  if (std::filesystem::is_directory(path)) throw InputError("-output " + outcome.path + " is a folder: name a file");
+  const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  if (!std::filesystem::is_directory(folder))
+    throw InputError("-output " + outcome.path + ": the folder " + folder.string() + " does not exist");
+  if (::access(folder.c_str(), W_OK) != 0) throw InputError("-output " + outcome.path + ": the folder " + folder.string() + " is not writable");
+  RunRecord run;
+  bool found;
+  read_existing_output(spec, realisation_seed(spec.seed, static_cast<std::uint64_t>(index)), &outcome, &run, &found);
 }
 
 StepRow step_row(double gamma, const FiberObservables &fiber, const RelaxStats &stats)
@@ -117,6 +147,7 @@ PetscErrorCode run_shear_realization(const SceneSpec &spec, int index, const std
   Energy &energy = *scene.energy;
   if (!run.steps.empty()) {
     check_resumable(run, scene, outcome->path);
+    check_same_network(outcome->path, scene.network);
     energy.positions() = run.configuration;
     if (scene.linkers) scene.linkers->rest_lengths() = run.linker_rest;
     outcome->resumed_steps = static_cast<int>(run.steps.size());

@@ -30,6 +30,10 @@ std::vector<double> shear_strains(const ShearSpec &shear);
 // (and marks the outcome skipped) when that file is already complete: nothing to do. A file
 // of another seed is an error, finished or not.
 bool read_existing_output(const SceneSpec &spec, std::uint64_t seed, RealizationOutcome *outcome, RunRecord *run, bool *found);
+// Checks, before any work, what realisation `index` will write and resume: its output path
+// (the folder exists and is writable, the path is not a folder) and, with -resume, an existing
+// file (readable, same seed, same options). Throws InputError naming the problem.
+void check_realization_output(const SceneSpec &spec, int index);
 // The table row of a relaxed state: its strain, fiber observables and solver statistics.
 StepRow step_row(double gamma, const FiberObservables &fiber, const RelaxStats &stats);
 // Every option of the run as one text (recorded in the output file).

@@ -1,5 +1,6 @@
 #include "scene/scene_spec.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -18,6 +19,18 @@ PetscErrorCode get_string(PetscOptionItems *PetscOptionsObject, const char *name
   PetscCall(PetscOptionsString(name, help, "", value->c_str(), buf, sizeof buf, &set));
   if (set) *value = buf;
   PetscFunctionReturn(0);
+}
+
+constexpr double kMaxShearSteps = 1e6;
+
+// The whole 64-bit range, digits only: no sign, no truncation to PetscInt.
+std::uint64_t parse_seed(const std::string &text)
+{
+  std::uint64_t seed = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), seed);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size())
+    throw InputError("-seed = " + text + ": must be an integer in [0, 18446744073709551615] (2^64 - 1)");
+  return seed;
 }
 
 template <class T> void require(bool ok, const char *option, T value, const char *rule)
@@ -62,7 +75,8 @@ void validate_spheroids(const SceneSpec &s)
 
 PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
 {
-  PetscInt seed = static_cast<PetscInt>(s->seed), check = s->relax.check_interval;
+  std::string seed = std::to_string(s->seed);
+  PetscInt check = s->relax.check_interval;
   PetscInt abort_step = s->abort_after_step;
   PetscInt count = s->cavities.count, nreal = s->realizations, first = s->first_realization;
   PetscBool resume = s->resume ? PETSC_TRUE : PETSC_FALSE, progress = s->progress ? PETSC_TRUE : PETSC_FALSE;
@@ -81,7 +95,7 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, nullptr, "spherofiber scene options", "spherofiber");
   PetscCall(get_string(PetscOptionsObject, "-scene_name", "Name recorded in the output", &s->name));
-  PetscCall(PetscOptionsInt("-seed", "Base random seed (network, cavities; realisation seeds derive from it)", "", seed, &seed, nullptr));
+  PetscCall(get_string(PetscOptionsObject, "-seed", "Base random seed, an integer in [0, 2^64) (network, cavities; realisation seeds derive from it)", &seed));
   PetscCall(PetscOptionsInt("-realizations", "Number of realisations of this scene (spread over MPI ranks)", "", nreal, &nreal, nullptr));
   PetscCall(PetscOptionsInt("-first_realization", "Index of the first realisation", "", first, &first, nullptr));
   PetscCall(get_string(PetscOptionsObject, "-output", "HDF5 output file (one per realisation: -rNNNN is appended when there are several)", &s->output));
@@ -103,7 +117,8 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscInt construction = static_cast<PetscInt>(s->network.construction);
   PetscCall(PetscOptionsEList("-network_construction",
                               "Fiber lines besides dilution: literal (none cut), cut_every_fiber (each lattice line cut at one random bond), "
-                              "loop_cut (the authors' generator: lattice periodic in x, y, z; each line left complete loses one random bond)",
+                              "loop_cut (the authors' generator: lattice periodic in x, y, z; each line left complete loses one random bond); "
+                              "a network read with -network_read_lammps is taken as it is",
                               "", constructions, 3, constructions[construction], &construction, nullptr));
   s->network.construction = static_cast<FiberConstruction>(construction);
   const char *orders[] = {"lattice_first", "cavities_first"};
@@ -191,8 +206,7 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   sph.stage_max_iterations = static_cast<long>(stage_max);
   sph.progress_interval = static_cast<int>(progress_every);
 
-  require(seed >= 0, "-seed", seed, "must be non-negative");
-  s->seed = static_cast<std::uint64_t>(seed);
+  s->seed = parse_seed(seed);
   s->realizations = static_cast<int>(nreal);
   s->first_realization = static_cast<int>(first);
   s->resume = resume;
@@ -215,8 +229,6 @@ void validate_scene_spec(const SceneSpec &s)
   require(s.network.p > 0 && s.network.p <= 1, "-network_p", s.network.p, "must lie in (0, 1]");
   require(!s.network.loop_cut_cavities_first || s.network.construction == FiberConstruction::LoopCut, "-network_loop_cut_order",
           "cavities_first", "needs -network_construction loop_cut");
-  require(s.network.read_lammps.empty() || s.network.construction == FiberConstruction::Literal, "-network_construction",
-          construction_name(s.network.construction), "cannot apply to a network read with -network_read_lammps");
   require(s.network.ks >= 0, "-network_ks", s.network.ks, "a stiffness cannot be negative");
   require(s.network.kb >= 0, "-network_kb", s.network.kb, "a stiffness cannot be negative");
   require(s.network.L >= 8 && std::fmod(s.network.L, 4.0) == 0.0, "-box_side", s.network.L,
@@ -232,6 +244,9 @@ void validate_scene_spec(const SceneSpec &s)
   }
   require(s.shear.dgamma > 0, "-shear_dgamma", s.shear.dgamma, "must be positive");
   require(s.shear.gamma_max >= 0, "-shear_gamma_max", s.shear.gamma_max, "cannot be negative");
+  // Each step is a relaxation and a row of the run file: a million is already years of work.
+  require(std::isfinite(s.shear.dgamma) && std::isfinite(s.shear.gamma_max) && s.shear.gamma_max / s.shear.dgamma <= kMaxShearSteps,
+          "-shear_gamma_max", s.shear.gamma_max, "with this -shear_dgamma gives more than 10^6 strain steps (gamma_max / dgamma); use fewer");
   for (double g : s.snapshot_strains) {
     const double k = g / s.shear.dgamma;
     require(g >= 0 && g <= s.shear.gamma_max + 1e-9 && std::abs(k - std::round(k)) < 1e-6, "-snapshot_strains", g,

@@ -177,6 +177,14 @@ PetscErrorCode Relaxer::relax(RelaxStats *stats)
   PetscReal f;
   PetscCall(energy_.objective_gradient(x_, &f, g_));
   PetscCall(VecNorm(g_, NORM_2, &stats->gnorm));
+  // Every entry can be finite while the state has overflowed (|g| = inf): that realisation has
+  // failed, it is not an unconverged step.
+  if (!std::isfinite(stats->gnorm) || stats->reason == TAO_DIVERGED_NAN) {
+    PetscReal gmax;
+    PetscCall(VecNorm(g_, NORM_INFINITY, &gmax));
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FP, "non-finite gradient norm during %s (energy %g, largest gradient entry %g, solver reason %s)",
+            energy_.context().c_str(), static_cast<double>(f), static_cast<double>(gmax), TaoConvergedReasons[stats->reason]);
+  }
   stats->energy = f;
   stats->evaluations = energy_.evaluations() - evals0;
   stats->seconds = t1 - t0;
