@@ -3,12 +3,14 @@
 #include <petscsys.h>
 
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <sstream>
 #include <string>
 
 #include "core/app_main.hpp"
 #include "core/error.hpp"
+#include "core/rng.hpp"
 #include "energy/evaluation_timing.hpp"
 #include "observe/h5.hpp"
 #include "solve/overdamped_ts.hpp"
@@ -48,7 +50,9 @@ template <class T> void require(bool ok, const char *option, T value, const char
 
 PetscErrorCode parse(Options *o)
 {
-  PetscInt seed = static_cast<PetscInt>(o->seed), interval = o->interval;
+  PetscInt interval = o->interval;
+  char seed[64];
+  std::snprintf(seed, sizeof seed, "%llu", static_cast<unsigned long long>(o->seed));
   PetscBool radius_set = PETSC_FALSE, progress = o->progress ? PETSC_TRUE : PETSC_FALSE, set = PETSC_FALSE, use_ts = o->use_ts ? PETSC_TRUE : PETSC_FALSE;
   char output[PETSC_MAX_PATH_LEN] = "";
   sf::ReconnectionSpec &r = o->reconnection;
@@ -64,16 +68,15 @@ PetscErrorCode parse(Options *o)
   PetscCall(PetscOptionsReal("-spheroid_dt", "Overdamped forward-Euler time step (t0); with -spheroid_integrator_ts the first step of each stretch between sweeps", "", o->dt, &o->dt, nullptr));
   PetscCall(PetscOptionsBool("-spheroid_integrator_ts", "Integrate with a PETSc TS (-overdamped_ts_*, error control) instead of forward Euler", "", use_ts, &use_ts, nullptr));
   PetscCall(PetscOptionsReal("-spheroid_record_interval", "Time between recorded samples (t0, a multiple of dt)", "", o->record, &o->record, nullptr));
-  PetscCall(PetscOptionsInt("-seed", "Seed of the Voronoi tissue", "", seed, &seed, nullptr));
+  PetscCall(PetscOptionsString("-seed", "Seed of the Voronoi tissue, an integer in [0, 2^64)", "", seed, seed, sizeof seed, nullptr));
   PetscCall(PetscOptionsReal("-reconnect_threshold", "Edges (and triangles with a side) shorter than this reconnect", "", r.threshold, &r.threshold, nullptr));
   PetscCall(PetscOptionsReal("-reconnect_new_length_factor", "New edges and triangle sides get this factor times the threshold (> 1)", "", r.new_length_factor, &r.new_length_factor, nullptr));
   PetscCall(PetscOptionsInt("-reconnect_interval", "Overdamped steps between reconnection sweeps", "", interval, &interval, nullptr));
   PetscCall(PetscOptionsBool("-progress", "Print one line per recorded sample", "", progress, &progress, nullptr));
   PetscCall(PetscOptionsString("-output", "HDF5 output file", "", output, output, sizeof output, &set));
   PetscOptionsEnd();
-  require(seed >= 0, "-seed", seed, "must be non-negative");
   o->radius_set = radius_set;
-  o->seed = static_cast<std::uint64_t>(seed);
+  o->seed = sf::parse_seed(seed);
   o->interval = static_cast<int>(interval);
   o->progress = progress;
   o->use_ts = use_ts;

@@ -1,6 +1,19 @@
 #include "core/rng.hpp"
 
+#include <charconv>
+
+#include "core/error.hpp"
+
 namespace sf {
+
+std::uint64_t parse_seed(const std::string &text)
+{
+  std::uint64_t seed = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), seed);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size())
+    throw InputError("-seed = " + text + ": must be an integer in [0, 18446744073709551615] (2^64 - 1)");
+  return seed;
+}
 
 std::uint64_t mix64(std::uint64_t x)
 {

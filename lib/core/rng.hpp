@@ -3,6 +3,7 @@
 // through SplitMix64, with our own conversions to doubles and bounded integers
 // (std::uniform_*_distribution differ between libraries and are not used).
 #include <cstdint>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -32,6 +33,10 @@ private:
 // Named streams, so that adding a consumer never shifts another consumer's numbers.
 enum class Stream : std::uint64_t { Network = 1, Cavities = 2, Tissue = 3, Linkers = 4, Inclusion = 5, NetworkLoops = 6 };
 inline Rng make_rng(std::uint64_t seed, Stream s) { return Rng(seed, static_cast<std::uint64_t>(s)); }
+
+// A -seed value: any integer in [0, 2^64), digits only (no sign, no truncation to PetscInt);
+// otherwise InputError with the allowed range.
+std::uint64_t parse_seed(const std::string &text);
 
 // Seed of realisation `index` of an ensemble with base seed `seed` (independent of ranks).
 inline std::uint64_t realisation_seed(std::uint64_t seed, std::uint64_t index) { return mix64(mix64(seed) ^ (index + 0x9e3779b97f4a7c15ULL)); }

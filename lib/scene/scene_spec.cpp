@@ -1,11 +1,11 @@
 #include "scene/scene_spec.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/rng.hpp"
 #include "inclusion/spring_inclusion.hpp"
 
 namespace sf {
@@ -22,16 +22,6 @@ PetscErrorCode get_string(PetscOptionItems *PetscOptionsObject, const char *name
 }
 
 constexpr double kMaxShearSteps = 1e6;
-
-// The whole 64-bit range, digits only: no sign, no truncation to PetscInt.
-std::uint64_t parse_seed(const std::string &text)
-{
-  std::uint64_t seed = 0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), seed);
-  if (text.empty() || error != std::errc() || end != text.data() + text.size())
-    throw InputError("-seed = " + text + ": must be an integer in [0, 18446744073709551615] (2^64 - 1)");
-  return seed;
-}
 
 template <class T> void require(bool ok, const char *option, T value, const char *rule)
 {
