@@ -217,9 +217,49 @@ def order_table(summary):
             f"| paired difference (cavities first − lattice first) | {len(idx)} | {fmt(extra)} | | {fmt(diff, 2)} |"]
 
 
+def scorecard(summary):
+    """Which of the paper's stated numbers each reading reproduces: p and z as stated, the rest
+    within a factor 1.5 (ours / paper's, means over the realisations measured)."""
+    def within(ours, paper):  # None: not measured in this reading
+        return None if ours is None else 1 / 1.5 <= ours / paper <= 1.5
+
+    out = ["| reading | p = 0.91 | z ≃ 3.6 (bulk) | intact G(0.01) ≈ 0.05 | σ_pass solid, fluid | σ_act solid, fluid | "
+           "σ_act / σ_pass solid, fluid | reproduced |", "|---|---|---|---|---|---|---|---|"]
+    for reading, label in READINGS.items():
+        entry = summary.get(reading, {})
+        intact = list(entry.get("intact", {}).values())
+        if not intact:
+            continue
+        mean = lambda rows, k: float(np.mean([r[k] for r in rows])) if rows else None
+        checks = [abs(intact[0]["p"] - PAPER_P) < 1e-9, abs(mean(intact, "z_bulk") - PAPER_Z) < 0.05,
+                  within(mean(intact, "G01"), PAPER_INTACT_G)]
+        cells = [f"{intact[0]['p']:g}", f"{mean(intact, 'z_bulk'):.2f}", f"{mean(intact, 'G01'):.3g}"]
+        for kind in ("passive", "active", "ratio"):
+            parts = []
+            for state in ("solid", "fluid"):
+                paper = PAPER[("1xR4.77", state)]
+                conditions = {c: entry.get(f"1xR4.77-{state}/{c}", {}) for c in ("passive", "active")}
+                idx = paired(conditions, list(conditions))
+                runs = {c: [rows[i] for i in idx] for c, rows in conditions.items()}
+                if kind == "ratio":
+                    ours = (mean(runs["active"], "sigma0") / mean(runs["passive"], "sigma0")
+                            if runs["active"] and runs["passive"] else None)
+                    target = paper["active"] / paper["passive"]
+                else:
+                    ours, target = mean(runs[kind], "sigma0"), paper[kind]
+                checks.append(within(ours, target))
+                parts.append("–" if ours is None else f"{ours / target:.2g}×")
+            cells.append(", ".join(parts))
+        measured = [c for c in checks if c is not None]
+        out.append(f"| {label} | " + " | ".join(cells) + f" | {sum(measured)} of the {len(measured)} measured |")
+    return out
+
+
 def report(summary):
     rng = np.random.default_rng(20261221)
     sections = [
+        ("Which of the paper's numbers each reading reproduces (p and z as stated; the others within a factor 1.5, "
+         "shown as ours / paper's)", scorecard(summary)),
         ("Intact network, L = 32 (G(0.01) by the paper's centred rule; N₊ the unbroken (0, 1, 1) plate-to-plate lines)",
          intact_table(summary)),
         ("1 × R4.77, paired realisations (the voided, passive and active runs of one index share the network); "
@@ -284,7 +324,7 @@ def main():
     else:
         print(text)
     for doc in args.insert:
-        insert_tables(doc, {"intact": intact_table(summary),
+        insert_tables(doc, {"scorecard": scorecard(summary), "intact": intact_table(summary),
                             "composite": composite_table(summary, "1xR4.77", np.random.default_rng(20261221))})
 
 

@@ -52,10 +52,17 @@ class Report(unittest.TestCase):
         cells = [c.strip() for c in row.strip("|").split("|")]
         self.assertEqual(cells[2], "3")                       # the unpaired fourth active run is left out
         self.assertTrue(cells[5].startswith("100 [100, 100]"))  # sigma_act / sigma_pass
-        for cell, expected in ((cells[9], 0.001), (cells[10], 0.009)):  # the same difference in every pair
+        self.assertEqual(cells[6], "0.61 , 0.95")  # sigma_pass, sigma_act over the paper's: -2e-5 / -3.3e-5, -2e-3 / -2.11e-3
+        for cell, expected in ((cells[10], 0.001), (cells[11], 0.009)):  # the same difference in every pair
             mean, se = (float(v) for v in cell.split("±"))
             self.assertAlmostEqual(mean, expected, places=12)
             self.assertLess(se, 1e-12)
+
+    def test_scorecard_counts_only_what_was_measured(self):
+        row = next(r for r in nr.scorecard(summary()) if r.startswith("| loop cut"))
+        # p, z (3.58 vs 3.6) and G(0.01) (0.0448 vs 0.05) hold; solid sigma_pass 0.61x and sigma_act
+        # 0.95x of the paper's, sigma ratio 100 vs 64 (1.6x): 4 of 6 (the fluid state is not measured).
+        self.assertTrue(row.endswith("| 4 of the 6 measured |"), row)
 
     def test_intact_row(self):
         row = next(r for r in nr.intact_table(summary()) if r.startswith("| loop cut"))
