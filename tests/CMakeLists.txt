@@ -27,6 +27,9 @@ set_tests_properties(cli.jobs_figures PROPERTIES TIMEOUT 2400) # every figure jo
 set_tests_properties(cli.jobs_figures PROPERTIES COST 1000)
 set_tests_properties(cli.options_files PROPERTIES COST 500)
 
+# No header of lib/ is included from a layer below it.
+add_test(NAME layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py)
+
 # The analysis functions of the figure jobs, on synthetic data with known answers.
 add_test(NAME analysis.fits COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_fits.py)
 add_test(NAME analysis.fiber_fields COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_fiber_fields.py)

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "energy/energy.hpp"
-#include "scene/scene_spec.hpp"
+#include "solve/relax_spec.hpp"
 #include "solve/shifted_cholesky.hpp"
 
 namespace sf {
