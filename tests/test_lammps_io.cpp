@@ -118,9 +118,13 @@ FiberNetwork tiny_network()
   return net;
 }
 
-TEST(LammpsIo, RoundTripFccWithCavity)
+// Every construction exports and reads back to the same network (the LAMMPS comparison and
+// -network_read_lammps use the default loop cut as they used the literal network).
+class LammpsRoundTrip : public ::testing::TestWithParam<FiberConstruction> {};
+
+TEST_P(LammpsRoundTrip, FccWithCavity)
 {
-  FiberNetwork net = build_fcc_network({32, 0.91, 7});
+  FiberNetwork net = build_fcc_network({32, 0.91, 7, GetParam()});
   carve_cavities(net, place_cavities(net.box, 1, 4.77, 7));
   ASSERT_GT(std::count(net.cavity_boundary.begin(), net.cavity_boundary.end(), 1), 0);
   const TempDir dir;
@@ -147,6 +151,9 @@ TEST(LammpsIo, RoundTripFccWithCavity)
   EXPECT_EQ(got.ks, moduli.ks);
   EXPECT_EQ(got.kb, moduli.kb);
 }
+
+INSTANTIATE_TEST_SUITE_P(LammpsIo, LammpsRoundTrip,
+                         ::testing::Values(FiberConstruction::Literal, FiberConstruction::CutEveryFiber, FiberConstruction::LoopCut));
 
 TEST(LammpsIo, DeformedPositionsOverrideReference)
 {
