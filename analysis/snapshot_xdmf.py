@@ -1,14 +1,23 @@
+#!/usr/bin/python3
 """ParaView-ready snapshots (XDMF 3 + HDF5) of one composite or network realisation: fibers as
 line segments with their axial force (tension > 0), cells as fan triangles around each polygon
 centre with the cell index, linkers as segments from the fiber node to the polygon centre.
 Open <name>.xdmf in ParaView; the arrays live in <name>.h5 next to it.
 Bonds that cross the periodic x/y boundary are left out of the picture (positions are unwrapped,
-so such a segment would span the box)."""
+so such a segment would span the box).
+
+usage: analysis/snapshot_xdmf.py RUN.h5 [--step K ...] [--out STEM]
+Writes STEM-step_KKKK.xdmf/.h5 for each snapshot step K (default: every snapshot the run kept,
+-snapshot_strains; STEM defaults to RUN without .h5) and prints the files written.
+"""
+import argparse
 import os
+import sys
 
 import h5py
 import numpy as np
 
+from ensemble import Realisation
 from fiber_fields import FiberState
 
 
@@ -70,3 +79,24 @@ def write_snapshot(realisation, step, path_stem):
         out.write('<?xml version="1.0"?>\n<Xdmf Version="3.0"><Domain><Grid Name="snapshot" GridType="Collection">'
                   + "".join(grids) + "</Grid></Domain></Xdmf>\n")
     return path_stem + ".xdmf"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("run", help="a run file with snapshots (-snapshot_strains)")
+    ap.add_argument("--step", type=int, nargs="*", help="snapshot steps (default: all)")
+    ap.add_argument("--out", help="stem of the files written (default: the run file without .h5)")
+    args = ap.parse_args()
+    realisation = Realisation(args.run)
+    kept = realisation.snapshot_steps()
+    steps = args.step if args.step else kept
+    missing = [k for k in steps if k not in kept]
+    if not kept or missing:
+        sys.exit(f"{args.run}: no snapshot at step(s) {missing or 'any'}; it kept {kept} (run with -snapshot_strains)")
+    stem = args.out or os.path.splitext(args.run)[0]
+    for k in steps:
+        print(write_snapshot(realisation, k, f"{stem}-step_{k:04d}"))
+
+
+if __name__ == "__main__":
+    main()

@@ -73,9 +73,16 @@ name = (chosen[-1] if chosen else "loop_cut").encode()
 assert a["construction"] == name and (a["loops_cut"] > 0) == (name == b"loop_cut"), (a["construction"], a["loops_cut"])
 PY
 done
+SMALL_SCENE="-options_file options/intact.opts -box_side 12 -shear_gamma_max 0.01 -progress 0"
 # The same options as YAML (PETSc's -options_file_yaml).
 printf 'box_side: 12\nnetwork_p: 0.8\nshear_gamma_max: 0.01\nprogress: false\n' >"$WORK/scene.yaml"
 "$RUN" -options_file_yaml "$WORK/scene.yaml" -output "$WORK/yaml.h5" >"$WORK/yaml.log" 2>&1 || fail "YAML options rejected"
 /usr/bin/python3 -c "import h5py,sys; f=h5py.File(sys.argv[1]); assert f['network'].attrs['N_n'] == 324 and len(f['steps/gamma']) == 3" \
   "$WORK/yaml.h5" || fail "YAML options not applied (12^3 box: 324 nodes, 3 steps)"
+# The analysis scripts the docs point users at run from the command line on a run file.
+"$RUN" $SMALL_SCENE -snapshot_strains 0,0.01 -output "$WORK/snap.h5" >"$WORK/snap.log" 2>&1 || fail "snapshot run failed"
+for script in snapshot_xdmf spanning_fibers prestress_budget; do
+  /usr/bin/python3 "$top/analysis/$script.py" "$WORK/snap.h5" >"$WORK/$script.out" 2>&1 || { fail "analysis/$script.py RUN.h5 failed"; tail -3 "$WORK/$script.out"; }
+done
+[ -s "$WORK/snap-step_0002.xdmf" ] && [ -s "$WORK/snap-step_0002.h5" ] || fail "snapshot_xdmf.py wrote no ParaView files"
 finish
