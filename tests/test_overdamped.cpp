@@ -17,7 +17,7 @@ using namespace sf;
 std::unique_ptr<Energy> single_spring(double x1)
 {
   std::vector<std::unique_ptr<Term>> terms;
-  terms.push_back(std::make_unique<SpringTerm>("Spring", TermGroup::Other, std::vector<std::array<int, 2>>{{0, 1}}, 2.0,
+  terms.push_back(std::make_unique<SpringTerm>("Spring", TermGroup::Fiber, std::vector<std::array<int, 2>>{{0, 1}}, 2.0,
                                                std::vector<double>{1.0}));
   return std::make_unique<Energy>(Box{}, std::move(terms), make_dof_layout({1, 0}, {1, 1}),
                                   std::vector<double>{0, 0, 0, x1, 0, 0});

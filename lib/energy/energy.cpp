@@ -164,11 +164,11 @@ PetscErrorCode Energy::create_hessian(Mat *H) const
   PetscFunctionReturn(0);
 }
 
-double Energy::group_energy(TermGroup group) const
+double Energy::group_energy(TermGroup group, const double *x) const
 {
   double e = 0;
   for (const auto &t : terms_)
-    if (t->group() == group) e += t->energy(box_, x_.data());
+    if (t->group() == group) e += t->energy(box_, x);
   return e;
 }
 

@@ -40,7 +40,9 @@ public:
   PetscErrorCode create_hessian(Mat *H) const; // exact preallocation, pattern built once
 
   // Energies at the current positions().
-  double group_energy(TermGroup group) const;
+  double group_energy(TermGroup group) const { return group_energy(group, x_.data()); }
+  // The same sum at other positions (node-indexed, as positions()).
+  double group_energy(TermGroup group, const double *x) const;
   double term_energy(std::string_view name) const;
   void set_context(std::string context) { context_ = std::move(context); }
   const std::string &context() const { return context_; }

@@ -10,8 +10,9 @@
 
 namespace sf {
 
-// Which observable sum a term belongs to (E_FB counts only the fiber network).
-enum class TermGroup { Fiber, Other };
+// The model part a term belongs to: E_FB is the Fiber group's sum, the vertex-model energy the
+// VertexModel group's; a reconnection rebuilds the VertexModel terms.
+enum class TermGroup { Fiber, VertexModel, Linker, Inclusion };
 
 class Term {
 public:

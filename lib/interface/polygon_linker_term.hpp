@@ -22,7 +22,7 @@ class PolygonLinkerTerm final : public Term {
 public:
   explicit PolygonLinkerTerm(double stiffness);
   std::string_view name() const override { return "Linker"; }
-  TermGroup group() const override { return TermGroup::Other; }
+  TermGroup group() const override { return TermGroup::Linker; }
   double energy(const Box &box, const double *x) const override;
   double energy_gradient(const Box &box, const double *x, double *g) const override;
   void coupled_nodes(std::vector<std::array<int, 2>> &pairs) const override;

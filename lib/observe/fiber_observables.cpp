@@ -9,7 +9,7 @@ FiberObservables measure_fiber(const FiberScene &scene, const std::vector<double
   FiberObservables o;
   o.e_stretch = scene.stretch->energy(box, x.data());
   o.e_bend = scene.bend->energy(box, x.data());
-  o.e_fb = o.e_stretch + o.e_bend;
+  o.e_fb = scene.energy->group_energy(TermGroup::Fiber, x.data()); // E_FB as the relaxer's criterion sums it
   double sum_tl = 0;
   scene.stretch->tension_sums(box, x.data(), &o.tension, &sum_tl);
   o.sigma = -sum_tl / box.norm_volume();

@@ -48,7 +48,7 @@ FiberScene make_fiber_scene(FiberNetwork network, double ks, double kb, Attachme
   if (scene.inclusion.num_nodes() > 0) {
     auto bonds = offset_pairs(scene.inclusion.bonds, offset, offset);
     mark_used(bonds);
-    auto springs = std::make_unique<SpringTerm>("InclusionSpring", TermGroup::Other, std::move(bonds), attachments.inclusion_k,
+    auto springs = std::make_unique<SpringTerm>("InclusionSpring", TermGroup::Inclusion, std::move(bonds), attachments.inclusion_k,
                                                 std::vector<double>(scene.inclusion.bonds.size(), scene.inclusion.bond_length));
     scene.inclusion_springs = springs.get();
     terms.push_back(std::move(springs));
@@ -56,7 +56,7 @@ FiberScene make_fiber_scene(FiberNetwork network, double ks, double kb, Attachme
   if (!attachments.linkers.empty()) {
     auto pairs = offset_pairs(attachments.linkers, 0, offset);
     mark_used(pairs);
-    auto linkers = std::make_unique<SpringTerm>("Linker", TermGroup::Other, pairs, attachments.linker_k,
+    auto linkers = std::make_unique<SpringTerm>("Linker", TermGroup::Linker, pairs, attachments.linker_k,
                                                 std::vector<double>(pairs.size(), 0.0));
     linkers->lengths(net.box, x.data(), linkers->rest_lengths().data()); // force free at the start
     scene.linkers = linkers.get();

@@ -9,23 +9,14 @@
 namespace sf {
 
 namespace {
-bool is_vertex_model_term(const Term &t)
-{
-  const std::string_view n = t.name();
-  return n == "CellVolume" || n == "CellArea" || n == "BoundaryTension";
-}
-
 // The Energy over fiber nodes and vertices, keeping the fiber and linker terms of `previous`.
 std::unique_ptr<Energy> composite_energy(SpheroidScene &scene, std::vector<std::unique_ptr<Term>> kept, std::vector<double> x)
 {
   const int offset = scene.vertex_offset(), nv = scene.mesh.num_vertices;
   std::vector<std::unique_ptr<Term>> terms;
   for (auto &t : kept)
-    if (!is_vertex_model_term(*t)) terms.push_back(std::move(t));
-  const CellMechanics &m = scene.mechanics;
-  terms.push_back(std::make_unique<CellVolumeTerm>(scene.mesh, offset, m.k_v, m.v0));
-  terms.push_back(std::make_unique<CellAreaTerm>(scene.mesh, offset, m.k_a, m.s0, m.v0));
-  terms.push_back(std::make_unique<BoundaryTensionTerm>(scene.mesh, offset, m.gamma));
+    if (t->group() != TermGroup::VertexModel) terms.push_back(std::move(t));
+  append_vertex_model_terms(terms, scene.mesh, offset, scene.mechanics);
   std::vector<std::uint8_t> fixed(scene.fibers.network.fixed), used(scene.fiber_used);
   fixed.resize(offset + nv, 0);
   used.resize(offset + nv, 1);
@@ -58,13 +49,7 @@ int SpheroidScene::replace_tissue(VertexMesh new_mesh, const std::vector<double>
   return renewal->follow_topology(mesh_positions(), *linkers);
 }
 
-double SpheroidScene::vertex_model_energy() const
-{
-  double e = 0;
-  for (const auto &t : energy().terms())
-    if (is_vertex_model_term(*t)) e += t->energy(energy().box(), energy().positions().data());
-  return e;
-}
+double SpheroidScene::vertex_model_energy() const { return energy().group_energy(TermGroup::VertexModel); }
 
 SpheroidScene build_spheroid_scene(const SceneSpec &spec, std::uint64_t seed, bool placeholder_tissue)
 {

@@ -16,13 +16,9 @@
 
 #include "core/sym3.hpp"
 #include "tissue/mesh_geometry.hpp"
+#include "tissue/vertex_terms.hpp"
 
 namespace sf {
-
-struct CellMechanics {
-  double k_v = 10.0, k_a = 1.0, s0 = 5.0, gamma = 1.0, v0 = 1.0;
-  double a0() const { return s0 * std::cbrt(v0 * v0); }
-};
 
 // Stress tensor of cell c (tension positive); its volume and area are returned too.
 Sym3 cell_stress(const MeshPositions &m, int c, const CellMechanics &mech, double *volume, double *area);

@@ -25,7 +25,7 @@ struct GroupPenalty {
 class GroupSumTerm : public Term {
 public:
   std::string_view name() const override { return name_; }
-  TermGroup group() const override { return TermGroup::Other; }
+  TermGroup group() const override { return TermGroup::VertexModel; }
   void coupled_nodes(std::vector<std::array<int, 2>> &pairs) const override;
   void add_hessian(const Box &box, const double *x, HessianSink &sink) const override;
 

@@ -26,9 +26,7 @@ long whole_steps(double time, double dt, const char *what)
 std::unique_ptr<Energy> make_tissue_energy(const Box &box, const VertexMesh &mesh, const CellMechanics &mech, std::vector<double> positions)
 {
   std::vector<std::unique_ptr<Term>> terms;
-  terms.push_back(std::make_unique<CellVolumeTerm>(mesh, 0, mech.k_v, mech.v0));
-  terms.push_back(std::make_unique<CellAreaTerm>(mesh, 0, mech.k_a, mech.s0, mech.v0));
-  terms.push_back(std::make_unique<BoundaryTensionTerm>(mesh, 0, mech.gamma));
+  append_vertex_model_terms(terms, mesh, 0, mech);
   const std::vector<std::uint8_t> fixed(mesh.num_vertices, 0), used(mesh.num_vertices, 1);
   return std::make_unique<Energy>(box, std::move(terms), make_dof_layout(fixed, used), std::move(positions));
 }
@@ -59,7 +57,7 @@ PetscErrorCode evolve_tissue(const Box &box, const TissueDynamicsSpec &spec, Ver
     neighbour_changes += changed_pairs(window_start, now);
     window_start = now;
     const ReconnectionCounts &n = reconnector.counts();
-    TissueSample s{step * spec.overdamped.dt, energy->group_energy(TermGroup::Other), mean_shape_index(box, mesh, energy->positions()),
+    TissueSample s{step * spec.overdamped.dt, energy->group_energy(TermGroup::VertexModel), mean_shape_index(box, mesh, energy->positions()),
                    energy->term_energy("BoundaryTension"), n.i_to_h, n.h_to_i, n.rejected, n.reversals, n.dissolved, neighbour_changes, mesh.num_cells(), mesh.num_polygons(), mesh.num_vertices};
     series->push_back(s);
     if (on_sample) PetscCall(on_sample(s));

@@ -38,4 +38,12 @@ BoundaryTensionTerm::BoundaryTensionTerm(const VertexMesh &mesh, int node_offset
 {
 }
 
+void append_vertex_model_terms(std::vector<std::unique_ptr<Term>> &terms, const VertexMesh &mesh, int node_offset,
+                               const CellMechanics &m)
+{
+  terms.push_back(std::make_unique<CellVolumeTerm>(mesh, node_offset, m.k_v, m.v0));
+  terms.push_back(std::make_unique<CellAreaTerm>(mesh, node_offset, m.k_a, m.s0, m.v0));
+  terms.push_back(std::make_unique<BoundaryTensionTerm>(mesh, node_offset, m.gamma));
+}
+
 } // namespace sf
