@@ -167,36 +167,37 @@ def budget_table(summary, geometry):
     return out
 
 
-def additivity_table(summary, rng):
-    out = ["| reading | state | M (1 × R3, 8 × R3) | σ_act(0) 1 × R3 | σ_act(0) 8 × R3 | E_σ(8) [95 % CI] | paper E_σ(8) |",
-           "|---|---|---|---|---|---|---|"]
+def paired_sigma(summary, reading, base, other):
+    """sigma(0) of two conditions over the realisations both hold, in index order."""
+    a, b = (summary.get(reading, {}).get(key, {}) for key in (base, other))
+    idx = paired({"a": a, "b": b}, ["a", "b"])
+    return [a[i]["sigma0"] for i in idx], [b[i]["sigma0"] for i in idx]
+
+
+def ratio_table(summary, rng, header, base, other, paper=None, scale=1.0):
+    """One row per state and reading: sigma(0) of `base` and `other` (keys formatted with the
+    state), paired, and scale x their ratio other / base with its bootstrap interval."""
+    out = [header, "|" + "---|" * (header.count("|") - 1)]
     for state in ("solid", "fluid"):
         for reading, label in READINGS.items():
-            one = summary.get(reading, {}).get(f"1xR3-{state}/active", {})
-            eight = summary.get(reading, {}).get(f"8xR3-{state}/active", {})
-            idx = sorted(set(one) & set(eight), key=int)
-            if not idx:
+            a, b = paired_sigma(summary, reading, base.format(state=state), other.format(state=state))
+            if not a:
                 continue
-            s1, s8 = [one[i]["sigma0"] for i in idx], [eight[i]["sigma0"] for i in idx]
-            r, ci = bootstrap_ratio(s8, s1, rng)
-            paper = PAPER[("8xR3", state)]["active"] / (8 * PAPER[("1xR3", state)]["active"])
-            out.append(f"| {label} | {state} | {len(idx)} | {fmt(s1)} | {fmt(s8)} | {fmt_ratio(r / 8, ci / 8)} | {paper:.2f} |")
+            r, ci = bootstrap_ratio(b, a, rng)
+            row = f"| {label} | {state} | {len(a)} | {fmt(a)} | {fmt(b)} | {fmt_ratio(scale * r, scale * ci)} |"
+            out.append(row + (f" {paper(state):.2f} |" if paper else ""))
     return out
+
+
+def additivity_table(summary, rng):
+    return ratio_table(summary, rng, "| reading | state | M | σ_act(0) 1 × R3 | σ_act(0) 8 × R3 | E_σ(8) [95 % CI] | paper E_σ(8) |",
+                       "1xR3-{state}/active", "8xR3-{state}/active", scale=1 / 8,
+                       paper=lambda state: PAPER[("8xR3", state)]["active"] / (8 * PAPER[("1xR3", state)]["active"]))
 
 
 def criterion_table(summary, geometry, rng):
-    out = ["| reading | state | M | σ_act(0), paper's criterion | σ_act(0), tight criterion | tight / paper [95 % CI] |",
-           "|---|---|---|---|---|---|"]
-    for state in ("solid", "fluid"):
-        for reading, label in READINGS.items():
-            loose = summary.get(reading, {}).get(f"{geometry}-{state}/active", {})
-            tight = summary.get(reading, {}).get(f"tight-{geometry}-{state}/active", {})
-            idx = sorted(set(loose) & set(tight), key=int)
-            if not idx:
-                continue
-            a, b = [loose[i]["sigma0"] for i in idx], [tight[i]["sigma0"] for i in idx]
-            out.append(f"| {label} | {state} | {len(idx)} | {fmt(a)} | {fmt(b)} | {fmt_ratio(*bootstrap_ratio(b, a, rng))} |")
-    return out
+    return ratio_table(summary, rng, "| reading | state | M | σ_act(0), paper's criterion | σ_act(0), tight criterion | tight / paper [95 % CI] |",
+                       f"{geometry}-{{state}}/active", f"tight-{geometry}-{{state}}/active")
 
 
 def order_table(summary):

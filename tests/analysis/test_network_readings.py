@@ -64,6 +64,14 @@ class Report(unittest.TestCase):
         # 0.95x of the paper's, sigma ratio 100 vs 64 (1.6x): 4 of 6 (the fluid state is not measured).
         self.assertTrue(row.endswith("| 4 of the 6 measured |"), row)
 
+    def test_additivity_is_the_ratio_of_paired_means_over_eight(self):
+        s = {"loop_cut": {"1xR3-solid/active": {"0": {"sigma0": -1e-3}, "1": {"sigma0": -2e-3}, "2": {"sigma0": -9.0}},
+                          "8xR3-solid/active": {"0": {"sigma0": -8e-3}, "1": {"sigma0": -12e-3}}}}
+        row = nr.additivity_table(s, np.random.default_rng(0))[2]
+        self.assertIn("| 2 |", row)          # realisation 2 has no 8 x R3 partner
+        self.assertIn("| 0.833 [", row)      # -0.01 / (8 x -0.0015)
+        self.assertTrue(row.endswith("| 0.88 |"), row)  # the paper's 7.14e-3 / (8 x 1.01e-3)
+
     def test_intact_row(self):
         row = next(r for r in nr.intact_table(summary()) if r.startswith("| loop cut"))
         self.assertIn("| 4 ± 1 |", row)  # N_plus = 3, 5: mean 4, SE 1
