@@ -165,7 +165,8 @@ PetscErrorCode run_shear_realization(const SceneSpec &spec, int index, const std
   PetscCall(TaoGetType(relaxer.tao(), &type));
   run.solver = type;
   // Rest lengths change inside the gamma = 0 solve: line-search and trust-region solvers fail
-  // on an objective that changes under them (PLATFORM-NOTES); FIRE, bqnls and bncg cope.
+  // on an objective that changes under them (nls, bnls and lmvm fail their line search, ntr its
+  // trust region, measured on this platform); FIRE, bqnls and bncg cope.
   const std::string solver = type;
   if (scene.linkers && spec.linkers.active && solver != "fire" && solver != "bqnls" && solver != "bncg")
     throw InputError("-linker_active contracts rest lengths at every iteration of the solve, which -tao_type " + solver +
