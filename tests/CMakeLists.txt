@@ -4,7 +4,7 @@ add_executable(spherofiber-tests ${SPHEROFIBER_TEST_SOURCES} gtest_petsc_main.cp
 target_link_libraries(spherofiber-tests PRIVATE spherofiber GTest::gtest)
 target_compile_definitions(spherofiber-tests PRIVATE SPHEROFIBER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 include(GoogleTest)
-gtest_discover_tests(spherofiber-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+gtest_discover_tests(spherofiber-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS unit)
 
 # The fault-injection suite's write-failing shim (LD_PRELOAD).
 add_library(sf-fault-shim SHARED fault_shim.c)
@@ -14,14 +14,16 @@ target_link_libraries(sf-fault-shim PRIVATE ${CMAKE_DL_LIBS})
 foreach(script bad_input resume composite_resume ranks options_files fault_injection)
   add_test(NAME cli.${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}.sh)
   set_tests_properties(cli.${script} PROPERTIES TIMEOUT 900
-                       ENVIRONMENT "SPHEROFIBER_RUN=$<TARGET_FILE:spherofiber-run>;SF_FAULT_SHIM=$<TARGET_FILE:sf-fault-shim>")
+                       ENVIRONMENT "SPHEROFIBER_RUN=$<TARGET_FILE:spherofiber-run>;SF_FAULT_SHIM=$<TARGET_FILE:sf-fault-shim>" LABELS cli)
 endforeach()
 
 foreach(script spheroid jobs_quick jobs_figures)
   add_test(NAME cli.${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}.sh)
   set_tests_properties(cli.${script} PROPERTIES TIMEOUT 300
-                       ENVIRONMENT "SPHEROFIBER_RUN=$<TARGET_FILE:spherofiber-run>;SPHEROFIBER_SPHEROID=$<TARGET_FILE:spherofiber-spheroid>")
+                       ENVIRONMENT "SPHEROFIBER_RUN=$<TARGET_FILE:spherofiber-run>;SPHEROFIBER_SPHEROID=$<TARGET_FILE:spherofiber-spheroid>" LABELS cli)
 endforeach()
+# Minutes each: ctest -LE long leaves them out.
+set_tests_properties(cli.jobs_figures cli.options_files cli.composite_resume cli.jobs_quick PROPERTIES LABELS "cli;long")
 set_tests_properties(cli.jobs_figures PROPERTIES TIMEOUT 2400) # every figure job in quick mode
 # Under ctest -j the longest tests start first (COST orders them), so the rest fill the other core.
 set_tests_properties(cli.jobs_figures PROPERTIES COST 1000)
@@ -29,9 +31,11 @@ set_tests_properties(cli.options_files PROPERTIES COST 500)
 
 # No header of lib/ is included from a layer below it.
 add_test(NAME layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py)
+set_tests_properties(layers PROPERTIES LABELS unit)
 
 # The analysis functions of the figure jobs, on synthetic data with known answers.
 add_test(NAME analysis.fits COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_fits.py)
 add_test(NAME analysis.fiber_fields COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_fiber_fields.py)
 add_test(NAME analysis.spanning_fibers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_spanning_fibers.py)
 add_test(NAME analysis.network_readings COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_network_readings.py)
+set_tests_properties(analysis.fits analysis.fiber_fields analysis.spanning_fibers analysis.network_readings PROPERTIES LABELS unit)

@@ -20,6 +20,7 @@
 #include "solve/fire.hpp"
 #include "solve/relaxer.hpp"
 #include "tissue/reconnection_edit.hpp"
+#include "term_checks.hpp"
 
 namespace {
 
@@ -219,42 +220,12 @@ TEST(Composite, InitialLinkersObeyTheAssignmentRules)
   EXPECT_NEAR(s.linkers->energy(s.fibers.network.box, m.x), 0.0, 1e-14) << "new linkers are force free";
 }
 
-// ||H v - (g(x + h v) - g(x - h v)) / 2h|| / ||H v|| for a random direction v over the DOFs.
+// Central differences along a random direction: the error falls as h^2 (1.6e-4, 1.6e-6, 1.6e-8
+// for h = 1e-5, 1e-6, 1e-7: the short reconnection-scale edges have large third derivatives); a
+// wrong block would leave an O(1e-2) error.
 PetscErrorCode directional_hessian_error(Energy &energy, Mat H, double *error)
 {
-  Vec x, v, xp, gp, gm, hv;
-  PetscReal f;
-  PetscFunctionBeginUser;
-  PetscCall(energy.create_vector(&x));
-  for (Vec *w : {&v, &xp, &gp, &gm, &hv}) PetscCall(VecDuplicate(x, w));
-  PetscCall(energy.gather(x));
-  PetscInt n;
-  PetscScalar *a;
-  PetscCall(VecGetLocalSize(v, &n));
-  PetscCall(VecGetArray(v, &a));
-  Rng rng(11, 2);
-  for (PetscInt i = 0; i < n; ++i) a[i] = rng.uniform(-1, 1);
-  PetscCall(VecRestoreArray(v, &a));
-  PetscCall(energy.hessian(x, H));
-  PetscCall(MatMult(H, v, hv));
-  // Central differences: the error falls as h^2 (1.6e-4, 1.6e-6, 1.6e-8 for h = 1e-5, 1e-6,
-  // 1e-7: the short reconnection-scale edges have large third derivatives); a wrong block
-  // would leave an O(1e-2) error.
-  const double h = 1e-7;
-  PetscCall(VecWAXPY(xp, h, v, x));
-  PetscCall(energy.objective_gradient(xp, &f, gp));
-  PetscCall(VecWAXPY(xp, -h, v, x));
-  PetscCall(energy.objective_gradient(xp, &f, gm));
-  PetscCall(VecAXPY(gp, -1.0, gm));
-  PetscCall(VecScale(gp, 0.5 / h));
-  PetscReal norm_hv, norm_diff;
-  PetscCall(VecNorm(hv, NORM_2, &norm_hv));
-  PetscCall(VecAXPY(gp, -1.0, hv));
-  PetscCall(VecNorm(gp, NORM_2, &norm_diff));
-  *error = norm_diff / norm_hv;
-  PetscCall(energy.scatter(x));
-  for (Vec *w : {&x, &v, &xp, &gp, &gm, &hv}) PetscCall(VecDestroy(w));
-  PetscFunctionReturn(0);
+  return test::directional_hessian_error(energy, H, 1e-7, error);
 }
 
 TEST(Composite, HessianMatchesFiniteDifferencesAlsoAfterTheLinkersChange)

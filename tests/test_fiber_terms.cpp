@@ -20,35 +20,16 @@
 #include "network/fcc_builder.hpp"
 #include "observe/fiber_observables.hpp"
 #include "scene/fiber_scene.hpp"
+#include "term_checks.hpp"
 
 namespace {
 
 using namespace sf;
+using test::check_hessian;
+using test::energy_gradient_error;
+using test::HessianCheck;
 
 const double kL0 = 2.0 * std::numbers::sqrt2; // fiber rest length 2 sqrt 2
-
-// Entries of a sequential Vec.
-PetscErrorCode copy_out(Vec v, std::vector<double> &out)
-{
-  const PetscScalar *a;
-  PetscInt n;
-  PetscFunctionBeginUser;
-  PetscCall(VecGetSize(v, &n));
-  PetscCall(VecGetArrayRead(v, &a));
-  out.assign(a, a + n);
-  PetscCall(VecRestoreArrayRead(v, &a));
-  PetscFunctionReturn(0);
-}
-
-// Sets one entry of X (a finite-difference displacement).
-PetscErrorCode set_entry(Vec X, PetscInt i, double value)
-{
-  PetscFunctionBeginUser;
-  PetscCall(VecSetValue(X, i, value, INSERT_VALUES));
-  PetscCall(VecAssemblyBegin(X));
-  PetscCall(VecAssemblyEnd(X));
-  PetscFunctionReturn(0);
-}
 
 // Every coordinate of every node (fixed ones included) displaced uniformly in [-amp, amp].
 std::vector<double> perturbed_positions(const FiberNetwork &net, double amp, std::uint64_t seed)
@@ -76,162 +57,11 @@ std::unique_ptr<Energy> make_energy(const FiberNetwork &net, const std::vector<d
   return std::make_unique<Energy>(net.box, std::move(terms), make_dof_layout(net.fixed, used), x);
 }
 
-// Central-difference gradient of a Term over every node coordinate (fixed nodes included),
-// returned as ||g_fd - g|| / ||g||. Also checks that energy_gradient adds to g (pre-filled
-// with ones) and returns the same energy as energy().
-double term_gradient_error(const Term &t, const Box &box, std::vector<double> x, double h)
-{
-  const std::size_t n = x.size();
-  std::vector<double> g(n, 1.0);
-  const double e = t.energy_gradient(box, x.data(), g.data());
-  EXPECT_NEAR(e, t.energy(box, x.data()), 1e-14 * std::fabs(e)) << t.name();
-  for (double &v : g) v -= 1.0; // energy_gradient accumulates into g
-  double num = 0, den = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double xi = x[i];
-    x[i] = xi + h;
-    const double ep = t.energy(box, x.data());
-    const double step_p = x[i];
-    x[i] = xi - h;
-    const double em = t.energy(box, x.data());
-    const double step_m = x[i];
-    x[i] = xi;
-    const double fd = (ep - em) / (step_p - step_m);
-    num += (fd - g[i]) * (fd - g[i]);
-    den += g[i] * g[i];
-  }
-  EXPECT_GT(den, 0.0) << t.name() << ": zero gradient makes the check vacuous";
-  return std::sqrt(num / den);
-}
-
 double vec_norm(const std::vector<double> &v)
 {
   double s = 0;
   for (double a : v) s += a * a;
   return std::sqrt(s);
-}
-
-// Central-difference check of Energy::objective_gradient over the free DOFs at node-indexed
-// positions x: *rel = ||g_fd - g|| / ||g||.
-PetscErrorCode energy_gradient_error(Energy &energy, const std::vector<double> &x, double h, double *rel)
-{
-  Vec X, G;
-  PetscReal f, fp, fm;
-  PetscFunctionBeginUser;
-  energy.positions() = x;
-  PetscCall(energy.create_vector(&X));
-  PetscCall(VecDuplicate(X, &G));
-  PetscCall(energy.gather(X));
-  PetscCall(energy.objective_gradient(X, &f, G));
-  PetscInt n;
-  PetscCall(VecGetSize(X, &n));
-  std::vector<double> g, x0;
-  PetscCall(copy_out(G, g));
-  PetscCall(copy_out(X, x0));
-  double num = 0, den = 0;
-  for (PetscInt i = 0; i < n; ++i) {
-    const double xp = x0[i] + h, xm = x0[i] - h;
-    PetscCall(set_entry(X, i, xp));
-    PetscCall(energy.objective(X, &fp));
-    PetscCall(set_entry(X, i, xm));
-    PetscCall(energy.objective(X, &fm));
-    PetscCall(set_entry(X, i, x0[i]));
-    const double fd = (fp - fm) / (xp - xm);
-    num += (fd - g[i]) * (fd - g[i]);
-    den += g[i] * g[i];
-  }
-  PetscCheck(den > 0, PETSC_COMM_SELF, PETSC_ERR_PLIB, "zero gradient: the check would be vacuous");
-  *rel = std::sqrt(num / den);
-  PetscCall(energy.scatter(X));
-  PetscCall(VecDestroy(&X));
-  PetscCall(VecDestroy(&G));
-  PetscFunctionReturn(0);
-}
-
-struct HessianCheck {
-  PetscErrorCode hessian_rc = 0; // return code of Energy::hessian (assembly)
-  double rel_fd = -1;            // ||H - H_fd||_F / ||H||_F
-  double asym = -1;              // max |H_ij - H_ji| / max |H_ij|
-  double mallocs = -1, nz_unneeded = -1, nz_used = -1;
-  PetscInt n = 0;
-};
-
-// Assembles the Hessian into H at node-indexed positions x and compares every column with
-// central differences of the analytic gradient.
-PetscErrorCode check_hessian(Energy &energy, Mat H, const std::vector<double> &x, double h, HessianCheck *out)
-{
-  Vec X, Gp, Gm;
-  PetscReal f;
-  PetscFunctionBeginUser;
-  energy.positions() = x;
-  PetscCall(energy.create_vector(&X));
-  PetscCall(VecDuplicate(X, &Gp));
-  PetscCall(VecDuplicate(X, &Gm));
-  PetscCall(energy.gather(X));
-  // Assembly errors (a block outside the preallocated pattern) are reported, not raised.
-  PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, nullptr));
-  out->hessian_rc = energy.hessian(X, H);
-  PetscCall(PetscPopErrorHandler());
-  if (out->hessian_rc) PetscFunctionReturn(0);
-
-  MatInfo info;
-  PetscCall(MatGetInfo(H, MAT_LOCAL, &info));
-  out->mallocs = info.mallocs;
-  out->nz_unneeded = info.nz_unneeded;
-  out->nz_used = info.nz_used;
-
-  Mat D;
-  PetscCall(MatConvert(H, MATSEQDENSE, MAT_INITIAL_MATRIX, &D));
-  PetscInt n, lda;
-  PetscCall(MatGetSize(D, &n, nullptr));
-  PetscCall(MatDenseGetLDA(D, &lda));
-  out->n = n;
-  std::vector<double> dense(n * n); // row-major
-  {
-    const PetscScalar *a;
-    PetscCall(MatDenseGetArrayRead(D, &a));
-    for (PetscInt j = 0; j < n; ++j)
-      for (PetscInt i = 0; i < n; ++i) dense[i * n + j] = a[j * lda + i];
-    PetscCall(MatDenseRestoreArrayRead(D, &a));
-  }
-  PetscCall(MatDestroy(&D));
-
-  double amax = 0, asym = 0;
-  for (PetscInt i = 0; i < n; ++i)
-    for (PetscInt j = 0; j < n; ++j) {
-      amax = std::max(amax, std::fabs(dense[i * n + j]));
-      asym = std::max(asym, std::fabs(dense[i * n + j] - dense[j * n + i]));
-    }
-  out->asym = asym / amax;
-
-  std::vector<double> x0;
-  PetscCall(copy_out(X, x0));
-  double num = 0, den = 0;
-  for (PetscInt j = 0; j < n; ++j) {
-    const double xp = x0[j] + h, xm = x0[j] - h;
-    PetscCall(set_entry(X, j, xp));
-    PetscCall(energy.objective_gradient(X, &f, Gp));
-    PetscCall(set_entry(X, j, xm));
-    PetscCall(energy.objective_gradient(X, &f, Gm));
-    PetscCall(set_entry(X, j, x0[j]));
-    const PetscScalar *gp, *gm;
-    PetscCall(VecGetArrayRead(Gp, &gp));
-    PetscCall(VecGetArrayRead(Gm, &gm));
-    for (PetscInt i = 0; i < n; ++i) {
-      const double fd = (gp[i] - gm[i]) / (xp - xm);
-      const double hij = dense[i * n + j];
-      num += (fd - hij) * (fd - hij);
-      den += hij * hij;
-    }
-    PetscCall(VecRestoreArrayRead(Gp, &gp));
-    PetscCall(VecRestoreArrayRead(Gm, &gm));
-  }
-  out->rel_fd = std::sqrt(num / den);
-  PetscCall(energy.scatter(X));
-  PetscCall(VecDestroy(&X));
-  PetscCall(VecDestroy(&Gp));
-  PetscCall(VecDestroy(&Gm));
-  PetscFunctionReturn(0);
 }
 
 // Number of bonds whose raw (unwrapped) coordinate difference exceeds L/2 in x or in y.
@@ -261,8 +91,8 @@ TEST(FiberTerms, GradientsMatchFiniteDifferencesAcrossPeriodicBoundary)
   const SpringTerm stretch("FiberStretch", TermGroup::Fiber, net.bonds, 10.0,
                            std::vector<double>(net.bonds.size(), net.rest_length));
   const BendTerm bend(net.triplets, 1.0);
-  EXPECT_LT(term_gradient_error(stretch, net.box, x, h), 1e-6);
-  EXPECT_LT(term_gradient_error(bend, net.box, x, h), 1e-6);
+  EXPECT_LT(test::gradient_error(stretch, net.box, x, h), 1e-6);
+  EXPECT_LT(test::gradient_error(bend, net.box, x, h), 1e-6);
 
   // Combined: ks and kb chosen so that both terms contribute gradients of the same order (with
   // the paper's kb/ks = 1e-4 the bending part would be invisible in the combined check).
