@@ -8,13 +8,6 @@
 
 namespace sf {
 
-FiberConstruction parse_fiber_construction(const std::string &name)
-{
-  for (FiberConstruction c : {FiberConstruction::Literal, FiberConstruction::CutEveryFiber, FiberConstruction::LoopCut})
-    if (name == construction_name(c)) return c;
-  throw InputError("-network_construction " + name + " is not one of literal, cut_every_fiber, loop_cut");
-}
-
 const char *construction_name(FiberConstruction c)
 {
   switch (c) {

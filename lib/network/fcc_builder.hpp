@@ -21,7 +21,7 @@ enum class FiberConstruction {
   // the z boundary are dropped for the slab.
   LoopCut,
 };
-FiberConstruction parse_fiber_construction(const std::string &name);
+// The option value naming a construction (-network_construction).
 const char *construction_name(FiberConstruction c);
 
 struct FccParams {
