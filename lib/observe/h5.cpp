@@ -25,14 +25,6 @@ struct Handle {
 };
 } // namespace
 
-File File::create(const std::string &path)
-{
-  quiet();
-  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (id < 0) throw std::runtime_error("cannot create HDF5 file " + path);
-  return File(id, path);
-}
-
 File File::create_in_memory(const std::string &name)
 {
   quiet();

@@ -13,7 +13,6 @@ namespace sf::h5 {
 
 class File {
 public:
-  static File create(const std::string &path); // truncates
   // A file built in memory (HDF5's core driver, no backing store): image() returns its bytes,
   // so that the caller does every disk write itself and sees every error.
   static File create_in_memory(const std::string &name);
