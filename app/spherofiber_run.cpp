@@ -74,8 +74,9 @@ static PetscErrorCode run()
   // A realisation that fails at run time (a non-finite energy, a solver or file error) is
   // reported and the rank goes on with its other realisations; the program then exits non-zero
   // naming the failures. Bad input stops everything, before anything is written.
-  // Every output this rank will write or resume is checked before any work starts.
-  for (int index = spec.first_realization + rank; index < spec.first_realization + spec.realizations; index += size)
+  // Every output of the run is checked on every rank before any work starts, so that a bad one
+  // stops all ranks alike.
+  for (int index = spec.first_realization; index < spec.first_realization + spec.realizations; ++index)
     sf::check_realization_output(spec, index);
 
   bool checked = false;

@@ -4,6 +4,7 @@
  *   SF_FAULT_ERRNO=NAME      the error: ENOSPC (default), EIO or EDQUOT
  *   SF_FAULT_FSYNC=1         fsync of such files fails (with SF_FAULT_ERRNO)
  *   SF_FAULT_RENAME=1        renaming such a file fails with EACCES
+ *   SF_FAULT_MATCH=TEXT      only the temporaries whose path contains TEXT are failed
  * Everything else passes through to the C library. */
 #define _GNU_SOURCE
 #include <dlfcn.h>
@@ -21,7 +22,8 @@ static long long spent;
 static int ends_with_tmp(const char *path)
 {
   const size_t n = strlen(path);
-  return n >= 4 && strcmp(path + n - 4, ".tmp") == 0;
+  const char *match = getenv("SF_FAULT_MATCH");
+  return n >= 4 && strcmp(path + n - 4, ".tmp") == 0 && (!match || strstr(path, match));
 }
 
 static int fault_errno(void)
