@@ -5,7 +5,8 @@
 #   1xR4.77    the solid- and fluid-like 1 x R4.77 composites, voided, passive and active paired
 #              by realisation (jobs/composite.sh), M realisations to gamma = 0.015;
 #   tight      the same active states at gamma = 0 under a tight stage criterion (|dE_FB| < 1e-8
-#              or 1e-6 relative), from the passive runs' pretreated states, M_EXTRA realisations;
+#              or 1e-6 relative, at most 2e5 FIRE iterations: the contraction creeps on far past
+#              the paper's stop), from the passive runs' pretreated states, M_EXTRA realisations;
 #   additivity 1 x R3 and 8 x R3 composites at gamma = 0 (sigma(0) for E_sigma(8)), M_EXTRA.
 # Spheroids are cut from a relaxed bulk tissue (options/spheroid-from-bulk.opts), as the paper does.
 # Then the summary docs/reports/network-readings.json and the report docs/reports/network-readings.md
@@ -45,7 +46,7 @@ tight_active() { # realisation index; NET, OUT, STATE from the environment
   # shellcheck disable=SC2086 # $NET is a list of options
   mpiexec -n 1 "$SPHEROFIBER_RUN" -options_file options/composite.opts -options_file options/cavities-1xR4.77.opts $NET \
     -options_file "options/spheroid-$STATE.opts" -options_file options/linkers-active.opts -options_file options/spheroid-from-bulk.opts \
-    -first_realization "$1" -realizations 1 -shear_gamma_max 0 -relax_energy_atol 1e-8 -relax_energy_rtol 1e-6 \
+    -first_realization "$1" -realizations 1 -shear_gamma_max 0 -relax_energy_atol 1e-8 -relax_energy_rtol 1e-6 -stage_max_iterations 200000 \
     -pretreated_from "$(output_of "$OUT/1xR4.77-$STATE/passive" "$1")" -output "$(output_of "$OUT/tight-1xR4.77-$STATE/active" "$1")" \
     -scene_name "tight-active-1xR4.77-$STATE" >>"$OUT/tight.log" 2>&1
 }
