@@ -51,8 +51,9 @@ def summarise_run(path):
             return None
         net, steps = f["network"].attrs, f["steps"]
         gamma = steps["gamma"][()]
-        g = apparent_modulus(gamma, steps["E_FB"][()], float(net["V_norm"]))
-        row = {"seed": int(f.attrs["seed"]), "sigma0": float(steps["sigma"][0]), "G01": value_at(gamma, g, 0.01),
+        # G needs at least two strains (a gamma = 0 run has none).
+        g = apparent_modulus(gamma, steps["E_FB"][()], float(net["V_norm"])) if len(gamma) > 1 else None
+        row = {"seed": int(f.attrs["seed"]), "sigma0": float(steps["sigma"][0]), "G01": value_at(gamma, g, 0.01) if g is not None else None,
                "z": float(net["z"]), "N_b": int(net["N_b"]), "p": option(f, "network_p", 0.91)}
         for name in ("N_plus", "N_minus", "loops_cut", "retained_fraction"):
             if name in net:
