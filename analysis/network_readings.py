@@ -225,8 +225,8 @@ def scorecard(summary):
     def within(ours, paper):  # None: not measured in this reading
         return None if ours is None else 1 / 1.5 <= ours / paper <= 1.5
 
-    out = ["| reading | p = 0.91 | z ≃ 3.6 (bulk) | intact G(0.01) ≈ 0.05 | σ_pass solid, fluid | σ_act solid, fluid | "
-           "σ_act / σ_pass solid, fluid | reproduced |", "|---|---|---|---|---|---|---|---|"]
+    out = ["| reading | M intact; composites solid, fluid | p = 0.91 | z ≃ 3.6 (bulk) | intact G(0.01) ≈ 0.05 | σ_pass solid, fluid | "
+           "σ_act solid, fluid | σ_act / σ_pass solid, fluid | reproduced |", "|---|---|---|---|---|---|---|---|---|"]
     for reading, label in READINGS.items():
         entry = summary.get(reading, {})
         intact = list(entry.get("intact", {}).values())
@@ -235,7 +235,9 @@ def scorecard(summary):
         mean = lambda rows, k: float(np.mean([r[k] for r in rows])) if rows else None
         checks = [abs(intact[0]["p"] - PAPER_P) < 1e-9, abs(mean(intact, "z_bulk") - PAPER_Z) < 0.05,
                   within(mean(intact, "G01"), PAPER_INTACT_G)]
-        cells = [f"{intact[0]['p']:g}", f"{mean(intact, 'z_bulk'):.2f}", f"{mean(intact, 'G01'):.3g}"]
+        sizes = [len(paired({c: entry.get(f"1xR4.77-{state}/{c}", {}) for c in ("passive", "active")}, ["passive", "active"]))
+                 for state in ("solid", "fluid")]
+        cells = [f"{len(intact)}; {sizes[0]}, {sizes[1]}", f"{intact[0]['p']:g}", f"{mean(intact, 'z_bulk'):.2f}", f"{mean(intact, 'G01'):.3g}"]
         for kind in ("passive", "active", "ratio"):
             parts = []
             for state in ("solid", "fluid"):
