@@ -65,10 +65,11 @@ def summarise_run(path):
         bonds, fixed = f["network/bonds"][()], f["network/fixed"][()].astype(bool)
         degree = np.bincount(bonds.ravel(), minlength=len(fixed))
         row["z_bulk"] = float(degree[~fixed].mean())
-    # The prestress budget of the gamma = 0 state: the free-node part is the dipole of the
-    # linker and bending forces that the matrix carries; sigma / that part is its amplification.
-    _, parts = budget(path, "reference")
+    # The prestress budget of the gamma = 0 state and the linkers' dipole on the matrix
+    # (sigma V_norm / D_L: how strongly the matrix amplifies the linkers' load).
+    _, parts, dipole = budget(path, "reference")
     row["budget"] = dict(zip(("free", "fixed", "periodic"), (float(v) for v in parts.values())))
+    row["budget"]["linker_dipole"] = dipole
     return row
 
 
@@ -153,18 +154,24 @@ def composite_table(summary, geometry, rng):
 
 
 def budget_table(summary, geometry):
-    out = ["| reading | state | linkers | M | σ(0) | free nodes (linker + bending dipole) | fixed layers | periodic x/y bonds | "
-           "σ / free-node part |", "|---|---|---|---|---|---|---|---|---|"]
+    out = ["| reading | state | linkers | γ = 0 criterion | M | σ(0) | free nodes (linker + bending dipole) | fixed layers | "
+           "periodic x/y bonds | linker dipole D_L / V_norm | σ V_norm / D_L |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    conditions = (("passive", "paper's", "{g}-{s}/passive"), ("active", "paper's", "{g}-{s}/active"),
+                  ("active", "tight", "tight-{g}-{s}/active"))
     for state in ("solid", "fluid"):
         for reading, label in READINGS.items():
-            for cond in ("passive", "active"):
-                rows = list(summary.get(reading, {}).get(f"{geometry}-{state}/{cond}", {}).values())
+            for linkers, criterion, key in conditions:
+                rows = list(summary.get(reading, {}).get(key.format(g=geometry, s=state), {}).values())
                 if not rows:
                     continue
-                part = lambda k: [r["budget"][k] for r in rows]
-                amp = [r["sigma0"] / r["budget"]["free"] for r in rows if r["budget"]["free"] != 0]
-                out.append(f"| {label} | {state} | {cond} | {len(rows)} | {fmt([r['sigma0'] for r in rows])} | {fmt(part('free'))} | "
-                           f"{fmt(part('fixed'))} | {fmt(part('periodic'))} | {fmt(amp)} |")
+                part = lambda k: [r["budget"].get(k) for r in rows]
+                dipoles = [d for d in part("linker_dipole") if d]
+                amp = [r["sigma0"] / r["budget"]["linker_dipole"] for r in rows if r["budget"].get("linker_dipole")]
+                m, se = mean_se(dipoles) if len(dipoles) > 1 else (0, 0)
+                amp_text = "not resolved (D_L within 2 SE of 0)" if abs(m) < 2 * se else fmt(amp)
+                out.append(f"| {label} | {state} | {linkers} | {criterion} | {len(rows)} | {fmt([r['sigma0'] for r in rows])} | "
+                           f"{fmt(part('free'))} | {fmt(part('fixed'))} | {fmt(part('periodic'))} | {fmt(part('linker_dipole'))} | "
+                           f"{amp_text} |")
     return out
 
 
@@ -268,7 +275,8 @@ def report(summary):
          intact_table(summary)),
         ("1 × R4.77, paired realisations (the voided, passive and active runs of one index share the network); "
          "σ at γ = 0, G at γ = 0.01", composite_table(summary, "1xR4.77", rng)),
-        ("Prestress budget of the γ = 0 state, 1 × R4.77 (analysis/prestress_budget.py; the parts add up to σ)",
+        ("Prestress budget of the γ = 0 state, 1 × R4.77 (analysis/prestress_budget.py; the parts add up to σ; D_L the trace of "
+         "the linkers' force dipole on the fiber nodes, so σ V_norm / D_L = −1 for a network without walls or periodic bonds)",
          budget_table(summary, "1xR4.77")),
         ("Additivity: eight R = 3 spheroids against one (E_σ(8) = σ(8) / (8 σ(1)), paired by realisation)",
          additivity_table(summary, rng)),
