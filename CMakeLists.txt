@@ -31,6 +31,9 @@ set(CGAL_SOURCES ${CMAKE_SOURCE_DIR}/lib/tissue/voronoi_tissue.cpp)
 list(REMOVE_ITEM SPHEROFIBER_SOURCES ${CGAL_SOURCES})
 add_library(spherofiber_cgal OBJECT ${CGAL_SOURCES})
 add_library(spherofiber STATIC ${SPHEROFIBER_SOURCES})
+# The vectorised element kernels: without trapping math the minimum-image selects if-convert
+# (values are unchanged; see lib/energy/fiber_kernels.cpp).
+set_source_files_properties(${CMAKE_SOURCE_DIR}/lib/energy/fiber_kernels.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fopenmp-simd")
 foreach(target spherofiber spherofiber_cgal)
   target_include_directories(${target} PUBLIC ${CMAKE_SOURCE_DIR}/lib ${METIS_INCLUDE_DIR}
                                               ${MPI_CXX_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
@@ -42,7 +45,7 @@ target_link_libraries(spherofiber_cgal PRIVATE CGAL::CGAL)
 target_link_libraries(spherofiber PRIVATE spherofiber_cgal)
 # The batched fan-area kernel vectorises only when floating-point operations may be executed
 # speculatively; no trap is enabled anywhere, and the values are unchanged.
-set_source_files_properties(${CMAKE_SOURCE_DIR}/lib/tissue/fan_area_batch.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+set_source_files_properties(${CMAKE_SOURCE_DIR}/lib/tissue/fan_area_batch.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fopenmp-simd")
 
 add_subdirectory(app)
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/kernel_isa.hpp"
 #include "core/rng.hpp"
 #include "network/ordering.hpp"
 #include "protocol/shear_run.hpp"
@@ -126,7 +127,8 @@ int main(int argc, char **argv)
   sf::SceneSpec spec;
   PetscCall(sf::parse_scene_spec(PETSC_COMM_SELF, &spec));
   sf::validate_scene_spec(spec);
-  PetscCall(PetscPrintf(PETSC_COMM_SELF, "spherofiber benchmark: intact network L = %g, p = %g\n", spec.network.L, spec.network.p));
+  PetscCall(PetscPrintf(PETSC_COMM_SELF, "spherofiber benchmark: intact network L = %g, p = %g, %s kernels\n", spec.network.L, spec.network.p,
+                        sf::kernel_isa_name(sf::kernel_isa())));
   for (const char *ordering : {"natural", "nd", "random"}) {
     spec.network.ordering = ordering;
     PetscCall(time_kernels(spec, evaluations));

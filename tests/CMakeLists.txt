@@ -6,6 +6,10 @@ target_compile_definitions(spherofiber-tests PRIVATE SPHEROFIBER_SOURCE_DIR="${C
 include(GoogleTest)
 gtest_discover_tests(spherofiber-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS unit)
 
+# The element kernels and every term again on the portable (non-AVX2) path.
+add_test(NAME unit.portable_kernels COMMAND spherofiber-tests --gtest_filter=FiberKernels.*:FiberTerms.*:Terms/EveryTerm.*)
+set_tests_properties(unit.portable_kernels PROPERTIES ENVIRONMENT SPHEROFIBER_KERNELS=portable LABELS unit)
+
 # The fault-injection suite's write-failing shim (LD_PRELOAD).
 add_library(sf-fault-shim SHARED fault_shim.c)
 target_link_libraries(sf-fault-shim PRIVATE ${CMAKE_DL_LIBS})

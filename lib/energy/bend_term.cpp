@@ -6,7 +6,8 @@
 
 namespace sf {
 
-BendTerm::BendTerm(std::vector<std::array<int, 3>> triplets, double stiffness) : triplets_(std::move(triplets)), k_(stiffness)
+BendTerm::BendTerm(std::vector<std::array<int, 3>> triplets, double stiffness)
+  : triplets_(std::move(triplets)), k_(stiffness), table_(triplets_, {0, 2, 1}), scratch_(triplets_.size())
 {
   if (!(stiffness >= 0)) throw InputError("FiberBend: bending stiffness " + std::to_string(stiffness) + " is negative");
 }
@@ -40,28 +41,11 @@ double BendTerm::energy(const Box &box, const double *x) const
   return 0.5 * k_ * e;
 }
 
-double BendTerm::energy_gradient(const Box &box_ref, const double *__restrict x, double *__restrict g) const
+double BendTerm::energy_gradient(const Box &box, const double *x, double *g) const
 {
-  const Box box = box_ref; // local copies stay in registers (g aliases nothing)
-  const double k = k_;
-  double e = 0;
-  for (const auto &t : triplets_) {
-    const Vec3 xj = load(x, t[1]);
-    const Vec3 a = box.delta(xj, load(x, t[0])), b = box.delta(xj, load(x, t[2]));
-    const double aa = dot(a, a), bb = dot(b, b), ab = dot(a, b);
-    // One square root and one division per triplet: inv = 1/(|a||b|), 1/|a|^2 = |b|^2 inv^2.
-    const double inv = 1.0 / std::sqrt(aa * bb);
-    const double s = 1.0 + ab * inv;
-    e += s * s;
-    // dc/da = inv b - (ab/aa) inv a, dc/db = inv a - (ab/bb) inv b
-    const double q = k * s * inv, inv2 = inv * inv;
-    const Vec3 ga = q * (b - (ab * bb * inv2) * a);
-    const Vec3 gb = q * (a - (ab * aa * inv2) * b);
-    add_to(g, t[0], ga);
-    add_to(g, t[2], gb);
-    add_to(g, t[1], -(ga + gb));
-  }
-  return 0.5 * k * e;
+  const double e = bend_pass(box, x, table_, k_, scratch_); // energy/fiber_kernels.hpp
+  add_contributions(table_, scratch_, g);
+  return 0.5 * k_ * e;
 }
 
 void BendTerm::coupled_nodes(std::vector<std::array<int, 2>> &pairs) const

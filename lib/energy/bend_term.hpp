@@ -1,6 +1,7 @@
 #pragma once
 // Fiber angular term (kb/2) [1 + cos(theta_ijk)]^2 over consecutive bonds of one fiber;
 // theta = pi for a straight fiber, so the term is quartic, not harmonic, near straightness.
+#include "energy/fiber_kernels.hpp"
 #include "energy/term.hpp"
 
 namespace sf {
@@ -19,6 +20,8 @@ public:
 private:
   std::vector<std::array<int, 3>> triplets_;
   double k_;
+  ElementTable<3> table_;             // roles in the order i, k, j (as the scalar loop added them)
+  mutable ElementScratch<3> scratch_;    // of energy_gradient
 };
 
 } // namespace sf

@@ -8,7 +8,8 @@ namespace sf {
 
 SpringTerm::SpringTerm(std::string name, TermGroup group, std::vector<std::array<int, 2>> pairs, double stiffness,
                        std::vector<double> rest_lengths)
-  : name_(std::move(name)), group_(group), pairs_(std::move(pairs)), k_(stiffness), rest_(std::move(rest_lengths))
+  : name_(std::move(name)), group_(group), pairs_(std::move(pairs)), k_(stiffness), rest_(std::move(rest_lengths)),
+    table_(pairs_, {1, 0}), scratch_(pairs_.size())
 {
   if (!(stiffness >= 0)) throw InputError(name_ + ": spring stiffness " + std::to_string(stiffness) + " is negative");
   if (rest_.size() != pairs_.size()) throw InputError(name_ + ": one rest length per spring is required");
@@ -24,26 +25,11 @@ double SpringTerm::energy(const Box &box, const double *x) const
   return 0.5 * k_ * e;
 }
 
-double SpringTerm::energy_gradient(const Box &box_ref, const double *__restrict x, double *__restrict g) const
+double SpringTerm::energy_gradient(const Box &box, const double *x, double *g) const
 {
-  // Local copies: g may alias nothing, so the loop keeps these in registers.
-  const Box box = box_ref;
-  const double k = k_;
-  const double *rest = rest_.data();
-  const std::array<int, 2> *pairs = pairs_.data();
-  const std::size_t n = pairs_.size();
-  double e = 0;
-  for (std::size_t b = 0; b < n; ++b) {
-    const int i = pairs[b][0], j = pairs[b][1];
-    const Vec3 d = box.delta(load(x, i), load(x, j));
-    const double l = std::sqrt(dot(d, d));
-    const double s = l - rest[b];
-    e += s * s;
-    const Vec3 f = (k * s / l) * d; // dE/dx_j
-    add_to(g, j, f);
-    add_to(g, i, -f);
-  }
-  return 0.5 * k * e;
+  const double e = spring_pass(box, x, table_, rest_.data(), k_, scratch_); // energy/fiber_kernels.hpp
+  add_contributions(table_, scratch_, g);
+  return 0.5 * k_ * e;
 }
 
 void SpringTerm::coupled_nodes(std::vector<std::array<int, 2>> &pairs) const

@@ -2,6 +2,7 @@
 // Harmonic springs (k/2)(l - l0)^2 between node pairs: fiber stretching, inclusion bonds.
 #include <string>
 
+#include "energy/fiber_kernels.hpp"
 #include "energy/term.hpp"
 
 namespace sf {
@@ -44,6 +45,8 @@ private:
   std::vector<std::array<int, 2>> pairs_;
   double k_;
   std::vector<double> rest_;
+  ElementTable<2> table_;             // roles in the order j, i (as the scalar loop added them)
+  mutable ElementScratch<2> scratch_; // of energy_gradient
 };
 
 } // namespace sf

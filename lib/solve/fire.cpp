@@ -75,18 +75,19 @@ PetscErrorCode LocalPower(Vec g, Vec v, PetscInt block, PetscReal *uphill, Petsc
 {
   const PetscScalar *ga, *va;
   PetscInt n;
-  PetscReal local[2] = {0.0, 0.0};
+  PetscReal uphill_count = 0.0, node_count = 0.0; // not address-taken: they stay in registers
 
   PetscFunctionBegin;
   PetscCall(VecGetLocalSize(v, &n));
   PetscCall(VecGetArrayRead(g, &ga));
   PetscCall(VecGetArrayRead(v, &va));
   for (PetscInt i = 0; i < n; i += block) {
-    local[1] += 1.0;
-    if (NodeUphill(ga, va, i, block)) local[0] += 1.0;
+    node_count += 1.0;
+    if (NodeUphill(ga, va, i, block)) uphill_count += 1.0;
   }
   PetscCall(VecRestoreArrayRead(v, &va));
   PetscCall(VecRestoreArrayRead(g, &ga));
+  PetscReal local[2] = {uphill_count, node_count};
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, local, 2, MPIU_REAL, MPIU_SUM, PetscObjectComm((PetscObject)v)));
   *uphill = local[0];
   *nodes = local[1];
@@ -120,7 +121,8 @@ PetscErrorCode VelocityPass(Vec g, Vec v, Vec dx, PetscReal dt, PetscBool uphill
   PetscCall(VecRestoreArrayWrite(dx, &da));
   PetscCall(VecRestoreArray(v, &va));
   PetscCall(VecRestoreArrayRead(g, &ga));
-  PetscCallMPI(MPI_Allreduce(&sum, vnorm, 1, MPIU_REAL, MPIU_SUM, PetscObjectComm((PetscObject)v)));
+  const PetscReal local_sum = sum; // MPI takes the copy's address, so `sum` stays in a register in the loop
+  PetscCallMPI(MPI_Allreduce(&local_sum, vnorm, 1, MPIU_REAL, MPIU_SUM, PetscObjectComm((PetscObject)v)));
   *vnorm = PetscSqrtReal(*vnorm);
   PetscFunctionReturn(0);
 }
@@ -151,8 +153,8 @@ PetscErrorCode MixingPass(Vec g, Vec v, Vec dx, PetscReal dt, PetscReal alpha, P
   PetscCall(VecRestoreArray(dx, &da));
   PetscCall(VecRestoreArray(v, &va));
   PetscCall(VecRestoreArrayRead(g, &ga));
-  local = PetscSqrtReal(local);
-  PetscCallMPI(MPI_Allreduce(&local, max, 1, MPIU_REAL, MPIU_MAX, PetscObjectComm((PetscObject)v)));
+  const PetscReal local_max = PetscSqrtReal(local); // as in VelocityPass: `local` stays in a register
+  PetscCallMPI(MPI_Allreduce(&local_max, max, 1, MPIU_REAL, MPIU_MAX, PetscObjectComm((PetscObject)v)));
   PetscFunctionReturn(0);
 }
 

@@ -1,0 +1,178 @@
+// Compiled with -fno-trapping-math and -fopenmp-simd (CMakeLists.txt): the minimum-image
+// selects if-convert and the element loops vectorise; values are unchanged by either flag.
+#include "energy/fiber_kernels.hpp"
+
+#include <cmath>
+
+#include "core/kernel_isa.hpp"
+
+namespace sf {
+
+template <std::size_t R>
+ElementTable<R>::ElementTable(const std::vector<std::array<int, R>> &elements, std::array<int, R> roles)
+{
+  int num_nodes = 0;
+  for (std::size_t r = 0; r < R; ++r) nodes[r].reserve(elements.size());
+  for (const auto &element : elements)
+    for (std::size_t r = 0; r < R; ++r) {
+      nodes[r].push_back(element[r]);
+      num_nodes = std::max(num_nodes, element[r] + 1);
+    }
+  // Counting sort by node, elements in order and each element's roles in `roles` order: the
+  // order in which a one-pass loop adds to every node.
+  offsets.assign(num_nodes + 1, 0);
+  for (const auto &element : elements)
+    for (std::size_t r = 0; r < R; ++r) ++offsets[element[r] + 1];
+  for (int n = 0; n < num_nodes; ++n) offsets[n + 1] += offsets[n];
+  codes.resize(offsets.back());
+  std::vector<int> next(offsets.begin(), offsets.end() - 1);
+  const int size = static_cast<int>(elements.size());
+  for (int e = 0; e < size; ++e)
+    for (int r : roles) codes[next[elements[e][r]]++] = r * size + e;
+}
+
+namespace {
+
+// Minimum image of one coordinate difference as Box::wrap, written as selects: d - 0.0 == d
+// exactly (also for -0.0), and at most one of the two shifts applies.
+inline double wrap(double d, double half, double side)
+{
+  d -= d > half ? side : 0.0;
+  d -= d < -half ? -side : 0.0;
+  return d;
+}
+
+struct Wrap {
+  double half, side, half_z, side_z; // z never shifts unless the box is periodic in z
+  explicit Wrap(const Box &box)
+    : half(0.5 * box.L), side(box.L), half_z(box.periodic_z ? 0.5 * box.L : INFINITY), side_z(box.periodic_z ? box.L : 0.0)
+  {
+  }
+};
+
+// Minimum image of x_to - x_from, as Box::delta(x_from, x_to).
+struct Arm {
+  double x, y, z;
+};
+[[gnu::always_inline]] inline Arm arm(const Wrap &w, const double *__restrict x, int from, int to)
+{
+  return {wrap(x[3 * to] - x[3 * from], w.half, w.side), wrap(x[3 * to + 1] - x[3 * from + 1], w.half, w.side),
+          wrap(x[3 * to + 2] - x[3 * from + 2], w.half_z, w.side_z)};
+}
+
+// One element pass: positions, the elements' node columns and the contribution columns.
+struct PassArgs {
+  Wrap w;
+  const double *x;
+  std::array<const int *, 3> node;
+  std::array<double *, 3> c;
+  std::size_t n;
+};
+
+template <std::size_t R>
+PassArgs pass_args(const Box &box, const double *x, const ElementTable<R> &t, ElementScratch<R> &s)
+{
+  PassArgs a{Wrap(box), x, {}, {s.contribution[0].data(), s.contribution[1].data(), s.contribution[2].data()}, t.size()};
+  for (std::size_t r = 0; r < R; ++r) a.node[r] = t.nodes[r].data();
+  return a;
+}
+
+// sum_m element(m) over the elements; `omp simd` vectorises the loop (elements are independent:
+// each writes only its own contribution slots).
+template <class Element>
+[[gnu::always_inline]] inline double element_loop(std::size_t n, Element element)
+{
+  double e = 0;
+#pragma omp simd reduction(+ : e)
+  for (std::size_t m = 0; m < n; ++m) e += element(m);
+  return e;
+}
+
+[[gnu::always_inline]] inline double spring_body(const PassArgs a, const double *rest, double k)
+{
+  return element_loop(a.n, [=](std::size_t b) {
+    const auto [dx, dy, dz] = arm(a.w, a.x, a.node[0][b], a.node[1][b]);
+    const double l = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double s = l - rest[b];
+    const double c = k * s / l;
+    const double fx = c * dx, fy = c * dy, fz = c * dz; // dE/dx_j
+    a.c[0][b] = -fx;
+    a.c[1][b] = -fy;
+    a.c[2][b] = -fz;
+    a.c[0][a.n + b] = fx;
+    a.c[1][a.n + b] = fy;
+    a.c[2][a.n + b] = fz;
+    return s * s;
+  });
+}
+
+[[gnu::always_inline]] inline double bend_body(const PassArgs a, double k)
+{
+  return element_loop(a.n, [=](std::size_t m) {
+    // Arms a = x_i - x_j and b = x_k - x_j.
+    const auto [ax, ay, az] = arm(a.w, a.x, a.node[1][m], a.node[0][m]);
+    const auto [bx, by, bz] = arm(a.w, a.x, a.node[1][m], a.node[2][m]);
+    const double aa = ax * ax + ay * ay + az * az, bb = bx * bx + by * by + bz * bz, ab = ax * bx + ay * by + az * bz;
+    // One square root and one division per triplet: inv = 1/(|a||b|), 1/|a|^2 = |b|^2 inv^2.
+    const double inv = 1.0 / std::sqrt(aa * bb);
+    const double s = 1.0 + ab * inv;
+    // dc/da = inv b - (ab/aa) inv a, dc/db = inv a - (ab/bb) inv b
+    const double q = k * s * inv, inv2 = inv * inv;
+    const double ca = ab * bb * inv2, cb = ab * aa * inv2;
+    const double g[3][2] = {{q * (bx - ca * ax), q * (ax - cb * bx)}, {q * (by - ca * ay), q * (ay - cb * by)},
+                            {q * (bz - ca * az), q * (az - cb * bz)}}; // [component][arm a, arm b]
+    for (int c = 0; c < 3; ++c) {
+      a.c[c][m] = g[c][0];
+      a.c[c][a.n + m] = -(g[c][0] + g[c][1]);
+      a.c[c][2 * a.n + m] = g[c][1];
+    }
+    return s * s;
+  });
+}
+
+[[gnu::target("avx2")]] double spring_avx2(const PassArgs a, const double *rest, double k) { return spring_body(a, rest, k); }
+double spring_portable(const PassArgs a, const double *rest, double k) { return spring_body(a, rest, k); }
+[[gnu::target("avx2")]] double bend_avx2(const PassArgs a, double k) { return bend_body(a, k); }
+double bend_portable(const PassArgs a, double k) { return bend_body(a, k); }
+
+} // namespace
+
+double spring_pass(const Box &box, const double *x, const ElementTable<2> &springs, const double *rest, double k,
+                   ElementScratch<2> &scratch)
+{
+  const PassArgs a = pass_args(box, x, springs, scratch);
+  return kernel_isa() == KernelIsa::Avx2 ? spring_avx2(a, rest, k) : spring_portable(a, rest, k);
+}
+
+double bend_pass(const Box &box, const double *x, const ElementTable<3> &triplets, double k, ElementScratch<3> &scratch)
+{
+  const PassArgs a = pass_args(box, x, triplets, scratch);
+  return kernel_isa() == KernelIsa::Avx2 ? bend_avx2(a, k) : bend_portable(a, k);
+}
+
+template <std::size_t R>
+void add_contributions(const ElementTable<R> &table, const ElementScratch<R> &scratch, double *g)
+{
+  const double *cx = scratch.contribution[0].data(), *cy = scratch.contribution[1].data(), *cz = scratch.contribution[2].data();
+  const int *codes = table.codes.data();
+  const int num_nodes = static_cast<int>(table.offsets.size()) - 1;
+  for (int node = 0; node < num_nodes; ++node) {
+    double gx = g[3 * node], gy = g[3 * node + 1], gz = g[3 * node + 2];
+    for (int p = table.offsets[node]; p < table.offsets[node + 1]; ++p) {
+      const int c = codes[p];
+      gx += cx[c];
+      gy += cy[c];
+      gz += cz[c];
+    }
+    g[3 * node] = gx;
+    g[3 * node + 1] = gy;
+    g[3 * node + 2] = gz;
+  }
+}
+
+template struct ElementTable<2>;
+template struct ElementTable<3>;
+template void add_contributions(const ElementTable<2> &, const ElementScratch<2> &, double *);
+template void add_contributions(const ElementTable<3> &, const ElementScratch<3> &, double *);
+
+} // namespace sf
