@@ -58,12 +58,23 @@ PetscErrorCode Evaluate(Tao tao, Vec v, PetscReal *f, PetscReal *gnorm, PetscRea
   PetscFunctionReturn(0);
 }
 
-// Whether node i (entries [i, i + block)) moves uphill: F_i . v_i = -g_i . v_i < 0.
-bool NodeUphill(const PetscScalar *g, const PetscScalar *v, PetscInt i, PetscInt block)
+// The passes below visit nodes of Block entries (NodeBlock: 3, or 1 when a rank holds partial
+// nodes); a compile-time Block lets the per-node loops unroll without per-node alias checks.
+
+// Whether node i (entries [i, i + Block)) moves uphill: F_i . v_i = -g_i . v_i < 0.
+template <int Block>
+bool NodeUphill(const PetscScalar *g, const PetscScalar *v, PetscInt i)
 {
   PetscReal p = 0.0;
-  for (PetscInt j = i; j < i + block; ++j) p -= PetscRealPart(g[j] * PetscConj(v[j]));
+  for (PetscInt j = i; j < i + Block; ++j) p -= PetscRealPart(g[j] * PetscConj(v[j]));
   return p < 0.0;
+}
+
+// Calls f.template operator()<Block>() with the run-time block as a template argument.
+template <class F>
+auto WithBlock(PetscInt block, F f)
+{
+  return block == 3 ? f.template operator()<3>() : f.template operator()<1>();
 }
 
 // The per-node power test (-tao_fire_local_power): how many nodes move uphill, of how many.
@@ -75,19 +86,21 @@ PetscErrorCode LocalPower(Vec g, Vec v, PetscInt block, PetscReal *uphill, Petsc
 {
   const PetscScalar *ga, *va;
   PetscInt n;
-  PetscReal uphill_count = 0.0, node_count = 0.0; // not address-taken: they stay in registers
 
   PetscFunctionBegin;
   PetscCall(VecGetLocalSize(v, &n));
   PetscCall(VecGetArrayRead(g, &ga));
   PetscCall(VecGetArrayRead(v, &va));
-  for (PetscInt i = 0; i < n; i += block) {
-    node_count += 1.0;
-    if (NodeUphill(ga, va, i, block)) uphill_count += 1.0;
-  }
+  PetscReal local[2] = {0.0, 0.0};
+  local[0] = WithBlock(block, [&]<int Block>() {
+    PetscReal count = 0.0; // not address-taken: it stays in a register
+    for (PetscInt i = 0; i < n; i += Block)
+      if (NodeUphill<Block>(ga, va, i)) count += 1.0;
+    return count;
+  });
+  local[1] = static_cast<PetscReal>(n / block);
   PetscCall(VecRestoreArrayRead(v, &va));
   PetscCall(VecRestoreArrayRead(g, &ga));
-  PetscReal local[2] = {uphill_count, node_count};
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, local, 2, MPIU_REAL, MPIU_SUM, PetscObjectComm((PetscObject)v)));
   *uphill = local[0];
   *nodes = local[1];
@@ -101,28 +114,33 @@ PetscErrorCode VelocityPass(Vec g, Vec v, Vec dx, PetscReal dt, PetscBool uphill
 {
   const PetscScalar *ga;
   PetscScalar *va, *da;
-  PetscInt n;
-  PetscReal sum = 0.0;
+  PetscInt n, restarted_here = 0;
 
   PetscFunctionBegin;
   PetscCall(VecGetLocalSize(v, &n));
   PetscCall(VecGetArrayRead(g, &ga));
   PetscCall(VecGetArray(v, &va));
   PetscCall(VecGetArrayWrite(dx, &da));
-  for (PetscInt i = 0; i < n; i += block) {
-    const bool restart = uphill || (local && NodeUphill(ga, va, i, block));
-    if (restart && !uphill) ++*restarted;
-    for (PetscInt j = i; j < i + block; ++j) {
-      da[j] = restart ? -0.5 * dt * va[j] : 0.0;
-      va[j] = (restart ? 0.0 : va[j]) - dt * ga[j];
-      sum += PetscRealPart(va[j] * PetscConj(va[j]));
+  const PetscReal sum = WithBlock(block, [&]<int Block>() {
+    const PetscScalar *__restrict gr = ga;
+    PetscScalar *__restrict vr = va, *__restrict dr = da;
+    PetscReal s = 0.0; // summed in entry order, in a register
+    for (PetscInt i = 0; i < n; i += Block) {
+      const bool restart = uphill || (local && NodeUphill<Block>(gr, vr, i));
+      if (restart && !uphill) ++restarted_here;
+      for (PetscInt j = i; j < i + Block; ++j) {
+        dr[j] = restart ? -0.5 * dt * vr[j] : 0.0;
+        vr[j] = (restart ? 0.0 : vr[j]) - dt * gr[j];
+        s += PetscRealPart(vr[j] * PetscConj(vr[j]));
+      }
     }
-  }
+    return s;
+  });
+  *restarted += restarted_here;
   PetscCall(VecRestoreArrayWrite(dx, &da));
   PetscCall(VecRestoreArray(v, &va));
   PetscCall(VecRestoreArrayRead(g, &ga));
-  const PetscReal local_sum = sum; // MPI takes the copy's address, so `sum` stays in a register in the loop
-  PetscCallMPI(MPI_Allreduce(&local_sum, vnorm, 1, MPIU_REAL, MPIU_SUM, PetscObjectComm((PetscObject)v)));
+  PetscCallMPI(MPI_Allreduce(&sum, vnorm, 1, MPIU_REAL, MPIU_SUM, PetscObjectComm((PetscObject)v)));
   *vnorm = PetscSqrtReal(*vnorm);
   PetscFunctionReturn(0);
 }
@@ -134,27 +152,31 @@ PetscErrorCode MixingPass(Vec g, Vec v, Vec dx, PetscReal dt, PetscReal alpha, P
   const PetscScalar *ga;
   PetscScalar *va, *da;
   PetscInt n;
-  PetscReal local = 0.0;
 
   PetscFunctionBegin;
   PetscCall(VecGetLocalSize(v, &n));
   PetscCall(VecGetArrayRead(g, &ga));
   PetscCall(VecGetArray(v, &va));
   PetscCall(VecGetArray(dx, &da));
-  for (PetscInt i = 0; i < n; i += block) {
-    PetscReal s = 0.0;
-    for (PetscInt j = i; j < i + block; ++j) {
-      va[j] = (1.0 - alpha) * va[j] - mix * ga[j];
-      da[j] += dt * va[j];
-      s += PetscRealPart(da[j] * PetscConj(da[j]));
+  const PetscReal largest = WithBlock(block, [&]<int Block>() {
+    const PetscScalar *__restrict gr = ga;
+    PetscScalar *__restrict vr = va, *__restrict dr = da;
+    PetscReal m = 0.0;
+    for (PetscInt i = 0; i < n; i += Block) {
+      PetscReal s = 0.0;
+      for (PetscInt j = i; j < i + Block; ++j) {
+        vr[j] = (1.0 - alpha) * vr[j] - mix * gr[j];
+        dr[j] += dt * vr[j];
+        s += PetscRealPart(dr[j] * PetscConj(dr[j]));
+      }
+      m = PetscMax(m, s);
     }
-    local = PetscMax(local, s);
-  }
+    return PetscSqrtReal(m);
+  });
   PetscCall(VecRestoreArray(dx, &da));
   PetscCall(VecRestoreArray(v, &va));
   PetscCall(VecRestoreArrayRead(g, &ga));
-  const PetscReal local_max = PetscSqrtReal(local); // as in VelocityPass: `local` stays in a register
-  PetscCallMPI(MPI_Allreduce(&local_max, max, 1, MPIU_REAL, MPIU_MAX, PetscObjectComm((PetscObject)v)));
+  PetscCallMPI(MPI_Allreduce(&largest, max, 1, MPIU_REAL, MPIU_MAX, PetscObjectComm((PetscObject)v)));
   PetscFunctionReturn(0);
 }
 
