@@ -9,13 +9,19 @@
 #include <string>
 #include <vector>
 
-#include "core/kernel_isa.hpp"
 #include "core/rng.hpp"
 #include "network/ordering.hpp"
 #include "protocol/shear_run.hpp"
 #include "scene/fiber_scene.hpp"
 #include "solve/solver_types.hpp"
 #include "solve/relaxer.hpp"
+// jobs/bench-kernels also builds these programs against older trees, which lack the dispatch.
+#if __has_include("core/kernel_isa.hpp")
+#include "core/kernel_isa.hpp"
+#define SF_KERNELS sf::kernel_isa_name(sf::kernel_isa())
+#else
+#define SF_KERNELS "scalar"
+#endif
 
 namespace {
 
@@ -122,13 +128,15 @@ int main(int argc, char **argv)
   PetscCall(PetscInitialize(&argc, &argv, nullptr, "spherofiber network benchmark\n"));
   PetscCall(sf::RegisterSolverTypes());
   PetscInt evaluations = 2000, fire_iterations = 5000;
-  PetscCall(PetscOptionsGetInt(nullptr, nullptr, "-bench_evaluations", &evaluations, nullptr));
-  PetscCall(PetscOptionsGetInt(nullptr, nullptr, "-bench_fire_iterations", &fire_iterations, nullptr));
+  PetscOptionsBegin(PETSC_COMM_SELF, nullptr, "Network benchmark options (and the scene options)", "");
+  PetscCall(PetscOptionsInt("-bench_evaluations", "Energy + gradient evaluations timed", "", evaluations, &evaluations, nullptr));
+  PetscCall(PetscOptionsInt("-bench_fire_iterations", "FIRE iterations timed", "", fire_iterations, &fire_iterations, nullptr));
+  PetscOptionsEnd();
   sf::SceneSpec spec;
   PetscCall(sf::parse_scene_spec(PETSC_COMM_SELF, &spec));
   sf::validate_scene_spec(spec);
   PetscCall(PetscPrintf(PETSC_COMM_SELF, "spherofiber benchmark: intact network L = %g, p = %g, %s kernels\n", spec.network.L, spec.network.p,
-                        sf::kernel_isa_name(sf::kernel_isa())));
+                        SF_KERNELS));
   for (const char *ordering : {"natural", "nd", "random"}) {
     spec.network.ordering = ordering;
     PetscCall(time_kernels(spec, evaluations));

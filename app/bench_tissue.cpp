@@ -1,8 +1,7 @@
 // Benchmark of the vertex-model hot paths on standalone Voronoi spheroids (prints figures;
 // never a test): energy + gradient of the three terms, and an overdamped forward-Euler step
 // with its reconnection sweeps, for R = 4.77 and R = 6; then the overdamped step of the
-// composite scenes 1 x R4.77 and 8 x R3. Options: -bench_evaluations N, -bench_time T (t0 of
-// timed spheroid dynamics), -bench_steps N (composite steps), -seed S.
+// composite scenes 1 x R4.77 and 8 x R3 (energy + gradient, FIRE iteration). Options: -help.
 #include <petscsys.h>
 
 #include <algorithm>
@@ -10,12 +9,21 @@
 #include <vector>
 
 #include "core/rng.hpp"
+#include "solve/relaxer.hpp"
+#include "solve/solver_types.hpp"
 #include "energy/evaluation_timing.hpp"
 #include "scene/spheroid_scene.hpp"
 #include "solve/overdamped.hpp"
 #include "tissue/reconnection_surface.hpp"
 #include "tissue/tissue_dynamics.hpp"
 #include "tissue/voronoi_tissue.hpp"
+// jobs/bench-kernels also builds these programs against older trees, which lack the dispatch.
+#if __has_include("core/kernel_isa.hpp")
+#include "core/kernel_isa.hpp"
+#define SF_KERNELS sf::kernel_isa_name(sf::kernel_isa())
+#else
+#define SF_KERNELS "scalar"
+#endif
 
 namespace {
 
@@ -86,8 +94,9 @@ PetscErrorCode time_spheroid(double radius, PetscInt evaluations, double time, s
 }
 
 // The composite scene of the paper (1 x R4.77 or 8 x R3 in the 32^3 network, linkers assigned):
-// one overdamped step of E_VM + E_FB + E_LS, without reconnection sweeps.
-PetscErrorCode time_composite(int count, double radius, PetscInt steps, std::uint64_t seed)
+// energy + gradient of E_VM + E_FB + E_LS through sf::Energy, one FIRE iteration (fixed count,
+// no stopping test) and one overdamped step, without reconnection sweeps.
+PetscErrorCode time_composite(int count, double radius, PetscInt steps, PetscInt evaluations, std::uint64_t seed)
 {
   PetscFunctionBeginUser;
   sf::SceneSpec spec;
@@ -95,12 +104,24 @@ PetscErrorCode time_composite(int count, double radius, PetscInt steps, std::uin
   spec.spheroids.enabled = true;
   spec.spheroids.prerelax_time = 0;
   sf::SpheroidScene scene = sf::build_spheroid_scene(spec, seed);
+  double evaluation;
+  PetscCall(sf::best_evaluation_seconds(scene.energy(), 10, static_cast<int>(evaluations), &evaluation));
+  sf::RelaxSpec relax;
+  relax.criterion = sf::Criterion::Gradient;
+  sf::Relaxer relaxer(scene.energy(), relax);
+  PetscCall(relaxer.setup());
+  PetscCall(TaoSetType(relaxer.tao(), "fire"));
+  PetscCall(TaoSetMaximumIterations(relaxer.tao(), steps));
+  PetscCall(TaoSetTolerances(relaxer.tao(), 0, 0, 0));
+  sf::RelaxStats fire;
+  PetscCall(relaxer.relax(&fire));
   sf::OverdampedStats stats;
   PetscCall(sf::advance_overdamped(scene.energy(), {0.005, 1.0}, steps, &stats));
   PetscCall(PetscPrintf(PETSC_COMM_SELF,
-                        "composite %d x R%.2f: %d vertices + %d fiber nodes, %zu linkers: overdamped step %8.4f ms (%" PetscInt_FMT " steps)\n",
-                        count, radius, scene.mesh.num_vertices, scene.vertex_offset(), scene.linkers->linkers().size(),
-                        1e3 * stats.seconds / steps, steps));
+                        "composite %d x R%.2f: %d vertices + %d fiber nodes, %zu linkers\n"
+                        "  energy+gradient %8.4f ms, FIRE iteration %8.4f ms (%" PetscInt_FMT "), overdamped step %8.4f ms (%" PetscInt_FMT " steps)\n",
+                        count, radius, scene.mesh.num_vertices, scene.vertex_offset(), scene.linkers->linkers().size(), 1e3 * evaluation,
+                        1e3 * fire.seconds / fire.iterations, fire.iterations, 1e3 * stats.seconds / steps, steps));
   PetscFunctionReturn(0);
 }
 
@@ -109,15 +130,24 @@ PetscErrorCode time_composite(int count, double radius, PetscInt steps, std::uin
 int main(int argc, char **argv)
 {
   PetscCall(PetscInitialize(&argc, &argv, nullptr, "spherofiber vertex-model benchmark\n"));
+  PetscCall(sf::RegisterSolverTypes());
   PetscInt evaluations = 50, steps = 2000, seed = 1;
   PetscReal time = 10;
-  PetscCall(PetscOptionsGetInt(nullptr, nullptr, "-bench_evaluations", &evaluations, nullptr));
-  PetscCall(PetscOptionsGetInt(nullptr, nullptr, "-bench_steps", &steps, nullptr));
-  PetscCall(PetscOptionsGetInt(nullptr, nullptr, "-seed", &seed, nullptr));
-  PetscCall(PetscOptionsGetReal(nullptr, nullptr, "-bench_time", &time, nullptr));
-  for (double radius : {4.77, 6.0}) PetscCall(time_spheroid(radius, evaluations, time, static_cast<std::uint64_t>(seed)));
-  PetscCall(time_composite(1, 4.77, steps, static_cast<std::uint64_t>(seed)));
-  PetscCall(time_composite(8, 3.0, steps, static_cast<std::uint64_t>(seed)));
+  PetscBool spheroids = PETSC_TRUE;
+  PetscOptionsBegin(PETSC_COMM_SELF, nullptr, "Vertex-model benchmark options", "");
+  PetscCall(PetscOptionsInt("-bench_evaluations", "Energy + gradient evaluations per timing batch (x 20 for the composites)", "",
+                            evaluations, &evaluations, nullptr));
+  PetscCall(PetscOptionsInt("-bench_steps", "FIRE iterations and overdamped steps timed per composite", "", steps, &steps, nullptr));
+  PetscCall(PetscOptionsInt("-seed", "Seed of the tissues and networks", "", seed, &seed, nullptr));
+  PetscCall(PetscOptionsReal("-bench_time", "Time (t0) of timed standalone-spheroid dynamics", "", time, &time, nullptr));
+  PetscCall(PetscOptionsBool("-bench_spheroids", "Time the standalone spheroids (R = 4.77 and 6) before the composites", "", spheroids,
+                             &spheroids, nullptr));
+  PetscOptionsEnd();
+  if (spheroids)
+    for (double radius : {4.77, 6.0}) PetscCall(time_spheroid(radius, evaluations, time, static_cast<std::uint64_t>(seed)));
+  PetscCall(PetscPrintf(PETSC_COMM_SELF, "%s kernels\n", SF_KERNELS));
+  PetscCall(time_composite(1, 4.77, steps, 20 * evaluations, static_cast<std::uint64_t>(seed)));
+  PetscCall(time_composite(8, 3.0, steps, 20 * evaluations, static_cast<std::uint64_t>(seed)));
   PetscCall(PetscFinalize());
   return 0;
 }

@@ -127,15 +127,6 @@ TEST(FiberKernels, GradientIsBitIdenticalToTheScalarLoopInAPeriodicCube)
   for (std::uint64_t seed : {4, 5}) expect_same(box, seed);
 }
 
-TEST(FiberKernels, NodesSeeTheirElementsInElementOrder)
-{
-  // Springs (0,1), (1,2), (2,0) with roles in the scalar loop's order (j, then i).
-  const ElementTable<2> table({{0, 1}, {1, 2}, {2, 0}}, {1, 0});
-  ASSERT_EQ(table.offsets, (std::vector<int>{0, 2, 4, 6}));
-  // code = role * size + element: node 0 is i of spring 0 and j of spring 2.
-  EXPECT_EQ(table.codes, (std::vector<int>{0, 5, 3, 1, 4, 2}));
-}
-
 TEST(FiberKernels, RunsOnTheRequestedInstructionSet)
 {
   const char *forced = std::getenv("SPHEROFIBER_KERNELS");

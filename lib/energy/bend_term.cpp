@@ -7,7 +7,7 @@
 namespace sf {
 
 BendTerm::BendTerm(std::vector<std::array<int, 3>> triplets, double stiffness)
-  : triplets_(std::move(triplets)), k_(stiffness), table_(triplets_, {0, 2, 1}), scratch_(triplets_.size())
+  : triplets_(std::move(triplets)), k_(stiffness), table_(triplets_, {0, 2, 1})
 {
   if (!(stiffness >= 0)) throw InputError("FiberBend: bending stiffness " + std::to_string(stiffness) + " is negative");
 }
@@ -43,8 +43,7 @@ double BendTerm::energy(const Box &box, const double *x) const
 
 double BendTerm::energy_gradient(const Box &box, const double *x, double *g) const
 {
-  const double e = bend_pass(box, x, table_, k_, scratch_); // energy/fiber_kernels.hpp
-  add_contributions(table_, scratch_, g);
+  const double e = bend_pass(box, x, table_, k_, scratch_, g); // energy/fiber_kernels.hpp
   return 0.5 * k_ * e;
 }
 

@@ -2,6 +2,7 @@
 // selects if-convert and the element loops vectorise; values are unchanged by either flag.
 #include "energy/fiber_kernels.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/kernel_isa.hpp"
@@ -9,26 +10,11 @@
 namespace sf {
 
 template <std::size_t R>
-ElementTable<R>::ElementTable(const std::vector<std::array<int, R>> &elements, std::array<int, R> roles)
+ElementTable<R>::ElementTable(const std::vector<std::array<int, R>> &elements, std::array<int, R> roles_in_order) : roles(roles_in_order)
 {
-  int num_nodes = 0;
   for (std::size_t r = 0; r < R; ++r) nodes[r].reserve(elements.size());
   for (const auto &element : elements)
-    for (std::size_t r = 0; r < R; ++r) {
-      nodes[r].push_back(element[r]);
-      num_nodes = std::max(num_nodes, element[r] + 1);
-    }
-  // Counting sort by node, elements in order and each element's roles in `roles` order: the
-  // order in which a one-pass loop adds to every node.
-  offsets.assign(num_nodes + 1, 0);
-  for (const auto &element : elements)
-    for (std::size_t r = 0; r < R; ++r) ++offsets[element[r] + 1];
-  for (int n = 0; n < num_nodes; ++n) offsets[n + 1] += offsets[n];
-  codes.resize(offsets.back());
-  std::vector<int> next(offsets.begin(), offsets.end() - 1);
-  const int size = static_cast<int>(elements.size());
-  for (int e = 0; e < size; ++e)
-    for (int r : roles) codes[next[elements[e][r]]++] = r * size + e;
+    for (std::size_t r = 0; r < R; ++r) nodes[r].push_back(element[r]);
 }
 
 namespace {
@@ -70,11 +56,40 @@ struct PassArgs {
 };
 
 template <std::size_t R>
-PassArgs pass_args(const Box &box, const double *x, const ElementTable<R> &t, ElementScratch<R> &s)
+PassArgs chunk_args(const Box &box, const double *x, const ElementTable<R> &t, ElementScratch<R> &s, std::size_t first, std::size_t count)
 {
-  PassArgs a{Wrap(box), x, {}, {s.contribution[0].data(), s.contribution[1].data(), s.contribution[2].data()}, t.size()};
-  for (std::size_t r = 0; r < R; ++r) a.node[r] = t.nodes[r].data();
+  PassArgs a{Wrap(box), x, {}, {s.contribution[0].data(), s.contribution[1].data(), s.contribution[2].data()}, count};
+  for (std::size_t r = 0; r < R; ++r) a.node[r] = t.nodes[r].data() + first;
   return a;
+}
+
+// Adds the chunk's contributions to g element by element, each element's in `roles` order: the
+// order of the one-pass loop.
+template <std::size_t R>
+void scatter_chunk(const ElementTable<R> &t, const ElementScratch<R> &s, std::size_t first, std::size_t count, double *g)
+{
+  const double *cx = s.contribution[0].data(), *cy = s.contribution[1].data(), *cz = s.contribution[2].data();
+  for (std::size_t e = 0; e < count; ++e)
+    for (int r : t.roles) {
+      const int node = t.nodes[r][first + e];
+      const std::size_t c = r * count + e;
+      g[3 * node] += cx[c];
+      g[3 * node + 1] += cy[c];
+      g[3 * node + 2] += cz[c];
+    }
+}
+
+// The element pass chunk by chunk, so that the contributions stay in the L1 cache until added.
+template <std::size_t R, class Pass>
+double chunked(const Box &box, const double *x, const ElementTable<R> &t, ElementScratch<R> &s, double *g, Pass pass)
+{
+  double e = 0;
+  for (std::size_t first = 0; first < t.size(); first += kChunk) {
+    const std::size_t count = std::min(kChunk, t.size() - first);
+    e += pass(chunk_args(box, x, t, s, first, count), first);
+    scatter_chunk(t, s, first, count, g);
+  }
+  return e;
 }
 
 // sum_m element(m) over the elements; `omp simd` vectorises the loop (elements are independent:
@@ -138,41 +153,21 @@ double bend_portable(const PassArgs a, double k) { return bend_body(a, k); }
 } // namespace
 
 double spring_pass(const Box &box, const double *x, const ElementTable<2> &springs, const double *rest, double k,
-                   ElementScratch<2> &scratch)
+                   ElementScratch<2> &scratch, double *g)
 {
-  const PassArgs a = pass_args(box, x, springs, scratch);
-  return kernel_isa() == KernelIsa::Avx2 ? spring_avx2(a, rest, k) : spring_portable(a, rest, k);
+  const bool avx2 = kernel_isa() == KernelIsa::Avx2;
+  return chunked(box, x, springs, scratch, g, [&](const PassArgs &a, std::size_t first) {
+    return avx2 ? spring_avx2(a, rest + first, k) : spring_portable(a, rest + first, k);
+  });
 }
 
-double bend_pass(const Box &box, const double *x, const ElementTable<3> &triplets, double k, ElementScratch<3> &scratch)
+double bend_pass(const Box &box, const double *x, const ElementTable<3> &triplets, double k, ElementScratch<3> &scratch, double *g)
 {
-  const PassArgs a = pass_args(box, x, triplets, scratch);
-  return kernel_isa() == KernelIsa::Avx2 ? bend_avx2(a, k) : bend_portable(a, k);
-}
-
-template <std::size_t R>
-void add_contributions(const ElementTable<R> &table, const ElementScratch<R> &scratch, double *g)
-{
-  const double *cx = scratch.contribution[0].data(), *cy = scratch.contribution[1].data(), *cz = scratch.contribution[2].data();
-  const int *codes = table.codes.data();
-  const int num_nodes = static_cast<int>(table.offsets.size()) - 1;
-  for (int node = 0; node < num_nodes; ++node) {
-    double gx = g[3 * node], gy = g[3 * node + 1], gz = g[3 * node + 2];
-    for (int p = table.offsets[node]; p < table.offsets[node + 1]; ++p) {
-      const int c = codes[p];
-      gx += cx[c];
-      gy += cy[c];
-      gz += cz[c];
-    }
-    g[3 * node] = gx;
-    g[3 * node + 1] = gy;
-    g[3 * node + 2] = gz;
-  }
+  const bool avx2 = kernel_isa() == KernelIsa::Avx2;
+  return chunked(box, x, triplets, scratch, g, [&](const PassArgs &a, std::size_t) { return avx2 ? bend_avx2(a, k) : bend_portable(a, k); });
 }
 
 template struct ElementTable<2>;
 template struct ElementTable<3>;
-template void add_contributions(const ElementTable<2> &, const ElementScratch<2> &, double *);
-template void add_contributions(const ElementTable<3> &, const ElementScratch<3> &, double *);
 
 } // namespace sf

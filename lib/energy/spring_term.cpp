@@ -9,7 +9,7 @@ namespace sf {
 SpringTerm::SpringTerm(std::string name, TermGroup group, std::vector<std::array<int, 2>> pairs, double stiffness,
                        std::vector<double> rest_lengths)
   : name_(std::move(name)), group_(group), pairs_(std::move(pairs)), k_(stiffness), rest_(std::move(rest_lengths)),
-    table_(pairs_, {1, 0}), scratch_(pairs_.size())
+    table_(pairs_, {1, 0})
 {
   if (!(stiffness >= 0)) throw InputError(name_ + ": spring stiffness " + std::to_string(stiffness) + " is negative");
   if (rest_.size() != pairs_.size()) throw InputError(name_ + ": one rest length per spring is required");
@@ -27,8 +27,7 @@ double SpringTerm::energy(const Box &box, const double *x) const
 
 double SpringTerm::energy_gradient(const Box &box, const double *x, double *g) const
 {
-  const double e = spring_pass(box, x, table_, rest_.data(), k_, scratch_); // energy/fiber_kernels.hpp
-  add_contributions(table_, scratch_, g);
+  const double e = spring_pass(box, x, table_, rest_.data(), k_, scratch_, g); // energy/fiber_kernels.hpp
   return 0.5 * k_ * e;
 }
 
