@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The network readings side by side (docs/network.md, "The readings compared").
+"""The network readings side by side (docs/design/network.md, "The readings compared").
 
 usage: analysis/network_readings.py [--runs DIR] --json SUMMARY.json [--markdown REPORT.md] [--insert DOC.md ...]
 
@@ -290,7 +290,7 @@ def report(summary):
              "Mean ± SE over M realisations (seed 1, realisation i for every reading and condition); ratios with a "
              "bootstrap 95 % interval over realisations. Runs: `jobs/network-readings.sh`; tables: "
              "`analysis/network_readings.py --runs runs/readings --json docs/reports/network-readings.json "
-             "--markdown docs/reports/network-readings.md --insert docs/network.md`. The reading is named in every row.", ""]
+             "--markdown docs/reports/network-readings.md --insert docs/design/network.md`. The reading is named in every row.", ""]
     for title, table in sections:
         if len(table) > 2 and not all(r.startswith("| paper") for r in table[2:]):
             lines += [f"## {title}", ""] + table + [""]

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Where the fiber prestress of a relaxed state comes from (docs/composite.md, "Prestress budget").
+"""Where the fiber prestress of a relaxed state comes from (docs/design/composite.md, "Prestress budget").
 
 usage: analysis/prestress_budget.py RUN.h5 [...]
 

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The plate-to-plate fibers of a run's network and the stretching energy they must carry
-(docs/network.md, "Spanning fibers").
+(docs/design/network.md, "Spanning fibers").
 
 usage: analysis/spanning_fibers.py RUN.h5 [...]
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The loop cut's order against the cavities (docs/network.md, "The loop-cut construction"): the
+# The loop cut's order against the cavities (docs/design/network.md, "The loop-cut construction"): the
 # voided 1 x R4.77 control over M realisations with the loops found on the whole lattice before
 # carving (lattice_first, the default: matched controls share every bond outside the cavity) and
 # with the cavity carved first (cavities_first, as the authors' generator: a line through the
@@ -21,4 +21,4 @@ for order in lattice_first cavities_first; do
     -realizations "$m" -output "$out/voided.h5" -progress false >>"$out/voided.log" 2>&1
 done
 /usr/bin/python3 analysis/network_readings.py --runs runs/readings --json docs/reports/network-readings.json \
-  --markdown docs/reports/network-readings.md --insert docs/network.md
+  --markdown docs/reports/network-readings.md --insert docs/design/network.md

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The network readings side by side (docs/network.md, "The readings compared"). For each reading:
+# The network readings side by side (docs/design/network.md, "The readings compared"). For each reading:
 #   intact     the intact network, M_INTACT realisations, runs to gamma = 0.015 (G(0.01) by the
 #              paper's centred rule);
 #   1xR4.77    the solid- and fluid-like 1 x R4.77 composites, voided, passive and active paired
@@ -82,4 +82,4 @@ for reading in "${readings[@]}"; do
   done
 done
 /usr/bin/python3 analysis/network_readings.py --runs runs/readings --json docs/reports/network-readings.json \
-  --markdown docs/reports/network-readings.md --insert docs/network.md
+  --markdown docs/reports/network-readings.md --insert docs/design/network.md

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The reproduction report: runs every figure and table job with the same options (shared
 # conditions run once; everything resumes), then writes our numbers beside the paper's into
-# REPORT (default docs/reproduction.md; quick mode: <runs>/reproduction.md), keeping the
+# REPORT (default docs/reports/reproduction.md; quick mode: <runs>/reproduction.md), keeping the
 # hand-written discussion outside the generated part. A failed job is reported and the others go on.
 # Usage: jobs/reproduction-report.sh [--quick] [-m M] [-n N] [--runs DIR] [--out DIR] [--gamma-max G] [--states S]
 #                                    [--jobs "JOB..."] [--report REPORT]
@@ -30,7 +30,7 @@ done
 [ -n "$runs" ] || runs=$([ "$quick" = 1 ] && echo runs/quick || echo runs/ensemble)
 out=$runs/figures
 for ((k = 0; k < ${#args[@]}; ++k)); do [ "${args[k]}" = --out ] && out=${args[k + 1]}; done
-[ -n "$report" ] || report=$([ "$quick" = 1 ] && echo "$runs/reproduction.md" || echo docs/reproduction.md)
+[ -n "$report" ] || report=$([ "$quick" = 1 ] && echo "$runs/reproduction.md" || echo docs/reports/reproduction.md)
 failed=()
 for job in "${jobs[@]}"; do
   bash "jobs/$job.sh" "${args[@]}" || failed+=("$job")

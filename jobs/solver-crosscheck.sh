@@ -5,7 +5,7 @@
 # 1e-4 ... 1e-7 (capped at 2e5 iterations per step). Every relaxed state is certified
 # (-relax_certify: lambda_min(H) > -eps) and kept (snapshots), so that where the Newton runs
 # land in different minima the report shows that both are minima and how far apart they are.
-# Writes docs/solver-crosscheck.md. Resumable: finished runs are skipped.
+# Writes docs/reports/solver-crosscheck.md. Resumable: finished runs are skipped.
 # Usage: [BOX=16] jobs/solver-crosscheck.sh [output-dir=runs/crosscheck-L$BOX]
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -33,5 +33,5 @@ done
   echo "Regenerate with \`BOX=$box jobs/solver-crosscheck.sh\` (results in \`$out/\`)."
   echo
   /usr/bin/python3 analysis/solver_crosscheck.py "$out/snewton.h5" "$out/snewton-ls.h5" "$out"/fire-*.h5
-} >docs/solver-crosscheck.md
-cat docs/solver-crosscheck.md
+} >docs/reports/solver-crosscheck.md
+cat docs/reports/solver-crosscheck.md

@@ -8,7 +8,7 @@
 # Every run is bounded (iteration caps, timeout); the table says for each whether every state
 # converged, the iterations and time, and where it failed, why (TAO reason, error message or
 # timeout).
-# Writes docs/stability.md. Resumable: finished runs are skipped.
+# Writes docs/reports/stability.md. Resumable: finished runs are skipped.
 # Usage: [SOLVERS="fire snewton"] jobs/stability.sh [output-dir=runs/stability] [timeout-seconds=1800]
 # Instances with the same output directory may run side by side (each case runs once).
 set -euo pipefail
@@ -59,5 +59,5 @@ for c in "${cases[@]}"; do
     set -e
   done
 done
-/usr/bin/python3 analysis/stability.py "$out" "$limit" >docs/stability.md
-cat docs/stability.md
+/usr/bin/python3 analysis/stability.py "$out" "$limit" >docs/reports/stability.md
+cat docs/reports/stability.md

@@ -15,7 +15,7 @@
 # no contraction, renewal or reconnection), so every solver minimises the same function.
 # fire-* is the literal FIRE 2.0 (global power test), fire-local-* FIRE with the per-node test.
 # Every solve is capped (iterations, and a kill after LIMIT seconds); killed and failed runs are listed as such.
-# Writes docs/work-precision.md and docs/figures/work-precision.{png,pdf}. Resumable.
+# Writes docs/reports/work-precision.md and docs/figures/work-precision.{png,pdf}. Resumable.
 # Usage: [SCENES="intact voided solid fluid8"] [SOLVERS="fire-paper lmvm-1e-6 ..."] [LIMIT=900]
 #        jobs/work-precision.sh [output-dir=runs/work-precision]
 set -euo pipefail
@@ -88,5 +88,5 @@ PY
     fi
   done
 done
-/usr/bin/python3 analysis/work_precision.py "$out" docs/figures/work-precision.png >docs/work-precision.md
-cat docs/work-precision.md
+/usr/bin/python3 analysis/work_precision.py "$out" docs/figures/work-precision.png >docs/reports/work-precision.md
+cat docs/reports/work-precision.md
