@@ -145,7 +145,7 @@ TEST(Relaxer, ShearedNetworkCarriesItsPlateToPlateFibers)
   const double energy = scene.energy->group_energy(TermGroup::Fiber);
   EXPECT_GE(energy, floor * (1 - 1e-9));
   // The rest of this sub-isostatic network (z = 3.6) is floppy at first order, so the floor is
-  // nearly all of it: 0.6 % more here (18 lines), 0.3-1.7 % on L = 32 networks (docs/network.md).
+  // nearly all of it: 0.6 % more here (18 lines), 0.3-1.7 % on L = 32 networks (docs/design/network.md).
   EXPECT_LE(energy, 1.05 * floor);
 }
 

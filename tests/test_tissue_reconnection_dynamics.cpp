@@ -40,7 +40,7 @@ long rolled_back(const Reconnector &r)
 
 // Over 5 t0 (1000 steps, 227 reconnections with new elements at 3 x threshold). Not universal:
 // with 1.5 x threshold one step of this run (2.5-3 t0) raised E_VM by 0.004 next to an interior
-// triangle that cannot reconnect (a vertex of it has two edges), see docs/reconnections.md.
+// triangle that cannot reconnect (a vertex of it has two edges), see docs/design/reconnections.md.
 TEST(TissueDynamics, EnergyNeverRisesBetweenReconnections)
 {
   TissueDynamicsSpec spec;

@@ -64,7 +64,7 @@ void BendTerm::add_hessian(const Box &box, const double *x, HessianSink &sink) c
     const double ia = 1.0 / r.la, ib = 1.0 / r.lb, c = r.c, s = 1.0 + c;
     const Vec3 ua = ia * r.a, ub = ib * r.b;
     const Vec3 ga = ia * (ub - c * ua), gb = ib * (ua - c * ub); // dc/da, dc/db
-    // Second derivatives of c with respect to the arms (derived in docs/energy.md):
+    // Second derivatives of c with respect to the arms (derived in docs/design/energy.md):
     //   Caa = -(ua ga^T + ga ua^T)/la - c (I - ua ua^T)/la^2
     //   Cab = (I - ub ub^T)/(la lb) - ua gb^T / la
     for (int p = 0; p < 3; ++p)

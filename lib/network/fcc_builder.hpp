@@ -12,7 +12,7 @@
 
 namespace sf {
 
-// How the straight lattice lines (fibers) are treated besides dilution (docs/network.md).
+// How the straight lattice lines (fibers) are treated besides dilution (docs/design/network.md).
 enum class FiberConstruction {
   Literal,       // dilution only: lines may run unbroken from plate to plate or around x-y
   CutEveryFiber, // one random bond of every lattice line removed before dilution

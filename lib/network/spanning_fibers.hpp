@@ -1,7 +1,7 @@
 #pragma once
 // Plate-to-plate fibers: straight (0, s, 1) lattice lines that run unbroken from the fixed
 // layer z = -H/2 to z = +H/2. The yz shear stretches the s = +1 ones at first order whatever
-// the free nodes do, so each adds a fixed amount to the modulus (docs/network.md).
+// the free nodes do, so each adds a fixed amount to the modulus (docs/design/network.md).
 #include "network/fiber_network.hpp"
 
 namespace sf {

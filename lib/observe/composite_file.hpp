@@ -1,7 +1,7 @@
 #pragma once
 // What a composite run adds to its realisation file (observe/run_file.hpp): the stage
 // columns, the pretreatment series, the tissue topology, the linkers and the counters, so that
-// a killed run resumes from its own output. Layout in docs/composite.md.
+// a killed run resumes from its own output. Layout in docs/design/composite.md.
 #include <array>
 #include <cstdint>
 #include <optional>

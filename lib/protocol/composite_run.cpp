@@ -295,7 +295,7 @@ PetscErrorCode relax_stage_fire(Composite &c, StageCounters *counters, RelaxStat
   PetscFunctionReturn(0);
 }
 
-// Any other TAO solver (docs/composite.md): solve with the objective fixed; then apply
+// Any other TAO solver (docs/design/composite.md): solve with the objective fixed; then apply
 // updates_per_solve contraction updates, the linker check and, while shortening goes on, a
 // reconnection sweep; solve again until a round changes nothing.
 PetscErrorCode relax_stage_between_solves(Composite &c, StageCounters *counters, RelaxStats *total)

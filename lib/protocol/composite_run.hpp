@@ -1,6 +1,6 @@
 #pragma once
 // The paper's protocol for a composite scene (spheroids + network + dynamic linkers;
-// docs/composite.md): overdamped pretreatment with reconnections, validity checks and
+// docs/design/composite.md): overdamped pretreatment with reconnections, validity checks and
 // re-pairing (rest lengths fixed); the gamma = 0 FIRE relaxation with per-iteration active
 // contraction; quasi-static shear in dgamma steps, each relaxed with FIRE while contraction,
 // validity checks and re-pairing go on and reconnections are attempted every

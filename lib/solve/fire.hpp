@@ -1,7 +1,7 @@
 #pragma once
 // FIRE 2.0 minimiser (Guénolé et al., Comput. Mater. Sci. 175, 109584, 2020) as a TAO type:
 // after RegisterFireTao(), select it with TaoSetType(tao, "fire") or -tao_type fire.
-// Options are -tao_fire_*; see docs/fire.md.
+// Options are -tao_fire_*; see docs/design/fire.md.
 #include <petsctao.h>
 
 namespace sf {

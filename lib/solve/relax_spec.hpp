@@ -18,7 +18,7 @@ struct RelaxSpec {
   double force_sq_atol = 1e-10; // force criterion: sum of squared forces below this
   int min_iterations = 0;     // no criterion is tested before this many iterations
   bool certify = false;       // after each solve, bound lambda_min of the Hessian (a minimum?)
-  // The default of FIRE's -tao_fire_local_power (per-node power test, docs/fire.md): a scene
+  // The default of FIRE's -tao_fire_local_power (per-node power test, docs/design/fire.md): a scene
   // file can set it without making the option unused under another solver.
   bool fire_local_power = false;
 };

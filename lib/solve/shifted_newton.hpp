@@ -3,8 +3,8 @@
 // Cholesky solves, as TAO type "snewton": each iteration factors H + mu I with CHOLMOD,
 // raising mu until the factorisation succeeds (H + mu I positive definite) and the step is
 // accepted. Meant for the fiber network, whose Hessian is singular (floppy and quartic
-// bending modes) and indefinite away from minima, where truncated CG stalls (docs/solvers.md).
-// Options -tao_snewton_*; see docs/solvers.md.
+// bending modes) and indefinite away from minima, where truncated CG stalls (docs/design/solvers.md).
+// Options -tao_snewton_*; see docs/design/solvers.md.
 #include <petsctao.h>
 
 namespace sf {

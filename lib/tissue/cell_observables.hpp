@@ -3,7 +3,7 @@
 // observables", cellular analysis): volume, area, shape index, the cell stress tensor and its
 // maximum shear stress, the shape tensor and its anisotropy, and layers by peeling.
 //
-// Cell stress (derivation in docs/tissue.md): cell j's energy E_j = K_V (V_j - V0)^2 +
+// Cell stress (derivation in docs/design/tissue.md): cell j's energy E_j = K_V (V_j - V0)^2 +
 // K_A (A_j - A0)^2 + Gamma (its exterior area) changes under a homogeneous deformation F of its
 // vertices as dV = V tr(dF) and, for each planar fan triangle t of area A_t and unit normal n_t,
 // dA_t = A_t (I - n_t n_t^T) : dF. Hence

@@ -4,7 +4,7 @@
 // sum c . (u_k x u_k+1) / 6 (coordinates relative to the cell's reference vertex; the loop's
 // right-hand normal points out of the cell). A polygon is its n vertex positions u[0..n) in loop
 // order; the triangles are visited as (u_{n-1}, u_0), (u_0, u_1), ...
-// Derivations in docs/tissue.md.
+// Derivations in docs/design/tissue.md.
 #include "core/vec3.hpp"
 
 namespace sf {

@@ -1,5 +1,5 @@
 #pragma once
-// Reconnection sweeps (docs/reconnections.md): H->I on every triangle with a side shorter
+// Reconnection sweeps (docs/design/reconnections.md): H->I on every triangle with a side shorter
 // than the threshold, then I->H on every shorter edge that is not a side of a triangle,
 // shortest first, rescanning after each change. A short edge ending at a vertex with only two
 // edges (left by the surface merge) has no reconnection pattern: that vertex is dissolved
@@ -23,7 +23,7 @@ namespace sf {
 
 struct ReconnectionSpec {
   double threshold = 0.02;        // edges, and triangles with a side, shorter than this reconnect
-  double new_length_factor = 3.0; // new edges / triangle sides get factor * threshold (docs/reconnections.md: why 3)
+  double new_length_factor = 3.0; // new edges / triangle sides get factor * threshold (docs/design/reconnections.md: why 3)
   int max_per_sweep = 1000;       // guard against a sweep that never ends
   double new_length() const { return new_length_factor * threshold; }
 };

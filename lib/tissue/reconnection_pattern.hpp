@@ -2,7 +2,7 @@
 // The local neighbourhood of a reconnection, found from the polygons around the short edge or
 // triangle (never from "the polygon shared by two cells": the outside of the spheroid is not a
 // cell). The outside is written -1 wherever a cell index is expected, so an exterior polygon
-// has cells {c, -1}. Naming (docs/reconnections.md):
+// has cells {c, -1}. Naming (docs/design/reconnections.md):
 //
 //   I -> H at edge (a, b): the three polygons P_k around the edge, the other neighbour a_k of a
 //   and b_k of b in P_k; the polygon Q_a[m] through a_m, a, a_{m+1} (and Q_b[m] through b) for

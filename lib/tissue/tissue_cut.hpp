@@ -3,7 +3,7 @@
 // confluent tissue"): the cells whose vertex mean lies within `radius` of `from` are kept, the
 // polygons they shared with removed cells become exterior, and the kept vertices are placed at
 // their minimum image around `from`, shifted to `to`. Nothing else changes: the kept cells keep
-// their shapes, volumes and areas exactly. Recipe in docs/tissue.md ("Cut from a relaxed bulk").
+// their shapes, volumes and areas exactly. Recipe in docs/design/tissue.md ("Cut from a relaxed bulk").
 #include <vector>
 
 #include "core/box.hpp"

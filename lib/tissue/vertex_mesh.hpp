@@ -1,7 +1,7 @@
 #pragma once
 // Topology of a 3D vertex model: vertices, edges, polygons (ordered vertex loops) and cells
 // (polygons with an orientation sign), in flat CSR-like index arrays. Positions live outside,
-// in a node-indexed array x[3 * node]. Conventions are in docs/tissue.md.
+// in a node-indexed array x[3 * node]. Conventions are in docs/design/tissue.md.
 #include <array>
 #include <cstdint>
 #include <string>

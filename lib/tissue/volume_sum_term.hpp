@@ -2,7 +2,7 @@
 // Group sums of outward volume contributions (cell volumes). Energy and gradient visit each
 // polygon once for its vertex mean c_p (relative to its first vertex) and vector area S_p, so
 // that V_j = (1/3) sum_p s_p (c_p - r_j) . S_p with r_j the cell's reference vertex; the
-// derivation is in docs/tissue.md.
+// derivation is in docs/design/tissue.md.
 #include "tissue/group_sum_term.hpp"
 
 namespace sf {

@@ -2,7 +2,7 @@
 // Spheroids cut from a bulk Poisson-Voronoi tissue (seed density 1/V0 = 1): for each spheroid,
 // random seeds fill a cube reaching `margin` beyond its radius, CGAL's 3D Delaunay triangulation
 // gives the Voronoi dual, and the cells whose seed lies within R of the centre are kept. All
-// spheroids go into one mesh; recipe in docs/tissue.md.
+// spheroids go into one mesh; recipe in docs/design/tissue.md.
 #include <cstdint>
 #include <vector>
 
