@@ -18,8 +18,11 @@ V_NORM = 27000.0  # (30 l)^3, paper Eq. (mechanical normalisation volume)
 
 def apparent_modulus(gamma, e_fb, v_norm=V_NORM):
     """G at each recorded strain: numpy.gradient's rule on E_FB(gamma) (second-order centred
-    inside, first-order one-sided at the ends), divided by V_norm gamma; NaN at gamma = 0."""
+    inside, first-order one-sided at the ends), divided by V_norm gamma; NaN at gamma = 0 and
+    for a run with a single strain (a gamma = 0 run has no slope)."""
     gamma = np.asarray(gamma, dtype=float)
+    if len(gamma) < 2:
+        return np.full(len(gamma), np.nan)
     slope = np.gradient(np.asarray(e_fb, dtype=float), gamma)
     with np.errstate(divide="ignore", invalid="ignore"):
         return np.where(gamma > 0, slope / (v_norm * gamma), np.nan)

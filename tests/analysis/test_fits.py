@@ -20,6 +20,12 @@ class ApparentModulus(unittest.TestCase):
         np.testing.assert_allclose(g[1:4], 2 * a / v, rtol=1e-12)
         self.assertAlmostEqual(g[4], a * (2 * gamma[4] - h) / (v * gamma[4]), delta=1e-15)
 
+    def test_single_strain_has_no_modulus(self):
+        # A gamma = 0 run (sigma(0) only): one strain, no slope, and no error.
+        g = fits.apparent_modulus(np.array([0.0]), np.array([1.5]), 27000.0)
+        self.assertEqual(g.shape, (1,))
+        self.assertTrue(np.isnan(g[0]))
+
     def test_mean_se(self):
         mean, se = fits.mean_se([1.0, 2.0, 3.0, 4.0])
         self.assertAlmostEqual(mean, 2.5)
