@@ -5,7 +5,8 @@ Bond tension T = K_S (l - l0) > 0 when stretched, with l0 the bond's length in t
 lattice (/network/positions) and bond vectors by the minimum image in x and y. Distances to a
 spheroid use the cavities (x, y, z, R): the distance of a point from the nearest spheroid
 surface is min_c |p - c| - R_c (minimum image in x, y). A bond is buckled where the angle of
-its triplet at the middle node is below 150 degrees (straight = 180).
+its triplet at the middle node is below 150 degrees (straight = 180); R_b uses the centres of
+the marked bonds, both bonds of such a triplet.
 """
 import h5py
 import numpy as np
@@ -80,6 +81,14 @@ class FiberState:
     def buckled_sites(self):
         """Positions of the middle nodes of buckled triplets."""
         return self.positions[self.triplets[self.triplet_angles() < BUCKLED_DEGREES, 1]]
+
+    def marked_bond_centres(self):
+        """Centres of the marked bonds (paper, Methods: both bonds of every triplet whose angle is
+        below 150 degrees), each bond once."""
+        index = {tuple(sorted(b)): k for k, b in enumerate(self.bonds.tolist())}
+        buckled = self.triplets[self.triplet_angles() < BUCKLED_DEGREES]
+        marked = sorted({index[tuple(sorted(pair))] for t in buckled.tolist() for pair in ((t[0], t[1]), (t[1], t[2]))})
+        return self.bond_midpoints()[np.array(marked, dtype=int)]
 
 
 def tension_profile(state, bin_width=1.0, max_distance=None):

@@ -96,12 +96,12 @@ def tension_profiles(ax, conditions, step=0):
 
 def buckling_snapshot(ax, condition, step=0):
     """yz projection of realisation 0 at `step`: bonds coloured by tension (left half, x < 0)
-    and buckled sites (right half), the circle holding 75 % of the buckled sites; returns R_b
-    as mean +- SE over the realisations."""
+    and the centres of the marked bonds (right half), the circle holding 75 % of them; returns
+    R_b as mean +- SE over the realisations."""
     radii = []
     for r in condition.realisations:
         state = FiberState(r, step)
-        sites = state.buckled_sites()
+        sites = state.marked_bond_centres()
         radii.append(fits.buckling_radius(state.distance_to_centre(sites)) if len(sites) else 0.0)
     state = FiberState(condition.first, step)
     mid = state.bond_midpoints()
@@ -109,7 +109,7 @@ def buckling_snapshot(ax, condition, step=0):
     left = mid[:, 0] < 0
     scale = max(np.abs(t).max(), 1e-12)
     ax.scatter(mid[left, 1], mid[left, 2], c=t[left], s=2, cmap="coolwarm", vmin=-scale, vmax=scale)
-    sites = state.buckled_sites()
+    sites = state.marked_bond_centres()
     right = sites[:, 0] >= 0
     ax.scatter(sites[right, 1], sites[right, 2], s=2, c="k")
     r_b, r_b_se = fits.mean_se(radii)
@@ -120,7 +120,7 @@ def buckling_snapshot(ax, condition, step=0):
     ax.set_title(label(condition.name) + sigma_text(condition) + f"\n$R_b$ = {r_b:.1f}", fontsize=7)
     ax.set_xlabel("y")
     ax.set_ylabel("z")
-    return {"R_b": float(r_b), "R_b_se": float(r_b_se), "M": len(radii), "buckled_sites_r0": int(len(sites))}
+    return {"R_b": float(r_b), "R_b_se": float(r_b_se), "M": len(radii), "marked_bonds_r0": int(len(sites))}
 
 
 def translation_map(ax, condition, gamma_target):

@@ -41,8 +41,8 @@ def composites(conditions):
 
 
 def volume_fraction(condition):
-    """phi = N_s (4/3) pi R^3 / V_norm of a spheroid condition."""
-    return count_of(condition.name) * 4 / 3 * np.pi * radius_of(condition.name) ** 3 / condition.first.v_norm
+    """phi = 4 pi N_s R^3 / (3 V_box) of a spheroid condition, V_box = L^3 (paper, Methods)."""
+    return count_of(condition.name) * 4 / 3 * np.pi * radius_of(condition.name) ** 3 / condition.first.box**3
 
 
 def grid(n, width=4.0):

@@ -68,6 +68,14 @@ class FiberFields(unittest.TestCase):
         # a point at x = 4.9 is 0.1 from x = -5 +- 10: the minimum image is used
         np.testing.assert_allclose(state.distance_to_centre(np.array([[4.9, 0.0, 0.0]])), [4.9])
 
+    def test_marked_bonds_are_both_bonds_of_the_buckled_triplet(self):
+        state = FiberState(self.condition.first, 0)
+        centres = state.marked_bond_centres()
+        # bond 0 (0-1) and bond 1 (2-0, across the boundary: its centre is x = 5, i.e. -5)
+        bent1 = LATTICE[0] + [np.cos(np.radians(60)), np.sin(np.radians(60)), 0.0]
+        np.testing.assert_allclose(centres, [0.5 * (LATTICE[0] + bent1), [5.0, 0.0, 2.0]], atol=1e-12)
+        np.testing.assert_allclose(state.distance_to_centre(centres)[1], np.hypot(5.0, 2.0))
+
     def test_tension_profile_bins_the_stretched_bond(self):
         edges, mean = tension_profile(FiberState(self.condition.first, 0), bin_width=1.0, max_distance=4.0)
         # the lone bond's midpoint (0, 3.75, 0) lies 2.75 from the surface: bin [2, 3)
