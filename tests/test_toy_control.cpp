@@ -132,18 +132,34 @@ TEST(ToyControl, IntactAndVoidedScenesBuildNoAttachments)
   EXPECT_EQ(intact.energy->terms().size(), 2u);
 }
 
+// Linkers given as arrays: fixed current lengths, rest lengths the contraction writes.
+class ArrayRestLengths final : public RestLengths {
+public:
+  ArrayRestLengths(const double *lengths, double *rest, std::size_t n) : lengths_(lengths), rest_(rest), n_(n) {}
+  std::size_t count() const override { return n_; }
+  double length(const Box &, const double *, std::size_t i) const override { return lengths_[i]; }
+  double rest_length(std::size_t i) const override { return rest_[i]; }
+  void set_rest_length(std::size_t i, double rest) override { rest_[i] = rest; }
+
+private:
+  const double *lengths_;
+  double *rest_;
+  std::size_t n_;
+};
+
 TEST(ToyControl, ContractionRuleFollowsTheGeometricUpdate)
 {
   ContractionRule rule{0.2, 0.5, 0.01, 0.2};
   double lengths[3] = {1.0, 1.5, 0.2};
   double rest[3] = {1.0, 1.0, 0.205};
-  EXPECT_EQ(contract_rest_lengths(rule, lengths, rest, 3), 1u);
+  ArrayRestLengths linkers(lengths, rest, 3);
+  EXPECT_EQ(contract(rule, Box{}, nullptr, linkers), 1u);
   EXPECT_DOUBLE_EQ(rest[0], 0.2 + 0.5 * 0.8); // l_aim + q (l0 - l_aim)
   EXPECT_DOUBLE_EQ(rest[1], 1.0);             // |l - l0| = 0.5 > 0.2: paused, not removed
   EXPECT_DOUBLE_EQ(rest[2], 0.205);           // within the stopping tolerance of l_aim
-  EXPECT_FALSE(contraction_finished(rule, rest, 3));
+  EXPECT_FALSE(contraction_finished(rule, linkers));
   double done[2] = {0.2, 0.209};
-  EXPECT_TRUE(contraction_finished(rule, done, 2));
+  EXPECT_TRUE(contraction_finished(rule, ArrayRestLengths(lengths, done, 2)));
 }
 
 // Repeated updates follow l0(m) = l_aim + q^m (l0(0) - l_aim), m counting the unpaused updates,
@@ -159,10 +175,11 @@ TEST(ToyControl, ContractionRuleMatchesTheClosedFormAndPauses)
   for (int update = 1; update <= 400; ++update) {
     const bool held = update <= 40;
     const double lengths[2] = {rest[0] - 0.1, held ? rest[1] + 0.3 : rest[1] + 0.15};
-    EXPECT_EQ(contract_rest_lengths(rule, lengths, rest, 2), (update <= 224 ? 1u : 0u) + (!held && update <= 264 ? 1u : 0u));
+    ArrayRestLengths linkers(lengths, rest, 2);
+    EXPECT_EQ(contract(rule, Box{}, nullptr, linkers), (update <= 224 ? 1u : 0u) + (!held && update <= 264 ? 1u : 0u));
     EXPECT_NEAR(rest[0], closed_form(update), 1e-14) << "update " << update;
     EXPECT_NEAR(rest[1], closed_form(held ? 0 : update - 40), 1e-14) << "update " << update;
-    EXPECT_EQ(contraction_finished(rule, rest, 2), update >= 264) << "update " << update;
+    EXPECT_EQ(contraction_finished(rule, linkers), update >= 264) << "update " << update;
   }
 }
 
@@ -222,10 +239,9 @@ Relaxer::IterationHook chain_contraction(Energy &chain, const ContractionRule &r
   auto *springs = const_cast<SpringTerm *>(static_cast<const SpringTerm *>(chain.terms()[0].get()));
   return [&chain, springs, rule, n, calls](PetscInt, Relaxer::HookOutcome *out) -> PetscErrorCode {
     ++*calls;
-    std::vector<double> l(springs->size());
-    springs->lengths(chain.box(), chain.positions().data(), l.data());
-    out->changed = contract_rest_lengths(rule, l.data(), springs->rest_lengths().data(), n) > 0;
-    out->done = contraction_finished(rule, springs->rest_lengths().data(), n);
+    SpringRestLengths linkers(*springs, n);
+    out->changed = contract(rule, chain.box(), chain.positions().data(), linkers) > 0;
+    out->done = contraction_finished(rule, linkers);
     return 0;
   };
 }

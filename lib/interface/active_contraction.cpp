@@ -2,27 +2,42 @@
 
 #include <cmath>
 
+#include "energy/spring_term.hpp"
+
 namespace sf {
 
 namespace {
 bool still_shortening(const ContractionRule &rule, double rest) { return rest > rule.aim + rule.stop_tolerance; }
 } // namespace
 
-std::size_t contract_rest_lengths(const ContractionRule &rule, const double *lengths, double *rest, std::size_t n)
+SpringRestLengths::SpringRestLengths(SpringTerm &springs) : springs_(springs), count_(springs.size()) {}
+
+double SpringRestLengths::length(const Box &box, const double *x, std::size_t i) const
+{
+  const auto &pair = springs_.pairs()[i];
+  return norm(box.delta(load(x, pair[0]), load(x, pair[1])));
+}
+
+double SpringRestLengths::rest_length(std::size_t i) const { return springs_.rest_lengths()[i]; }
+
+void SpringRestLengths::set_rest_length(std::size_t i, double rest) { springs_.rest_lengths()[i] = rest; }
+
+std::size_t contract(const ContractionRule &rule, const Box &box, const double *x, RestLengths &linkers)
 {
   std::size_t shortened = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!still_shortening(rule, rest[i]) || std::fabs(lengths[i] - rest[i]) > rule.pause_stretch) continue;
-    rest[i] = rule.aim + rule.q * (rest[i] - rule.aim);
+  for (std::size_t i = 0; i < linkers.count(); ++i) {
+    const double rest = linkers.rest_length(i);
+    if (!still_shortening(rule, rest) || std::fabs(linkers.length(box, x, i) - rest) > rule.pause_stretch) continue;
+    linkers.set_rest_length(i, rule.aim + rule.q * (rest - rule.aim));
     ++shortened;
   }
   return shortened;
 }
 
-bool contraction_finished(const ContractionRule &rule, const double *rest, std::size_t n)
+bool contraction_finished(const ContractionRule &rule, const RestLengths &linkers)
 {
-  for (std::size_t i = 0; i < n; ++i)
-    if (still_shortening(rule, rest[i])) return false;
+  for (std::size_t i = 0; i < linkers.count(); ++i)
+    if (still_shortening(rule, linkers.rest_length(i))) return false;
   return true;
 }
 

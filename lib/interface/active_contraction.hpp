@@ -2,10 +2,15 @@
 // Active shortening of linker rest lengths (paper, Eq. "active_linker_update"): at every
 // update, l0 <- l_aim + q (l0 - l_aim) for each linker whose rest length is still above
 // l_aim + stop_tolerance and whose current length l is within pause_stretch of l0 (a linker
-// stretched further pauses; it is not removed).
+// stretched further pauses; it is not removed). One rule for every kind of linker: the
+// contraction sees linkers only through RestLengths.
 #include <cstddef>
 
+#include "core/box.hpp"
+
 namespace sf {
+
+class SpringTerm;
 
 struct ContractionRule {
   double aim = 0.2;             // l_aim = l_L0^tar
@@ -14,10 +19,35 @@ struct ContractionRule {
   double pause_stretch = 0.2;   // shortening pauses while |l - l0| > pause_stretch
 };
 
-// One update over n linkers; returns how many rest lengths were shortened.
-std::size_t contract_rest_lengths(const ContractionRule &rule, const double *lengths, double *rest, std::size_t n);
+// What the contraction needs of a set of linkers: their number, current lengths and rest lengths.
+class RestLengths {
+public:
+  virtual ~RestLengths() = default;
+  virtual std::size_t count() const = 0;
+  virtual double length(const Box &box, const double *x, std::size_t i) const = 0;
+  virtual double rest_length(std::size_t i) const = 0;
+  virtual void set_rest_length(std::size_t i, double rest) = 0;
+};
+
+// The first `count` springs of a SpringTerm as linkers (the toy control's and the tests').
+class SpringRestLengths final : public RestLengths {
+public:
+  explicit SpringRestLengths(SpringTerm &springs);
+  SpringRestLengths(SpringTerm &springs, std::size_t count) : springs_(springs), count_(count) {}
+  std::size_t count() const override { return count_; }
+  double length(const Box &box, const double *x, std::size_t i) const override;
+  double rest_length(std::size_t i) const override;
+  void set_rest_length(std::size_t i, double rest) override;
+
+private:
+  SpringTerm &springs_;
+  std::size_t count_;
+};
+
+// One update at positions x; returns how many rest lengths were shortened.
+std::size_t contract(const ContractionRule &rule, const Box &box, const double *x, RestLengths &linkers);
 
 // Whether every rest length has reached l_aim + stop_tolerance (paused ones may resume).
-bool contraction_finished(const ContractionRule &rule, const double *rest, std::size_t n);
+bool contraction_finished(const ContractionRule &rule, const RestLengths &linkers);
 
 } // namespace sf

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "energy/term.hpp"
+#include "interface/active_contraction.hpp"
 
 namespace sf {
 
@@ -18,7 +19,7 @@ struct PolygonLinker {
   std::int64_t polygon_id = -1; // VertexMesh::polygon_ids entry: survives index renaming
 };
 
-class PolygonLinkerTerm final : public Term {
+class PolygonLinkerTerm final : public Term, public RestLengths {
 public:
   explicit PolygonLinkerTerm(double stiffness);
   std::string_view name() const override { return "Linker"; }
@@ -35,6 +36,12 @@ public:
   const std::vector<PolygonLinker> &linkers() const { return linkers_; }
   double length(const Box &box, const double *x, int index) const;
   double stiffness() const { return k_; }
+
+  // The rest lengths as the contraction sees them.
+  std::size_t count() const override { return linkers_.size(); }
+  double length(const Box &box, const double *x, std::size_t i) const override { return length(box, x, static_cast<int>(i)); }
+  double rest_length(std::size_t i) const override { return linkers_[i].rest_length; }
+  void set_rest_length(std::size_t i, double rest) override { linkers_[i].rest_length = rest; }
 
 private:
   // Fiber node -> centroid vector (minimum image), centroid unwrapped next to vertex 0.

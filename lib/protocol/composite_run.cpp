@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "core/rng.hpp"
 #include "interface/active_contraction.hpp"
+#include "solve/step_schedule.hpp"
 #include "observe/composite_file.hpp"
 #include "observe/h5.hpp"
 #include "observe/linker_observables.hpp"
@@ -33,7 +34,6 @@ struct Composite {
   RunRecord run;
   CompositeRecord record;
   std::string path;
-  std::vector<double> lengths, rest; // contraction scratch
 
   const Box &box() const { return scene.fibers.network.box; }
 
@@ -51,29 +51,9 @@ struct Composite {
 
   // One active update of every linker's rest length (paused ones keep theirs); returns
   // whether any was shortened.
-  bool contract_once()
-  {
-    PolygonLinkerTerm &term = *scene.linkers;
-    const std::size_t n = term.linkers().size();
-    lengths.resize(n);
-    rest.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      lengths[i] = term.length(box(), scene.energy().positions().data(), static_cast<int>(i));
-      rest[i] = term.linkers()[i].rest_length;
-    }
-    if (contract_rest_lengths(spec.linkers.contraction, lengths.data(), rest.data(), n) == 0) return false;
-    for (std::size_t i = 0; i < n; ++i) term.linkers()[i].rest_length = rest[i];
-    return true;
-  }
+  bool contract_once() { return contract(spec.linkers.contraction, box(), scene.energy().positions().data(), *scene.linkers) > 0; }
 
-  bool shortening_ongoing() const
-  {
-    if (!spec.linkers.active) return false;
-    const ContractionRule &rule = spec.linkers.contraction;
-    for (const PolygonLinker &l : scene.linkers->linkers())
-      if (l.rest_length > rule.aim + rule.stop_tolerance) return true;
-    return false;
-  }
+  bool shortening_ongoing() const { return spec.linkers.active && !contraction_finished(spec.linkers.contraction, *scene.linkers); }
 
   // The linkers as saved: fiber node, polygon identity, rest length.
   void save_state()
@@ -154,25 +134,29 @@ PetscErrorCode pretreat(Composite &c, const std::function<PetscErrorCode()> &che
   PetscCall(PetscTime(&start));
   if (c.record.pretreatment.empty()) c.record.pretreatment.push_back(sample(0));
   long new_assignments = c.record.pretreatment.back().new_assignments;
-  for (long step = c.record.pretreat_steps; step < total;) {
-    const long chunk = std::min({sph.reconnect_interval - step % sph.reconnect_interval, record - step % record, total - step});
+  auto advance = [&](long step, long chunk) -> PetscErrorCode {
+    PetscFunctionBeginUser;
     std::ostringstream context;
     context << "pretreatment step " << step << " (t = " << step * sph.dt << ") of " << c.path;
     c.scene.energy().set_context(context.str());
     OverdampedStats stats;
     PetscCall(advance_overdamped(c.scene.energy(), od, chunk, &stats));
     c.record.pretreat_step_seconds += stats.seconds;
-    step += chunk;
-    if (step % sph.reconnect_interval == 0) {
-      PetscLogDouble t0, t1;
-      PetscCall(PetscTime(&t0));
-      RenewalCounts renewal;
-      c.reconnect_and_renew(&renewal);
-      new_assignments += renewal.added;
-      PetscCall(PetscTime(&t1));
-      c.record.pretreat_sweep_seconds += t1 - t0;
-    }
-    if (step % record != 0 && step != total) continue;
+    PetscFunctionReturn(0);
+  };
+  auto sweep = [&](long) -> PetscErrorCode {
+    PetscLogDouble t0, t1;
+    PetscFunctionBeginUser;
+    PetscCall(PetscTime(&t0));
+    RenewalCounts renewal;
+    c.reconnect_and_renew(&renewal);
+    new_assignments += renewal.added;
+    PetscCall(PetscTime(&t1));
+    c.record.pretreat_sweep_seconds += t1 - t0;
+    PetscFunctionReturn(0);
+  };
+  auto record_sample = [&](long step) -> PetscErrorCode {
+    PetscFunctionBeginUser;
     PretreatSample s = sample(step);
     s.new_assignments = new_assignments;
     c.record.pretreatment.push_back(s);
@@ -186,7 +170,9 @@ PetscErrorCode pretreat(Composite &c, const std::function<PetscErrorCode()> &che
     if (!*checked) PetscCall(check_options());
     *checked = true;
     c.write();
-  }
+    PetscFunctionReturn(0);
+  };
+  PetscCall(run_step_schedule({total, sph.reconnect_interval, record}, c.record.pretreat_steps, advance, sweep, record_sample));
   // No pretreatment at all, or a file from before /pretreated was kept: the state before the
   // first relaxation is the pretreated one (never a later state).
   if (!c.record.pretreated && c.run.steps.empty()) c.keep_pretreated_state();
@@ -360,7 +346,7 @@ PetscErrorCode run_composite_realization(const SceneSpec &spec, int index, const
   PetscLogDouble setup_start, setup_end;
   PetscCall(PetscTime(&setup_start));
   const bool tissue_from_file = resuming || !pretreated_source.empty();
-  Composite c{spec, build_spheroid_scene(spec, seed, tissue_from_file), Reconnector(spec.spheroids.reconnection), std::move(existing), {}, outcome->path, {}, {}};
+  Composite c{spec, build_spheroid_scene(spec, seed, tissue_from_file), Reconnector(spec.spheroids.reconnection), std::move(existing), {}, outcome->path};
   PetscCall(PetscTime(&setup_end));
   bool checked = false;
   auto check_options = [&]() -> PetscErrorCode {

@@ -123,11 +123,9 @@ void check_resumable(const RunRecord &run, const FiberScene &scene, const std::s
 // solver iteration (paper, Eq. active_linker_update); they stay fixed during shear.
 Relaxer::IterationHook contraction_hook(FiberScene &scene, const ContractionRule &rule)
 {
-  return [&scene, rule, lengths = std::vector<double>(scene.linkers->size())](PetscInt, Relaxer::HookOutcome *out) mutable -> PetscErrorCode {
-    SpringTerm &linkers = *scene.linkers;
-    linkers.lengths(scene.network.box, scene.energy->positions().data(), lengths.data());
-    out->changed = contract_rest_lengths(rule, lengths.data(), linkers.rest_lengths().data(), lengths.size()) > 0;
-    out->done = contraction_finished(rule, linkers.rest_lengths().data(), lengths.size());
+  return [&scene, rule, linkers = SpringRestLengths(*scene.linkers)](PetscInt, Relaxer::HookOutcome *out) mutable -> PetscErrorCode {
+    out->changed = contract(rule, scene.network.box, scene.energy->positions().data(), linkers) > 0;
+    out->done = contraction_finished(rule, linkers);
     return 0;
   };
 }

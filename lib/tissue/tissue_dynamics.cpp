@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "solve/step_schedule.hpp"
 #include "tissue/mesh_geometry.hpp"
 #include "tissue/reconnection_neighbours.hpp"
 #include "tissue/vertex_terms.hpp"
@@ -64,26 +65,27 @@ PetscErrorCode evolve_tissue(const Box &box, const TissueDynamicsSpec &spec, Ver
     PetscFunctionReturn(0);
   };
   PetscCall(sample(0));
-  for (long step = 0; step < total;) {
-    const long chunk = std::min({spec.reconnect_interval - step % spec.reconnect_interval, record - step % record, total - step});
+  auto advance = [&](long step, long chunk) -> PetscErrorCode {
+    PetscFunctionBeginUser;
     OverdampedStats od;
     energy->set_context("overdamped tissue dynamics, steps from t = " + std::to_string(step * spec.overdamped.dt));
     PetscCall(advance_overdamped(*energy, spec.overdamped, chunk, &od));
     stats->max_energy_increase = std::max(stats->max_energy_increase, od.max_increase);
     stats->step_seconds += od.seconds;
-    step += chunk;
-    stats->steps = step;
-    if (step % spec.reconnect_interval == 0) {
-      const auto start = std::chrono::steady_clock::now();
-      ++stats->sweeps;
-      if (reconnector.sweep(box, mesh, energy->positions()) > 0) {
-        energy = make_tissue_energy(box, mesh, spec.mechanics, std::move(energy->positions()));
-        ++stats->rebuilds;
-      }
-      stats->sweep_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stats->steps = step + chunk;
+    PetscFunctionReturn(0);
+  };
+  auto sweep = [&](long) -> PetscErrorCode {
+    const auto start = std::chrono::steady_clock::now();
+    ++stats->sweeps;
+    if (reconnector.sweep(box, mesh, energy->positions()) > 0) {
+      energy = make_tissue_energy(box, mesh, spec.mechanics, std::move(energy->positions()));
+      ++stats->rebuilds;
     }
-    if (step % record == 0 || step == total) PetscCall(sample(step));
-  }
+    stats->sweep_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return 0;
+  };
+  PetscCall(run_step_schedule({total, spec.reconnect_interval, record}, 0, advance, sweep, sample));
   x = std::move(energy->positions());
   PetscFunctionReturn(0);
 }
