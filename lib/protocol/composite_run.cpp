@@ -12,6 +12,8 @@
 #include "core/rng.hpp"
 #include "interface/active_contraction.hpp"
 #include "solve/step_schedule.hpp"
+#include "protocol/strain_steps.hpp"
+#include "core/text.hpp"
 #include "observe/composite_file.hpp"
 #include "observe/h5.hpp"
 #include "observe/linker_observables.hpp"
@@ -325,6 +327,91 @@ CellsAtZero cells_at_zero(const MeshPositions &m, const CellMechanics &mech)
   return cells;
 }
 
+// A composite's part of the strain-step loop: the relaxation with contraction, renewal and
+// reconnections, and the linker and tissue rows beside the fiber ones.
+class CompositeSteps final : public StrainSteps {
+public:
+  CompositeSteps(Composite &c, bool per_iteration, std::function<PetscErrorCode()> check_options)
+    : c_(c), per_iteration_(per_iteration), check_options_(std::move(check_options))
+  {
+  }
+  Energy &energy() override { return c_.scene.energy(); }
+  const FiberNetwork &network() const override { return c_.scene.fibers.network; }
+
+  PetscErrorCode relax(std::size_t, RelaxStats *stats) override
+  {
+    PetscFunctionBeginUser;
+    counters_ = StageCounters{};
+    reconnections_before_ = c_.reconnector.counts().i_to_h + c_.reconnector.counts().h_to_i;
+    if (per_iteration_) PetscCall(relax_stage_fire(c_, &counters_, stats));
+    else PetscCall(relax_stage_between_solves(c_, &counters_, stats));
+    PetscFunctionReturn(0);
+  }
+
+  std::string record(std::size_t k, std::size_t last, double gamma, const RelaxStats &stats) override
+  {
+    const SceneSpec &spec = c_.spec;
+    const std::vector<double> &x = c_.scene.energy().positions();
+    if (k == 0) {
+      c_.run.reference.assign(x.begin(), x.begin() + 3 * c_.scene.vertex_offset()); // U_NA and displacements: fiber nodes
+      c_.record.linkers_at_zero = static_cast<std::int64_t>(c_.scene.linkers->linkers().size());
+      c_.record.cells_at_zero = cells_at_zero(c_.scene.mesh_positions(), c_.scene.mechanics);
+    }
+    const StepRow row = step_row(gamma, measure_fiber(c_.scene.fibers, x, c_.run.reference, gamma), stats);
+    c_.run.steps.push_back(row);
+
+    const LinkerObservables lo = measure_linkers(*c_.scene.linkers, c_.box(), x.data());
+    CompositeRow cr;
+    cr.e_vm = c_.scene.vertex_model_energy();
+    cr.e_linker = lo.energy;
+    cr.linker_force = lo.force;
+    cr.linker_length_mean = lo.length_mean;
+    cr.linker_rest_mean = lo.rest_mean;
+    cr.linkers = lo.count;
+    cr.target = c_.scene.renewal->target();
+    cr.new_assignments = counters_.new_assignments;
+    cr.vanished = counters_.vanished;
+    cr.invalid = counters_.invalid;
+    cr.intervals = std::max<std::int64_t>(1, (stats.iterations + spec.relax.check_interval - 1) / spec.relax.check_interval);
+    cr.activity = static_cast<double>(cr.new_assignments) / cr.intervals;
+    cr.cumulative_new = (k == 0 ? 0 : c_.record.rows.back().cumulative_new + cr.new_assignments);
+    cr.chi = c_.record.linkers_at_zero > 0 ? static_cast<double>(cr.cumulative_new) / c_.record.linkers_at_zero : 0.0;
+    cr.reconnections = c_.reconnector.counts().i_to_h + c_.reconnector.counts().h_to_i - reconnections_before_;
+    cr.restarts = counters_.restarts;
+    cr.contraction_updates = counters_.contraction_updates;
+    c_.record.rows.push_back(cr);
+    if (snapshot_wanted(spec, gamma)) {
+      c_.run.snapshots.push_back({static_cast<std::int64_t>(k), gamma, x});
+      TissueSnapshot snap{static_cast<std::int64_t>(k), c_.scene.mesh, {}, {}};
+      for (const PolygonLinker &l : c_.scene.linkers->linkers()) {
+        snap.linker_nodes.push_back(l.fiber_node);
+        snap.linker_polygons.push_back(l.polygon);
+      }
+      c_.record.snapshots.push_back(std::move(snap));
+    }
+    return formatted("[%s] step %3zu/%zu  gamma %.4f  E_FB %.8e  sigma %+.4e  E_VM %.5e  F_L %.3e  linkers %3" PetscInt64_FMT "/%" PetscInt64_FMT
+                     "  new %3" PetscInt64_FMT "  its %7" PetscInt_FMT "  restarts %" PetscInt64_FMT "  %-18s %.1fs",
+                     c_.path.c_str(), k, last, gamma, row.fiber.e_fb, row.fiber.sigma, cr.e_vm, cr.linker_force, cr.linkers, cr.target,
+                     cr.new_assignments, stats.iterations, cr.restarts, stats.reason_name().c_str(), stats.seconds);
+  }
+
+  PetscErrorCode write(const RelaxStats &, bool *written) override
+  {
+    PetscFunctionBeginUser;
+    PetscCall(check_options_());
+    c_.write();
+    *written = true;
+    PetscFunctionReturn(0);
+  }
+
+private:
+  Composite &c_;
+  bool per_iteration_;
+  std::function<PetscErrorCode()> check_options_;
+  StageCounters counters_;
+  long reconnections_before_ = 0;
+};
+
 } // namespace
 
 PetscErrorCode run_composite_realization(const SceneSpec &spec, int index, const std::function<PetscErrorCode()> &before_first_write,
@@ -378,69 +465,8 @@ PetscErrorCode run_composite_realization(const SceneSpec &spec, int index, const
   const bool per_iteration = c.run.solver == "fire";
 
   PetscCall(pretreat(c, check_options, &checked));
-  const std::vector<double> strains = shear_strains(spec.shear);
-  const int nf = c.scene.vertex_offset();
-  for (std::size_t k = c.run.steps.size(); k < strains.size(); ++k) {
-    const double gamma = strains[k];
-    std::ostringstream context;
-    context << "shear step " << k << " (gamma = " << gamma << ") of " << outcome->path;
-    c.scene.energy().set_context(context.str());
-    apply_boundary_shear(c.scene.fibers.network, gamma, c.scene.energy().positions());
-    StageCounters counters;
-    RelaxStats stats;
-    const long reconnections_before = c.reconnector.counts().i_to_h + c.reconnector.counts().h_to_i;
-    if (per_iteration) PetscCall(relax_stage_fire(c, &counters, &stats));
-    else PetscCall(relax_stage_between_solves(c, &counters, &stats));
-    const std::vector<double> &x = c.scene.energy().positions();
-    if (k == 0) {
-      c.run.reference.assign(x.begin(), x.begin() + 3 * nf); // U_NA and displacements: fiber nodes
-      c.record.linkers_at_zero = static_cast<std::int64_t>(c.scene.linkers->linkers().size());
-      c.record.cells_at_zero = cells_at_zero(c.scene.mesh_positions(), c.scene.mechanics);
-    }
-    const StepRow row = step_row(gamma, measure_fiber(c.scene.fibers, x, c.run.reference, gamma), stats);
-    c.run.steps.push_back(row);
-
-    const LinkerObservables lo = measure_linkers(*c.scene.linkers, c.box(), x.data());
-    CompositeRow cr;
-    cr.e_vm = c.scene.vertex_model_energy();
-    cr.e_linker = lo.energy;
-    cr.linker_force = lo.force;
-    cr.linker_length_mean = lo.length_mean;
-    cr.linker_rest_mean = lo.rest_mean;
-    cr.linkers = lo.count;
-    cr.target = c.scene.renewal->target();
-    cr.new_assignments = counters.new_assignments;
-    cr.vanished = counters.vanished;
-    cr.invalid = counters.invalid;
-    cr.intervals = std::max<std::int64_t>(1, (stats.iterations + spec.relax.check_interval - 1) / spec.relax.check_interval);
-    cr.activity = static_cast<double>(cr.new_assignments) / cr.intervals;
-    cr.cumulative_new = (k == 0 ? 0 : c.record.rows.back().cumulative_new + cr.new_assignments);
-    cr.chi = c.record.linkers_at_zero > 0 ? static_cast<double>(cr.cumulative_new) / c.record.linkers_at_zero : 0.0;
-    cr.reconnections = c.reconnector.counts().i_to_h + c.reconnector.counts().h_to_i - reconnections_before;
-    cr.restarts = counters.restarts;
-    cr.contraction_updates = counters.contraction_updates;
-    c.record.rows.push_back(cr);
-    if (snapshot_wanted(spec, gamma)) {
-      c.run.snapshots.push_back({static_cast<std::int64_t>(k), gamma, x});
-      TissueSnapshot snap{static_cast<std::int64_t>(k), c.scene.mesh, {}, {}};
-      for (const PolygonLinker &l : c.scene.linkers->linkers()) {
-        snap.linker_nodes.push_back(l.fiber_node);
-        snap.linker_polygons.push_back(l.polygon);
-      }
-      c.record.snapshots.push_back(std::move(snap));
-    }
-    c.run.complete = k + 1 == strains.size();
-    if (!stats.converged()) ++outcome->unconverged;
-    if (spec.progress)
-      PetscCall(PetscPrintf(PETSC_COMM_SELF,
-                            "[%s] step %3zu/%zu  gamma %.4f  E_FB %.8e  sigma %+.4e  E_VM %.5e  F_L %.3e  linkers %3" PetscInt64_FMT
-                            "/%" PetscInt64_FMT "  new %3" PetscInt64_FMT "  its %7" PetscInt_FMT "  restarts %" PetscInt64_FMT "  %-18s %.1fs\n",
-                            outcome->path.c_str(), k, strains.size() - 1, gamma, row.fiber.e_fb, row.fiber.sigma, cr.e_vm, cr.linker_force,
-                            cr.linkers, cr.target, cr.new_assignments, stats.iterations, cr.restarts, stats.reason_name().c_str(), stats.seconds));
-    PetscCall(check_options());
-    c.write();
-    if (static_cast<int>(k) == spec.abort_after_step) std::_Exit(137);
-  }
+  CompositeSteps steps(c, per_iteration, check_options);
+  PetscCall(run_strain_steps(spec, c.run, steps, outcome));
   PetscFunctionReturn(0);
 }
 

@@ -12,10 +12,13 @@
 
 #include "core/error.hpp"
 #include "core/rng.hpp"
+#include "core/text.hpp"
 #include "interface/active_contraction.hpp"
 #include "network/lammps_io.hpp"
+#include "observe/h5.hpp"
 #include "observe/run_file.hpp"
 #include "protocol/resume_check.hpp"
+#include "protocol/strain_steps.hpp"
 #include "scene/fiber_scene.hpp"
 #include "solve/relaxer.hpp"
 
@@ -129,6 +132,70 @@ Relaxer::IterationHook contraction_hook(FiberScene &scene, const ContractionRule
     return 0;
   };
 }
+// A fiber scene's part of the strain-step loop.
+class ShearSteps final : public StrainSteps {
+public:
+  ShearSteps(const SceneSpec &spec, FiberScene &scene, Relaxer &relaxer, RunRecord &run, const std::string &path,
+             std::function<PetscErrorCode()> before_first_write)
+    : spec_(spec), scene_(scene), relaxer_(relaxer), run_(run), path_(path), before_first_write_(std::move(before_first_write))
+  {
+  }
+  Energy &energy() override { return *scene_.energy; }
+  const FiberNetwork &network() const override { return scene_.network; }
+
+  PetscErrorCode relax(std::size_t k, RelaxStats *stats) override
+  {
+    PetscFunctionBeginUser;
+    const bool contract = k == 0 && scene_.linkers && spec_.linkers.active;
+    relaxer_.set_iteration_hook(contract ? contraction_hook(scene_, spec_.linkers.contraction) : nullptr);
+    PetscCall(relaxer_.relax(stats));
+    PetscFunctionReturn(0);
+  }
+
+  std::string record(std::size_t k, std::size_t last, double gamma, const RelaxStats &stats) override
+  {
+    const std::vector<double> &x = scene_.energy->positions();
+    if (k == 0) run_.reference = x;
+    if (scene_.linkers) run_.linker_rest = scene_.linkers->rest_lengths();
+    StepRow row = step_row(gamma, measure_fiber(scene_, x, run_.reference, gamma), stats);
+    row.attached = measure_attachments(scene_, x);
+    row.contraction_updates = stats.hook_changes;
+    run_.steps.push_back(row);
+    run_.configuration = x;
+    if (snapshot_wanted(spec_, gamma)) run_.snapshots.push_back({static_cast<std::int64_t>(k), gamma, run_.configuration});
+    return formatted("[%s] step %3zu/%zu  gamma %.4f  E_FB %.10e  sigma %+.4e  its %7" PetscInt_FMT "  |g| %.2e  %-20s %.2fs%s", path_.c_str(),
+                     k, last, gamma, row.fiber.e_fb, row.fiber.sigma, stats.iterations, stats.gnorm, stats.reason_name().c_str(), stats.seconds,
+                     certificate_text(stats).c_str());
+  }
+
+  // Nothing is written before a solve that did real work has read the solver options (a start
+  // that is already converged, such as the unstrained lattice, reads few), so a misspelled
+  // option leaves no file behind.
+  PetscErrorCode write(const RelaxStats &stats, bool *written) override
+  {
+    PetscFunctionBeginUser;
+    *written = false;
+    if (!options_checked_ && stats.iterations == 0 && !run_.complete) PetscFunctionReturn(0);
+    if (!options_checked_) {
+      if (before_first_write_) PetscCall(before_first_write_());
+      if (!spec_.network.write_lammps.empty())
+        write_lammps_data(scene_.network, {spec_.network.ks, spec_.network.kb}, spec_.network.write_lammps);
+    }
+    options_checked_ = true;
+    write_run_file(path_, run_, scene_);
+    *written = true;
+    PetscFunctionReturn(0);
+  }
+
+private:
+  const SceneSpec &spec_;
+  FiberScene &scene_;
+  Relaxer &relaxer_;
+  RunRecord &run_;
+  const std::string &path_;
+  std::function<PetscErrorCode()> before_first_write_;
+  bool options_checked_ = false;
+};
 } // namespace
 
 PetscErrorCode run_shear_realization(const SceneSpec &spec, int index, const std::function<PetscErrorCode()> &before_first_write,
@@ -170,50 +237,8 @@ PetscErrorCode run_shear_realization(const SceneSpec &spec, int index, const std
     throw InputError("-linker_active contracts rest lengths at every iteration of the solve, which -tao_type " + solver +
                      " cannot follow: use -tao_type fire (the paper's protocol), bqnls or bncg");
 
-  const std::vector<double> strains = shear_strains(spec.shear);
-  bool options_checked = false;
-  for (std::size_t k = run.steps.size(); k < strains.size(); ++k) {
-    const double gamma = strains[k];
-    std::ostringstream context;
-    context << "shear step " << k << " (gamma = " << gamma << ") of " << outcome->path;
-    energy.set_context(context.str());
-    apply_boundary_shear(scene.network, gamma, energy.positions());
-
-    const bool contract = k == 0 && scene.linkers && spec.linkers.active;
-    relaxer.set_iteration_hook(contract ? contraction_hook(scene, spec.linkers.contraction) : nullptr);
-    RelaxStats stats;
-    PetscCall(relaxer.relax(&stats));
-    if (k == 0) run.reference = energy.positions();
-    if (scene.linkers) run.linker_rest = scene.linkers->rest_lengths();
-    StepRow row = step_row(gamma, measure_fiber(scene, energy.positions(), run.reference, gamma), stats);
-    row.attached = measure_attachments(scene, energy.positions());
-    row.contraction_updates = stats.hook_changes;
-    run.steps.push_back(row);
-    run.configuration = energy.positions();
-    if (snapshot_wanted(spec, gamma)) run.snapshots.push_back({static_cast<std::int64_t>(k), gamma, run.configuration});
-    run.complete = k + 1 == strains.size();
-    if (!stats.converged()) ++outcome->unconverged;
-
-    if (spec.progress)
-      PetscCall(PetscPrintf(PETSC_COMM_SELF,
-                            "[%s] step %3zu/%zu  gamma %.4f  E_FB %.10e  sigma %+.4e  its %7" PetscInt_FMT
-                            "  |g| %.2e  %-20s %.2fs%s\n",
-                            outcome->path.c_str(), k, strains.size() - 1, gamma, row.fiber.e_fb, row.fiber.sigma,
-                            stats.iterations, stats.gnorm, stats.reason_name().c_str(), stats.seconds,
-                            certificate_text(stats).c_str()));
-    // Nothing is written before a solve that did real work has read the solver options
-    // (a start that is already converged, such as the unstrained lattice, reads few), so a
-    // misspelled option leaves no file behind.
-    if (!options_checked && stats.iterations == 0 && !run.complete) continue;
-    if (!options_checked) {
-      if (before_first_write) PetscCall(before_first_write());
-      if (!spec.network.write_lammps.empty())
-        write_lammps_data(scene.network, {spec.network.ks, spec.network.kb}, spec.network.write_lammps);
-    }
-    options_checked = true;
-    write_run_file(outcome->path, run, scene);
-    if (static_cast<int>(k) == spec.abort_after_step) std::_Exit(137);
-  }
+  ShearSteps steps(spec, scene, relaxer, run, outcome->path, before_first_write);
+  PetscCall(run_strain_steps(spec, run, steps, outcome));
   PetscFunctionReturn(0);
 }
 
