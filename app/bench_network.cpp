@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_fire.hpp"
 #include "core/rng.hpp"
 #include "network/ordering.hpp"
 #include "protocol/shear_run.hpp"
@@ -107,15 +108,8 @@ PetscErrorCode time_fire_iterations(const sf::SceneSpec &spec, PetscInt iteratio
   PetscFunctionBeginUser;
   sf::FiberScene scene = sf::build_fiber_scene(spec, sf::realisation_seed(spec.seed, 0));
   sf::apply_boundary_shear(scene.network, 0.01, scene.energy->positions());
-  sf::RelaxSpec relax;
-  relax.criterion = sf::Criterion::Gradient;
-  sf::Relaxer relaxer(*scene.energy, relax);
-  PetscCall(relaxer.setup());
-  PetscCall(TaoSetType(relaxer.tao(), "fire"));
-  PetscCall(TaoSetMaximumIterations(relaxer.tao(), iterations));
-  PetscCall(TaoSetTolerances(relaxer.tao(), 0, 0, 0));
   sf::RelaxStats stats;
-  PetscCall(relaxer.relax(&stats));
+  PetscCall(time_fire(*scene.energy, iterations, &stats));
   PetscCall(PetscPrintf(PETSC_COMM_SELF, "  FIRE iteration          %8.4f ms  (%.0f iterations/s over %" PetscInt_FMT ")\n",
                         1e3 * stats.seconds / stats.iterations, stats.iterations / stats.seconds, stats.iterations));
   PetscFunctionReturn(0);

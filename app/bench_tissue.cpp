@@ -8,8 +8,8 @@
 #include <memory>
 #include <vector>
 
+#include "bench_fire.hpp"
 #include "core/rng.hpp"
-#include "solve/relaxer.hpp"
 #include "solve/solver_types.hpp"
 #include "energy/evaluation_timing.hpp"
 #include "scene/spheroid_scene.hpp"
@@ -106,15 +106,8 @@ PetscErrorCode time_composite(int count, double radius, PetscInt steps, PetscInt
   sf::SpheroidScene scene = sf::build_spheroid_scene(spec, seed);
   double evaluation;
   PetscCall(sf::best_evaluation_seconds(scene.energy(), 10, static_cast<int>(evaluations), &evaluation));
-  sf::RelaxSpec relax;
-  relax.criterion = sf::Criterion::Gradient;
-  sf::Relaxer relaxer(scene.energy(), relax);
-  PetscCall(relaxer.setup());
-  PetscCall(TaoSetType(relaxer.tao(), "fire"));
-  PetscCall(TaoSetMaximumIterations(relaxer.tao(), steps));
-  PetscCall(TaoSetTolerances(relaxer.tao(), 0, 0, 0));
   sf::RelaxStats fire;
-  PetscCall(relaxer.relax(&fire));
+  PetscCall(time_fire(scene.energy(), steps, &fire));
   sf::OverdampedStats stats;
   PetscCall(sf::advance_overdamped(scene.energy(), {0.005, 1.0}, steps, &stats));
   PetscCall(PetscPrintf(PETSC_COMM_SELF,
