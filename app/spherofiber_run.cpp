@@ -9,6 +9,7 @@
 
 #include "core/app_main.hpp"
 #include "core/error.hpp"
+#include "core/options.hpp"
 #include "protocol/composite_run.hpp"
 #include "protocol/shear_run.hpp"
 #include "solve/solver_types.hpp"
@@ -22,33 +23,6 @@ static const char help[] =
   "Solver: -tao_type fire (default) | snewton | nls | ntr | bnls | bqnls | lmvm | bncg, with -tao_*\n"
   "options; -relax_certify bounds the lowest Hessian eigenvalue of every relaxed state.\n"
   "Every option not used by the run is an error.\n\n";
-
-// Options that are read only when a sparse factorisation is set up, which a run may never
-// reach (a converged start needs no Newton step): they are reported, not fatal.
-static bool deferred_option(const std::string &name)
-{
-  for (const char *package : {"mat_mumps_", "mat_superlu", "mat_cholmod_", "mat_umfpack_"})
-    if (name.find(package) != std::string::npos) return true; // also under a solver's prefix
-  return false;
-}
-
-// Fails with the names of options nobody read (misspelled keys, options of another scene).
-static PetscErrorCode check_unused_options()
-{
-  PetscInt n;
-  char **names, **values;
-  PetscFunctionBeginUser;
-  PetscCall(PetscOptionsLeftGet(nullptr, &n, &names, &values));
-  std::string unused, deferred;
-  for (PetscInt i = 0; i < n; ++i) {
-    std::string &list = deferred_option(names[i]) ? deferred : unused;
-    list += std::string(" -") + names[i];
-  }
-  PetscCall(PetscOptionsLeftRestore(nullptr, &n, &names, &values));
-  if (!deferred.empty()) PetscCall(PetscPrintf(PETSC_COMM_SELF, "warning: solver options never used:%s\n", deferred.c_str()));
-  if (!unused.empty()) throw sf::InputError("unknown or unused option(s):" + unused + " (see -help)");
-  PetscFunctionReturn(0);
-}
 
 static PetscErrorCode run()
 {
@@ -85,7 +59,7 @@ static PetscErrorCode run()
     sf::RealizationOutcome outcome;
     auto check_once = [&]() -> PetscErrorCode {
       PetscFunctionBeginUser;
-      if (!checked) PetscCall(check_unused_options());
+      if (!checked) PetscCall(sf::check_unused_options());
       checked = true;
       PetscFunctionReturn(0);
     };

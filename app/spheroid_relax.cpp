@@ -2,17 +2,19 @@
 // network) with cellular reconnections; writes the time series to HDF5 and prints progress.
 #include <petscsys.h>
 
-#include <cmath>
-#include <cstdio>
-#include <exception>
-#include <sstream>
+#include <algorithm>
+#include <cstdint>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "core/app_main.hpp"
-#include "core/error.hpp"
+#include "core/options.hpp"
 #include "core/rng.hpp"
 #include "energy/evaluation_timing.hpp"
 #include "observe/h5.hpp"
+#include "scene/scene_spec.hpp"
+#include "scene/spheroid_tissue.hpp"
 #include "solve/overdamped_ts.hpp"
 #include "tissue/reconnection_surface.hpp"
 #include "tissue/tissue_dynamics.hpp"
@@ -22,65 +24,56 @@ static const char help[] =
   "spherofiber-spheroid: overdamped relaxation of a standalone Voronoi spheroid, or of a periodic\n"
   "bulk tissue (-bulk_side L), in the vertex model\n"
   "(K_V = 10, K_A = 1, Gamma = 1, V0 = 1) with I->H / H->I reconnections (docs/reconnections.md).\n"
-  "Usage: spherofiber-spheroid -spheroid_radius 4.77 -spheroid_s0 5.0 -spheroid_time 600 -seed 1 -output run.h5\n"
+  "The tissue's options have spherofiber-run's names (-spheroid_*, -pretreat_*, -reconnect_*).\n"
+  "Usage: spherofiber-spheroid -spheroid_radius 4.77 -spheroid_s0 5.0 -pretreat_time 600 -seed 1 -output run.h5\n"
   "Every option not used by the run is an error.\n\n";
 
 namespace {
 
+using sf::require;
+
 struct Options {
   double bulk_side = 0; // > 0: a periodic bulk tissue of side L instead of a spheroid
   bool radius_set = false;
-  double radius = 4.77, s0 = 5.0, time = 600, record = 1.0, dt = 0.005;
-  double k_v = 10, k_a = 1, gamma = 1;
+  double radius = 4.77;
+  // Mechanics, time, step, sampling and reconnections, read as spherofiber-run reads them.
+  sf::SpheroidSpec tissue;
   std::uint64_t seed = 1;
-  sf::ReconnectionSpec reconnection;
-  int interval = 10;
   bool progress = true;
   bool use_ts = false; // -spheroid_integrator_ts
   std::string output;
+  Options() { tissue.record_interval = 1.0; } // this program's default; the composite's is 10
 };
 
-template <class T> void require(bool ok, const char *option, T value, const char *rule)
+// The names this program's options had before they took spherofiber-run's.
+PetscErrorCode refuse_old_names()
 {
-  if (ok) return;
-  std::ostringstream msg;
-  msg << "invalid option " << option << " = " << value << ": " << rule;
-  throw sf::InputError(msg.str());
+  PetscFunctionBeginUser;
+  PetscCall(sf::refuse_renamed_options({{"-spheroid_time", "-pretreat_time"},
+                                        {"-spheroid_dt", "-pretreat_dt"},
+                                        {"-spheroid_record_interval", "-pretreat_record_interval"},
+                                        {"-reconnect_interval", "-pretreat_reconnect_interval"}}));
+  PetscFunctionReturn(0);
 }
 
 PetscErrorCode parse(Options *o)
 {
-  PetscInt interval = o->interval;
-  char seed[64];
-  std::snprintf(seed, sizeof seed, "%llu", static_cast<unsigned long long>(o->seed));
-  PetscBool radius_set = PETSC_FALSE, progress = o->progress ? PETSC_TRUE : PETSC_FALSE, set = PETSC_FALSE, use_ts = o->use_ts ? PETSC_TRUE : PETSC_FALSE;
-  char output[PETSC_MAX_PATH_LEN] = "";
-  sf::ReconnectionSpec &r = o->reconnection;
+  std::string seed = std::to_string(o->seed);
+  PetscBool radius_set = PETSC_FALSE, progress = o->progress ? PETSC_TRUE : PETSC_FALSE, use_ts = o->use_ts ? PETSC_TRUE : PETSC_FALSE;
   PetscFunctionBeginUser;
   PetscOptionsBegin(PETSC_COMM_WORLD, nullptr, "standalone spheroid options", "spherofiber");
   PetscCall(PetscOptionsReal("-spheroid_radius", "Spheroid radius R (cells within R of the centre are kept)", "", o->radius, &o->radius, &radius_set));
   PetscCall(PetscOptionsReal("-bulk_side", "Instead of a spheroid, a bulk tissue periodic in x, y, z: a cube of side L with L^3 cells (L >= 5)", "", o->bulk_side, &o->bulk_side, nullptr));
-  PetscCall(PetscOptionsReal("-spheroid_s0", "Target shape index s0 (5.0 solid-like, 5.8 fluid-like)", "", o->s0, &o->s0, nullptr));
-  PetscCall(PetscOptionsReal("-spheroid_kv", "Volume stiffness K_V", "", o->k_v, &o->k_v, nullptr));
-  PetscCall(PetscOptionsReal("-spheroid_ka", "Area stiffness K_A", "", o->k_a, &o->k_a, nullptr));
-  PetscCall(PetscOptionsReal("-spheroid_gamma", "Boundary-face tension Gamma", "", o->gamma, &o->gamma, nullptr));
-  PetscCall(PetscOptionsReal("-spheroid_time", "Simulated time (t0)", "", o->time, &o->time, nullptr));
-  PetscCall(PetscOptionsReal("-spheroid_dt", "Overdamped forward-Euler time step (t0); with -spheroid_integrator_ts the first step of each stretch between sweeps", "", o->dt, &o->dt, nullptr));
+  PetscCall(sf::parse_tissue_dynamics(PetscOptionsObject, &o->tissue));
   PetscCall(PetscOptionsBool("-spheroid_integrator_ts", "Integrate with a PETSc TS (-overdamped_ts_*, error control) instead of forward Euler", "", use_ts, &use_ts, nullptr));
-  PetscCall(PetscOptionsReal("-spheroid_record_interval", "Time between recorded samples (t0, a multiple of dt)", "", o->record, &o->record, nullptr));
-  PetscCall(PetscOptionsString("-seed", "Seed of the Voronoi tissue, an integer in [0, 2^64)", "", seed, seed, sizeof seed, nullptr));
-  PetscCall(PetscOptionsReal("-reconnect_threshold", "Edges (and triangles with a side) shorter than this reconnect", "", r.threshold, &r.threshold, nullptr));
-  PetscCall(PetscOptionsReal("-reconnect_new_length_factor", "New edges and triangle sides get this factor times the threshold (> 1)", "", r.new_length_factor, &r.new_length_factor, nullptr));
-  PetscCall(PetscOptionsInt("-reconnect_interval", "Overdamped steps between reconnection sweeps", "", interval, &interval, nullptr));
+  PetscCall(sf::get_string(PetscOptionsObject, "-seed", "Seed of the Voronoi tissue, an integer in [0, 2^64)", &seed));
   PetscCall(PetscOptionsBool("-progress", "Print one line per recorded sample", "", progress, &progress, nullptr));
-  PetscCall(PetscOptionsString("-output", "HDF5 output file", "", output, output, sizeof output, &set));
+  PetscCall(sf::get_string(PetscOptionsObject, "-output", "HDF5 output file", &o->output));
   PetscOptionsEnd();
   o->radius_set = radius_set;
   o->seed = sf::parse_seed(seed);
-  o->interval = static_cast<int>(interval);
   o->progress = progress;
   o->use_ts = use_ts;
-  o->output = output;
   PetscFunctionReturn(0);
 }
 
@@ -89,31 +82,17 @@ void validate(const Options &o)
   require(o.bulk_side == 0 || o.bulk_side >= 5, "-bulk_side", o.bulk_side, "must be 0 (a spheroid) or at least 5");
   require(o.bulk_side == 0 || !o.radius_set, "-spheroid_radius", o.radius, "has no meaning for a bulk tissue (-bulk_side)");
   require(o.radius > 0 && o.radius <= 12, "-spheroid_radius", o.radius, "must lie in (0, 12] (the spheroid must fit the L = 32 box)");
-  require(o.s0 > 0, "-spheroid_s0", o.s0, "must be positive");
-  require(o.time > 0, "-spheroid_time", o.time, "must be positive");
-  require(o.dt > 0, "-spheroid_dt", o.dt, "must be positive");
-  require(o.record > 0, "-spheroid_record_interval", o.record, "must be positive");
-  require(o.interval >= 1, "-reconnect_interval", o.interval, "must be at least 1");
+  sf::validate_tissue_dynamics(o.tissue);
+  require(o.tissue.pretreat_time > 0, "-pretreat_time", o.tissue.pretreat_time, "must be positive");
   require(!o.output.empty(), "-output", "\"\"", "must name a file");
-}
-
-PetscErrorCode check_unused_options()
-{
-  PetscInt n;
-  char **names, **values;
-  PetscFunctionBeginUser;
-  PetscCall(PetscOptionsLeftGet(nullptr, &n, &names, &values));
-  std::string unused;
-  for (PetscInt i = 0; i < n; ++i) unused += std::string(" -") + names[i];
-  PetscCall(PetscOptionsLeftRestore(nullptr, &n, &names, &values));
-  if (!unused.empty()) throw sf::InputError("unknown or unused option(s):" + unused + " (see -help)");
-  PetscFunctionReturn(0);
+  sf::h5::check_writable("-output", o.output);
 }
 
 void write_output(const Options &o, const std::vector<sf::TissueSample> &series, const sf::TissueDynamicsStats &stats,
                   const sf::Reconnector &reconnector, const sf::SurfaceMergeStats &merge, double evaluation_seconds,
                   const std::vector<double> &final_positions)
 {
+  const sf::CellMechanics &mech = o.tissue.mechanics;
   sf::h5::write_atomically(o.output, [&](sf::h5::File &file) {
     file.write("/final_positions", final_positions, {final_positions.size() / 3, 3}); // vertex-indexed
     file.group("/series");
@@ -135,14 +114,14 @@ void write_output(const Options &o, const std::vector<sf::TissueSample> &series,
     column("polygons", [](const sf::TissueSample &s) { return s.polygons; });
     column("vertices", [](const sf::TissueSample &s) { return s.vertices; });
     const std::pair<const char *, double> real_attributes[] = {
-      {"radius", o.bulk_side > 0 ? 0.0 : o.radius}, {"bulk_side", o.bulk_side}, {"s0", o.s0}, {"k_v", o.k_v}, {"k_a", o.k_a}, {"gamma", o.gamma}, {"dt", o.dt},
-      {"reconnect_threshold", o.reconnection.threshold}, {"reconnect_new_length_factor", o.reconnection.new_length_factor},
+      {"radius", o.bulk_side > 0 ? 0.0 : o.radius}, {"bulk_side", o.bulk_side}, {"s0", mech.s0}, {"k_v", mech.k_v}, {"k_a", mech.k_a}, {"gamma", mech.gamma}, {"dt", o.tissue.dt},
+      {"reconnect_threshold", o.tissue.reconnection.threshold}, {"reconnect_new_length_factor", o.tissue.reconnection.new_length_factor},
       {"max_energy_increase", stats.max_energy_increase}, {"step_seconds", stats.step_seconds / std::max(1L, stats.steps)},
       {"evaluation_seconds", evaluation_seconds}, {"sweep_seconds", stats.sweep_seconds},
       {"validate_seconds", reconnector.validate_seconds()}, {"copy_seconds", reconnector.copy_seconds()}};
     for (const auto &[name, value] : real_attributes) file.attribute("/", name, value);
     const std::pair<const char *, long> int_attributes[] = {
-      {"seed", static_cast<long>(o.seed)}, {"reconnect_interval", o.interval}, {"cells", series.back().cells}, {"steps", stats.steps},
+      {"seed", static_cast<long>(o.seed)}, {"reconnect_interval", o.tissue.reconnect_interval}, {"cells", series.back().cells}, {"steps", stats.steps},
       {"sweeps", stats.sweeps}, {"ts_integrator", o.use_ts ? 1L : 0L}, {"rebuilds", stats.rebuilds}, {"merged_patches", merge.patches}, {"kept_two_edge_vertices", merge.kept_two_edge_vertices}};
     for (const auto &[name, value] : int_attributes) file.attribute("/", name, static_cast<std::int64_t>(value));
     std::string reasons;
@@ -155,6 +134,7 @@ PetscErrorCode run()
 {
   Options o;
   PetscFunctionBeginUser;
+  PetscCall(refuse_old_names());
   PetscCall(parse(&o));
   PetscBool help_requested;
   PetscCall(PetscOptionsHasHelp(nullptr, &help_requested));
@@ -166,16 +146,10 @@ PetscErrorCode run()
     PetscCall(TSSetFromOptions(ts));
     PetscCall(TSDestroy(&ts));
   }
-  PetscCall(check_unused_options());
+  PetscCall(sf::check_unused_options());
 
-  sf::TissueDynamicsSpec spec;
-  spec.mechanics = {o.k_v, o.k_a, o.s0, o.gamma, 1.0};
-  spec.overdamped.dt = o.dt;
+  sf::TissueDynamicsSpec spec = sf::spheroid_dynamics(o.tissue, o.tissue.pretreat_time, o.tissue.record_interval);
   spec.overdamped.use_ts = o.use_ts;
-  spec.total_time = o.time;
-  spec.record_interval = o.record;
-  spec.reconnect_interval = o.interval;
-  spec.reconnection = o.reconnection;
   sf::Reconnector reconnector(spec.reconnection);
 
   sf::Box box;
@@ -188,7 +162,7 @@ PetscErrorCode run()
   double evaluation_seconds;
   PetscCall(sf::best_evaluation_seconds(*sf::make_tissue_energy(box, tissue.mesh, spec.mechanics, tissue.positions), 5, 20, &evaluation_seconds));
   PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%s] %s = %g, s0 = %g, seed %llu: %d cells, %d polygons, %d vertices (%d surface patches merged); energy+gradient %.3f ms\n",
-                        o.output.c_str(), o.bulk_side > 0 ? "periodic bulk, L" : "R", o.bulk_side > 0 ? o.bulk_side : o.radius, o.s0, static_cast<unsigned long long>(o.seed), tissue.mesh.num_cells(),
+                        o.output.c_str(), o.bulk_side > 0 ? "periodic bulk, L" : "R", o.bulk_side > 0 ? o.bulk_side : o.radius, o.tissue.mechanics.s0, static_cast<unsigned long long>(o.seed), tissue.mesh.num_cells(),
                         tissue.mesh.num_polygons(), tissue.mesh.num_vertices, merge.patches, 1e3 * evaluation_seconds));
   auto print = [&](const sf::TissueSample &s) -> PetscErrorCode {
     PetscFunctionBeginUser;

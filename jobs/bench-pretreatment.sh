@@ -6,7 +6,7 @@
 # 0.05 t0 whatever the step). Error of the final state against a reference: without reconnections the
 # Richardson extrapolation 2 x(dt/32) - x(dt/16) of forward Euler (O(dt^2)); with them the
 # trajectories branch at each reconnection, so only energies and event counts are compared,
-# against Euler at dt/32. Writes docs/pretreatment-integrators.md. Benchmark, not a test.
+# against Euler at dt/32. Writes docs/reports/pretreatment-integrators.md. Benchmark, not a test.
 # Usage: jobs/bench-pretreatment.sh [output-dir=runs/bench-pretreatment]
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -16,7 +16,7 @@ mkdir -p "$out"
 run() { # name, options...
   local name=$1; shift
   [ -f "$out/$name.h5" ] && return 0
-  build/app/spherofiber-spheroid -spheroid_radius 3 -spheroid_time 2 -spheroid_record_interval 2 -progress 0 \
+  build/app/spherofiber-spheroid -spheroid_radius 3 -pretreat_time 2 -pretreat_record_interval 2 -progress 0 \
     -output "$out/$name.h5" "$@" >"$out/$name.log" 2>&1 || echo "$name failed: $(grep -m1 -i error "$out/$name.log")"
 }
 for topo in fixed reconnecting; do
@@ -25,14 +25,14 @@ for topo in fixed reconnecting; do
   for dt in 0.01 0.005 0.0025 0.00125 0.0003125 0.00015625; do
     steps=$interval
     [ "$topo" = reconnecting ] && steps=$(/usr/bin/python3 -c "print(round(0.05 / $dt))")
-    run "$topo-euler-$dt" -reconnect_interval "$steps" -spheroid_dt "$dt"
+    run "$topo-euler-$dt" -pretreat_reconnect_interval "$steps" -pretreat_dt "$dt"
   done
   for tol in 1e-3 1e-4 1e-5 1e-6; do
-    run "$topo-rk3bs-$tol" -reconnect_interval "$interval" -spheroid_integrator_ts -overdamped_ts_type rk \
+    run "$topo-rk3bs-$tol" -pretreat_reconnect_interval "$interval" -spheroid_integrator_ts -overdamped_ts_type rk \
       -overdamped_ts_rk_type 3bs -overdamped_ts_adapt_type basic -overdamped_ts_rtol "$tol" -overdamped_ts_atol "$tol"
-    run "$topo-rosw-$tol" -reconnect_interval "$interval" -spheroid_integrator_ts -overdamped_ts_type rosw \
+    run "$topo-rosw-$tol" -pretreat_reconnect_interval "$interval" -spheroid_integrator_ts -overdamped_ts_type rosw \
       -overdamped_ts_adapt_type basic -overdamped_ts_rtol "$tol" -overdamped_ts_atol "$tol"
   done
 done
-/usr/bin/python3 analysis/pretreatment_integrators.py "$out" >docs/pretreatment-integrators.md
-cat docs/pretreatment-integrators.md
+/usr/bin/python3 analysis/pretreatment_integrators.py "$out" >docs/reports/pretreatment-integrators.md
+cat docs/reports/pretreatment-integrators.md

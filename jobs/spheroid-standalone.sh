@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Standalone spheroid dynamics with reconnections (docs/reconnections.md): an R = 4.77 spheroid,
+# Standalone spheroid dynamics with reconnections (docs/design/reconnections.md): an R = 4.77 spheroid,
 # s0 = 5.0 (solid-like) and 5.8 (fluid-like), overdamped dt = 0.005 for T t0, seeds 1..M.
 # Writes $out/s<s0>-seed<k>.h5 (time series: E_VM, mean shape index, cumulative I->H, H->I,
 # rejected, reversals, distinct neighbour changes) and a log with one progress line per t0; then
@@ -21,8 +21,8 @@ mkdir -p "$out"
 
 one_run() { # s0 seed; a finished run (its .h5 exists) is skipped, a failed one reported
   [[ -f "$out/s$1-seed$2.h5" ]] && return 0
-  OMP_NUM_THREADS=1 "$exe" -spheroid_radius 4.77 -spheroid_s0 "$1" -spheroid_time "$time" -seed "$2" \
-    -reconnect_threshold 0.02 -reconnect_interval 10 -spheroid_record_interval 1 \
+  OMP_NUM_THREADS=1 "$exe" -spheroid_radius 4.77 -spheroid_s0 "$1" -pretreat_time "$time" -seed "$2" \
+    -reconnect_threshold 0.02 -pretreat_reconnect_interval 10 -pretreat_record_interval 1 \
     -output "$out/s$1-seed$2.h5" > "$out/s$1-seed$2.log" 2>&1 || { echo "FAILED: s0 = $1, seed $2 (see $out/s$1-seed$2.log)"; return 0; }
 }
 export -f one_run

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Solid-fluid crossover of the 3D vertex model in a periodic bulk tissue (docs/reconnections.md,
+# Solid-fluid crossover of the 3D vertex model in a periodic bulk tissue (docs/design/reconnections.md,
 # "Bulk tissue: the crossover"): a cube of L^3 cells, periodic in x, y and z, relaxed by overdamped
 # dynamics with reconnections for T t0 at each s0 of the scan, seeds 1..M. Writes
 # $out/s<s0>-seed<k>.h5 and .log, then the table ($out/table.md) and figure
@@ -19,8 +19,8 @@ mkdir -p "$out"
 
 one_run() { # s0 seed; a finished run (its .h5 exists) is skipped
   [[ -f "$out/s$1-seed$2.h5" ]] && return 0
-  OMP_NUM_THREADS=1 "$exe" -bulk_side "$side" -spheroid_s0 "$1" -spheroid_time "$time" -seed "$2" \
-    -reconnect_threshold 0.02 -reconnect_interval 10 -spheroid_record_interval 5 \
+  OMP_NUM_THREADS=1 "$exe" -bulk_side "$side" -spheroid_s0 "$1" -pretreat_time "$time" -seed "$2" \
+    -reconnect_threshold 0.02 -pretreat_reconnect_interval 10 -pretreat_record_interval 5 \
     -output "$out/s$1-seed$2.h5" > "$out/s$1-seed$2.log" 2>&1 || { echo "FAILED: s0 = $1, seed $2 (see $out/s$1-seed$2.log)"; return 0; }
 }
 export -f one_run

@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "core/error.hpp"
+
 namespace sf::h5 {
 
 namespace {
@@ -236,6 +238,15 @@ void write_atomically(const std::string &path, const std::function<void(File &)>
     throw;
   }
   sync_folder(path);
+}
+
+void check_writable(const std::string &option, const std::string &path)
+{
+  const std::filesystem::path file(path);
+  if (std::filesystem::is_directory(file)) throw InputError(option + " " + path + " is a folder: name a file");
+  const std::filesystem::path folder = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+  if (!std::filesystem::is_directory(folder)) throw InputError(option + " " + path + ": the folder " + folder.string() + " does not exist");
+  if (::access(folder.c_str(), W_OK) != 0) throw InputError(option + " " + path + ": the folder " + folder.string() + " is not writable");
 }
 
 } // namespace sf::h5

@@ -51,5 +51,8 @@ private:
 // failure path.tmp is removed, path keeps its previous content, and a runtime_error names the
 // step and the operating system's reason.
 void write_atomically(const std::string &path, const std::function<void(File &)> &fill);
+// Checks, before any work, that write_atomically can write path: it is not a folder, and its
+// folder exists and is writable. Throws InputError naming `option` (e.g. "-output") and the problem.
+void check_writable(const std::string &option, const std::string &path);
 
 } // namespace sf::h5

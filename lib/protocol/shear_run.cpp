@@ -2,8 +2,6 @@
 
 #include <petsctao.h>
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -66,12 +64,7 @@ void check_realization_output(const SceneSpec &spec, int index)
 {
   RealizationOutcome outcome;
   outcome.path = realization_output(spec, index);
-  const std::filesystem::path path(outcome.path);
-  if (std::filesystem::is_directory(path)) throw InputError("-output " + outcome.path + " is a folder: name a file");
-  const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  if (!std::filesystem::is_directory(folder))
-    throw InputError("-output " + outcome.path + ": the folder " + folder.string() + " does not exist");
-  if (::access(folder.c_str(), W_OK) != 0) throw InputError("-output " + outcome.path + ": the folder " + folder.string() + " is not writable");
+  h5::check_writable("-output", outcome.path);
   RunRecord run;
   bool found;
   read_existing_output(spec, realisation_seed(spec.seed, static_cast<std::uint64_t>(index)), &outcome, &run, &found);

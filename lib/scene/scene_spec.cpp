@@ -1,58 +1,34 @@
 #include "scene/scene_spec.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/options.hpp"
 #include "core/rng.hpp"
 #include "inclusion/spring_inclusion.hpp"
 
 namespace sf {
 
 namespace {
-PetscErrorCode get_string(PetscOptionItems *PetscOptionsObject, const char *name, const char *help, std::string *value)
-{
-  char buf[PETSC_MAX_PATH_LEN];
-  PetscBool set = PETSC_FALSE;
-  PetscFunctionBeginUser;
-  PetscCall(PetscOptionsString(name, help, "", value->c_str(), buf, sizeof buf, &set));
-  if (set) *value = buf;
-  PetscFunctionReturn(0);
-}
-
 constexpr double kMaxShearSteps = 1e6;
 
-template <class T> void require(bool ok, const char *option, T value, const char *rule)
+// t >= 0 is a whole number, at least min_steps, of time steps -pretreat_dt (within 1e-6).
+bool whole_steps(const SpheroidSpec &sph, double t, double min_steps)
 {
-  if (ok) return;
-  std::ostringstream msg;
-  msg << "invalid option " << option << " = " << value << ": " << rule;
-  throw InputError(msg.str());
+  const double steps = t / sph.dt;
+  return t >= 0 && std::round(steps) >= min_steps && std::abs(steps - std::round(steps)) <= 1e-6 * std::max(1.0, steps);
 }
 
 void validate_spheroids(const SceneSpec &s)
 {
   const SpheroidSpec &sph = s.spheroids;
   require(s.cavities.count > 0, "-spheroids", "true", "needs cavities to fill (-cavity_count > 0)");
-  require(sph.mechanics.s0 > 0, "-spheroid_s0", sph.mechanics.s0, "must be positive");
-  require(sph.mechanics.k_v >= 0, "-spheroid_kv", sph.mechanics.k_v, "a stiffness cannot be negative");
-  require(sph.mechanics.k_a >= 0, "-spheroid_ka", sph.mechanics.k_a, "a stiffness cannot be negative");
-  require(sph.mechanics.gamma >= 0, "-spheroid_gamma", sph.mechanics.gamma, "a tension cannot be negative");
-  require(sph.dt > 0, "-pretreat_dt", sph.dt, "must be positive");
-  auto multiple_of_dt = [&](double t) {
-    const double steps = t / sph.dt;
-    return t >= 0 && std::abs(steps - std::round(steps)) <= 1e-6 * std::max(1.0, steps);
-  };
-  require(multiple_of_dt(sph.pretreat_time), "-pretreat_time", sph.pretreat_time, "must be a non-negative multiple of -pretreat_dt");
-  require(multiple_of_dt(sph.bulk_relax_time), "-spheroid_bulk_relax_time", sph.bulk_relax_time, "must be a non-negative multiple of -pretreat_dt");
-  require(multiple_of_dt(sph.prerelax_time), "-spheroid_prerelax_time", sph.prerelax_time, "must be a non-negative multiple of -pretreat_dt");
-  const double record = sph.record_interval / sph.dt;
-  require(sph.record_interval > 0 && std::abs(record - std::round(record)) <= 1e-6 * std::max(1.0, record),
-          "-pretreat_record_interval", sph.record_interval, "must be a positive multiple of -pretreat_dt");
-  require(sph.reconnect_interval >= 1, "-pretreat_reconnect_interval", sph.reconnect_interval, "must be at least 1");
-  require(sph.reconnection.threshold > 0, "-reconnect_threshold", sph.reconnection.threshold, "must be positive");
-  require(sph.reconnection.new_length_factor > 1, "-reconnect_new_length_factor", sph.reconnection.new_length_factor, "must exceed 1");
+  validate_tissue_dynamics(sph);
+  require(whole_steps(sph, sph.bulk_relax_time, 0), "-spheroid_bulk_relax_time", sph.bulk_relax_time, "must be a non-negative multiple of -pretreat_dt");
+  require(whole_steps(sph, sph.prerelax_time, 0), "-spheroid_prerelax_time", sph.prerelax_time, "must be a non-negative multiple of -pretreat_dt");
   require(sph.fire_reconnect_interval >= 1, "-fire_reconnect_interval", sph.fire_reconnect_interval, "must be at least 1");
   require(sph.renewal_interval >= 1, "-linker_renewal_interval", sph.renewal_interval, "must be at least 1");
   require(sph.stage_max_iterations >= 1, "-stage_max_iterations", sph.stage_max_iterations, "must be at least 1");
@@ -62,6 +38,38 @@ void validate_spheroids(const SceneSpec &s)
   require(sph.linker_target >= 0, "-linker_target", sph.linker_target, "cannot be negative");
 }
 } // namespace
+
+PetscErrorCode parse_tissue_dynamics(PetscOptionItems *PetscOptionsObject, SpheroidSpec *sph)
+{
+  PetscInt rec_interval = sph->reconnect_interval;
+  PetscFunctionBeginUser;
+  PetscCall(PetscOptionsReal("-spheroid_s0", "Target shape index s0 (5.0 solid-like, 5.8 fluid-like)", "", sph->mechanics.s0, &sph->mechanics.s0, nullptr));
+  PetscCall(PetscOptionsReal("-spheroid_kv", "Cell volume stiffness K_V (>= 0)", "", sph->mechanics.k_v, &sph->mechanics.k_v, nullptr));
+  PetscCall(PetscOptionsReal("-spheroid_ka", "Cell area stiffness K_A (>= 0)", "", sph->mechanics.k_a, &sph->mechanics.k_a, nullptr));
+  PetscCall(PetscOptionsReal("-spheroid_gamma", "Boundary-face tension Gamma (>= 0)", "", sph->mechanics.gamma, &sph->mechanics.gamma, nullptr));
+  PetscCall(PetscOptionsReal("-pretreat_time", "Overdamped pretreatment before contraction (t0, a multiple of -pretreat_dt; 0: none); spherofiber-spheroid: the time simulated (> 0)", "", sph->pretreat_time, &sph->pretreat_time, nullptr));
+  PetscCall(PetscOptionsReal("-pretreat_dt", "Overdamped forward-Euler time step (t0; spherofiber-spheroid -spheroid_integrator_ts: the first step of each stretch between sweeps)", "", sph->dt, &sph->dt, nullptr));
+  PetscCall(PetscOptionsReal("-pretreat_record_interval", "Time between recorded samples and progress lines (t0, a multiple of -pretreat_dt)", "", sph->record_interval, &sph->record_interval, nullptr));
+  PetscCall(PetscOptionsInt("-pretreat_reconnect_interval", "Overdamped steps between reconnection sweeps", "", rec_interval, &rec_interval, nullptr));
+  PetscCall(PetscOptionsReal("-reconnect_threshold", "Edges (and triangles with a side) shorter than this reconnect", "", sph->reconnection.threshold, &sph->reconnection.threshold, nullptr));
+  PetscCall(PetscOptionsReal("-reconnect_new_length_factor", "New edges and triangle sides get this factor times the threshold (> 1)", "", sph->reconnection.new_length_factor, &sph->reconnection.new_length_factor, nullptr));
+  sph->reconnect_interval = static_cast<int>(rec_interval);
+  PetscFunctionReturn(0);
+}
+
+void validate_tissue_dynamics(const SpheroidSpec &sph)
+{
+  require(sph.mechanics.s0 > 0, "-spheroid_s0", sph.mechanics.s0, "must be positive");
+  require(sph.mechanics.k_v >= 0, "-spheroid_kv", sph.mechanics.k_v, "a stiffness cannot be negative");
+  require(sph.mechanics.k_a >= 0, "-spheroid_ka", sph.mechanics.k_a, "a stiffness cannot be negative");
+  require(sph.mechanics.gamma >= 0, "-spheroid_gamma", sph.mechanics.gamma, "a tension cannot be negative");
+  require(sph.dt > 0, "-pretreat_dt", sph.dt, "must be positive");
+  require(whole_steps(sph, sph.pretreat_time, 0), "-pretreat_time", sph.pretreat_time, "must be a non-negative multiple of -pretreat_dt");
+  require(whole_steps(sph, sph.record_interval, 1), "-pretreat_record_interval", sph.record_interval, "must be a positive multiple of -pretreat_dt");
+  require(sph.reconnect_interval >= 1, "-pretreat_reconnect_interval", sph.reconnect_interval, "must be at least 1");
+  require(sph.reconnection.threshold > 0, "-reconnect_threshold", sph.reconnection.threshold, "must be positive");
+  require(sph.reconnection.new_length_factor > 1, "-reconnect_new_length_factor", sph.reconnection.new_length_factor, "must exceed 1");
+}
 
 PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
 {
@@ -79,7 +87,7 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   SpheroidSpec &sph = s->spheroids;
   PetscBool spheroids = sph.enabled ? PETSC_TRUE : PETSC_FALSE;
   PetscBool renew = sph.renewal ? PETSC_TRUE : PETSC_FALSE;
-  PetscInt rec_interval = sph.reconnect_interval, fire_rec = sph.fire_reconnect_interval, renewal = sph.renewal_interval;
+  PetscInt fire_rec = sph.fire_reconnect_interval, renewal = sph.renewal_interval;
   PetscInt target = sph.linker_target, per_solve = sph.updates_per_solve;
   PetscInt stage_max = static_cast<PetscInt>(sph.stage_max_iterations), progress_every = sph.progress_interval;
   PetscFunctionBeginUser;
@@ -162,19 +170,10 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscCall(PetscOptionsReal("-linker_pause_stretch", "Active contraction pauses while |l - l0| exceeds this", "", rule.pause_stretch, &rule.pause_stretch, nullptr));
 
   PetscCall(PetscOptionsBool("-spheroids", "Fill each cavity with a vertex-model spheroid joined by dynamic linkers (composite scene)", "", spheroids, &spheroids, nullptr));
-  PetscCall(PetscOptionsReal("-spheroid_s0", "Target shape index s0 (5.0 solid-like, 5.8 fluid-like)", "", sph.mechanics.s0, &sph.mechanics.s0, nullptr));
-  PetscCall(PetscOptionsReal("-spheroid_kv", "Cell volume stiffness K_V (>= 0)", "", sph.mechanics.k_v, &sph.mechanics.k_v, nullptr));
-  PetscCall(PetscOptionsReal("-spheroid_ka", "Cell area stiffness K_A (>= 0)", "", sph.mechanics.k_a, &sph.mechanics.k_a, nullptr));
-  PetscCall(PetscOptionsReal("-spheroid_gamma", "Boundary-face tension Gamma (>= 0)", "", sph.mechanics.gamma, &sph.mechanics.gamma, nullptr));
+  PetscCall(parse_tissue_dynamics(PetscOptionsObject, &sph));
   PetscCall(PetscOptionsEList("-spheroid_source", "Cells of each spheroid: voronoi (cut from an unrelaxed Voronoi tissue) or bulk (cut from a periodic bulk tissue relaxed for -spheroid_bulk_relax_time)", "", sources, 2, sources[source], &source, nullptr));
   PetscCall(PetscOptionsReal("-spheroid_bulk_relax_time", "Source bulk: overdamped dynamics with reconnections of each spheroid's bulk tissue before the cut (t0, a multiple of -pretreat_dt; 0: none)", "", sph.bulk_relax_time, &sph.bulk_relax_time, nullptr));
   PetscCall(PetscOptionsReal("-spheroid_prerelax_time", "Standalone overdamped dynamics of each cut spheroid (with reconnections) before it is linked to the network (t0, a multiple of -pretreat_dt; 0: none)", "", sph.prerelax_time, &sph.prerelax_time, nullptr));
-  PetscCall(PetscOptionsReal("-pretreat_time", "Overdamped pretreatment before contraction (t0, a multiple of -pretreat_dt; 0: none)", "", sph.pretreat_time, &sph.pretreat_time, nullptr));
-  PetscCall(PetscOptionsReal("-pretreat_dt", "Overdamped forward-Euler time step (t0)", "", sph.dt, &sph.dt, nullptr));
-  PetscCall(PetscOptionsReal("-pretreat_record_interval", "Time between pretreatment samples and progress lines (t0)", "", sph.record_interval, &sph.record_interval, nullptr));
-  PetscCall(PetscOptionsInt("-pretreat_reconnect_interval", "Overdamped steps between reconnection sweeps", "", rec_interval, &rec_interval, nullptr));
-  PetscCall(PetscOptionsReal("-reconnect_threshold", "Edges (and triangles with a side) shorter than this reconnect", "", sph.reconnection.threshold, &sph.reconnection.threshold, nullptr));
-  PetscCall(PetscOptionsReal("-reconnect_new_length_factor", "New edges and triangle sides get this factor times the threshold (> 1)", "", sph.reconnection.new_length_factor, &sph.reconnection.new_length_factor, nullptr));
   PetscCall(PetscOptionsInt("-fire_reconnect_interval", "FIRE iterations between reconnection sweeps while active shortening goes on", "", fire_rec, &fire_rec, nullptr));
   PetscCall(PetscOptionsInt("-linker_renewal_interval", "FIRE iterations between linker validity checks and re-pairing", "", renewal, &renewal, nullptr));
   PetscCall(PetscOptionsBool("-linker_renewal", "Check linker validity and re-pair during relaxation stages (false, with -linker_active false, fixes the objective of a stage: solver studies)", "", renew, &renew, nullptr));
@@ -187,7 +186,6 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscOptionsEnd();
   sph.enabled = spheroids;
   sph.source = static_cast<SpheroidSource>(source);
-  sph.reconnect_interval = static_cast<int>(rec_interval);
   sph.fire_reconnect_interval = static_cast<int>(fire_rec);
   sph.renewal_interval = static_cast<int>(renewal);
   sph.renewal = renew;

@@ -105,6 +105,15 @@ struct SceneSpec {
 // Reads the options (with -help texts). Throws InputError for invalid values, naming the option.
 PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *spec);
 void validate_scene_spec(const SceneSpec &spec);
+
+// The vertex-model tissue's overdamped dynamics with reconnections, as spherofiber-run (composite)
+// and spherofiber-spheroid both read them: -spheroid_{s0,kv,ka,gamma}, -pretreat_{time,dt,
+// record_interval,reconnect_interval} and -reconnect_{threshold,new_length_factor}, into
+// sph->mechanics, pretreat_time, dt, record_interval, reconnect_interval and reconnection (whose
+// values on entry are the defaults). Called between PetscOptionsBegin and PetscOptionsEnd.
+PetscErrorCode parse_tissue_dynamics(PetscOptionItems *PetscOptionsObject, SpheroidSpec *sph);
+// Throws InputError naming the first of those options whose value is invalid.
+void validate_tissue_dynamics(const SpheroidSpec &sph);
 // Output file of realisation `index` ("out.h5" -> "out-r0003.h5" when there are several).
 std::string realization_output(const SceneSpec &spec, int index);
 

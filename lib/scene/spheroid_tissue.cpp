@@ -12,8 +12,7 @@
 
 namespace sf {
 
-namespace {
-TissueDynamicsSpec dynamics_for(const SpheroidSpec &sph, double time, double record_interval)
+TissueDynamicsSpec spheroid_dynamics(const SpheroidSpec &sph, double time, double record_interval)
 {
   TissueDynamicsSpec dyn;
   dyn.mechanics = sph.mechanics;
@@ -25,6 +24,7 @@ TissueDynamicsSpec dynamics_for(const SpheroidSpec &sph, double time, double rec
   return dyn;
 }
 
+namespace {
 // Overdamped dynamics with reconnections of `mesh` alone; the counters are not carried on.
 void relax_alone(const Box &box, const TissueDynamicsSpec &dyn, VertexMesh &mesh, std::vector<double> &x, const TissueSampleCallback &on_sample,
                  const char *what)
@@ -54,7 +54,7 @@ VoronoiTissue cut_from_relaxed_bulk(const SpheroidSpec &sph, const std::vector<S
                                 sample.mean_shape_index, sample.i_to_h, sample.h_to_i));
         PetscFunctionReturn(0);
       };
-      const TissueDynamicsSpec dyn = dynamics_for(sph, sph.bulk_relax_time, std::min(sph.bulk_relax_time, sph.record_interval));
+      const TissueDynamicsSpec dyn = spheroid_dynamics(sph, sph.bulk_relax_time, std::min(sph.bulk_relax_time, sph.record_interval));
       relax_alone(bulk_box, dyn, bulk.mesh, bulk.positions, report, "the relaxation of a bulk tissue");
     }
     const std::vector<int> kept = append_sphere_cut(bulk_box, bulk.mesh, bulk.positions, {0, 0, 0}, placements[s].radius,
@@ -75,7 +75,7 @@ VoronoiTissue build_spheroid_tissue(const Box &box, const SpheroidSpec &sph, con
   VoronoiTissue tissue = sph.source == SpheroidSource::Bulk ? cut_from_relaxed_bulk(sph, placements, seed, progress)
                                                             : build_voronoi_tissue(box, placements, seed);
   merge_exterior_patches(tissue.mesh, tissue.positions);
-  if (sph.prerelax_time > 0) relax_alone(box, dynamics_for(sph, sph.prerelax_time, sph.prerelax_time), tissue.mesh, tissue.positions, nullptr, "the pre-relaxation of the spheroids");
+  if (sph.prerelax_time > 0) relax_alone(box, spheroid_dynamics(sph, sph.prerelax_time, sph.prerelax_time), tissue.mesh, tissue.positions, nullptr, "the pre-relaxation of the spheroids");
   return tissue;
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "scene/scene_spec.hpp"
+#include "tissue/tissue_dynamics.hpp"
 #include "tissue/voronoi_tissue.hpp"
 
 namespace sf {
@@ -22,5 +23,9 @@ VoronoiTissue build_spheroid_tissue(const Box &box, const SpheroidSpec &sph, con
 
 // Side of the periodic bulk tissue a spheroid of radius R is cut from.
 double bulk_side_for_radius(double radius);
+
+// The overdamped dynamics of sph (mechanics, -pretreat_dt, sweeps) for `time` t0, recorded every
+// record_interval: the bulk tissues' and spheroids' relaxations here, spherofiber-spheroid's run.
+TissueDynamicsSpec spheroid_dynamics(const SpheroidSpec &sph, double time, double record_interval);
 
 } // namespace sf
