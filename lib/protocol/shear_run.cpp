@@ -3,9 +3,7 @@
 #include <petsctao.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
-#include <sstream>
 #include <stdexcept>
 
 #include "core/error.hpp"
@@ -125,6 +123,7 @@ Relaxer::IterationHook contraction_hook(FiberScene &scene, const ContractionRule
     return 0;
   };
 }
+
 // A fiber scene's part of the strain-step loop.
 class ShearSteps final : public StrainSteps {
 public:
