@@ -21,7 +21,7 @@ private:
   std::vector<std::array<int, 3>> triplets_;
   double k_;
   ElementTable<3> table_;             // roles in the order i, k, j (as the scalar loop added them)
-  mutable ElementScratch<3> scratch_;    // of energy_gradient
+  mutable ElementScratch<3> scratch_; // of energy_gradient
 };
 
 } // namespace sf

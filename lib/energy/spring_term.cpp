@@ -52,7 +52,7 @@ void SpringTerm::add_hessian(const Box &box, const double *x, HessianSink &sink)
 
 void SpringTerm::lengths(const Box &box, const double *x, double *out) const
 {
-  for (std::size_t b = 0; b < pairs_.size(); ++b) out[b] = norm(box.delta(load(x, pairs_[b][0]), load(x, pairs_[b][1])));
+  for (std::size_t b = 0; b < pairs_.size(); ++b) out[b] = length(box, x, b);
 }
 
 void SpringTerm::tension_sums(const Box &box, const double *x, double *sum_t, double *sum_tl) const

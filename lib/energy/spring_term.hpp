@@ -34,7 +34,11 @@ public:
   const std::vector<double> &rest_lengths() const { return rest_; }
   // Rest lengths change only between or inside solves of an active protocol (linkers).
   std::vector<double> &rest_lengths() { return rest_; }
-  // Current spring lengths (minimum image) into out[0 .. size()).
+  // Current length (minimum image) of spring b, and of every spring into out[0 .. size()).
+  double length(const Box &box, const double *x, std::size_t b) const
+  {
+    return norm(box.delta(load(x, pairs_[b][0]), load(x, pairs_[b][1])));
+  }
   void lengths(const Box &box, const double *x, double *out) const;
   std::size_t size() const { return pairs_.size(); }
   double stiffness() const { return k_; }

@@ -12,11 +12,7 @@ bool still_shortening(const ContractionRule &rule, double rest) { return rest > 
 
 SpringRestLengths::SpringRestLengths(SpringTerm &springs) : springs_(springs), count_(springs.size()) {}
 
-double SpringRestLengths::length(const Box &box, const double *x, std::size_t i) const
-{
-  const auto &pair = springs_.pairs()[i];
-  return norm(box.delta(load(x, pair[0]), load(x, pair[1])));
-}
+double SpringRestLengths::length(const Box &box, const double *x, std::size_t i) const { return springs_.length(box, x, i); }
 
 double SpringRestLengths::rest_length(std::size_t i) const { return springs_.rest_lengths()[i]; }
 

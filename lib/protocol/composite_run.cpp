@@ -9,18 +9,18 @@
 
 #include "core/error.hpp"
 #include "core/rng.hpp"
-#include "interface/active_contraction.hpp"
-#include "solve/step_schedule.hpp"
-#include "protocol/strain_steps.hpp"
 #include "core/text.hpp"
+#include "interface/active_contraction.hpp"
 #include "observe/composite_file.hpp"
 #include "observe/h5.hpp"
 #include "observe/linker_observables.hpp"
 #include "observe/run_file.hpp"
 #include "protocol/resume_check.hpp"
+#include "protocol/strain_steps.hpp"
 #include "scene/spheroid_scene.hpp"
 #include "solve/overdamped.hpp"
 #include "solve/relaxer.hpp"
+#include "solve/step_schedule.hpp"
 #include "tissue/cell_observables.hpp"
 
 namespace sf {
