@@ -2,6 +2,7 @@
 """The network readings side by side (docs/design/network.md, "The readings compared").
 
 usage: analysis/network_readings.py [--runs DIR] --json SUMMARY.json [--markdown REPORT.md] [--insert DOC.md ...]
+       analysis/network_readings.py --json SUMMARY.json --missing READING GROUP M
 
 With --runs, every complete run file under DIR/<reading>/ is summarised (a few scalars per
 realisation) into SUMMARY.json, merged with what it already holds, so the committed summary keeps
@@ -11,6 +12,9 @@ realisations whose run files are gone. The report is then rendered from SUMMARY.
   DIR/<reading>/tight-<geometry>-<state>/active-rNNNN.h5
                                                      the same active state under a tight gamma = 0
                                                      stage criterion (jobs/network-readings.sh)
+--missing prints the tasks of realisations 0 .. M-1 of GROUP (e.g. 8xR3-fluid,
+tight-1xR4.77-solid or intact) that SUMMARY.json lacks, one per line: "pair i" (passive or active
+missing) and "voided i", or "tight i", or "intact i"; jobs/network-readings.sh runs only those (jobs/composite.sh, TASKS).
 --insert replaces, in each DOC, the text between "<!-- network-readings:intact -->" (or
 ":composite") and the next "<!-- end -->" by that table. Every comparison gives M, mean +- SE over realisations, and for ratios a bootstrap 95 % interval
 over realisations (indices resampled with pairs kept together).
@@ -312,17 +316,39 @@ def insert_tables(path, tables):
     os.replace(path + ".tmp", path)
 
 
+def missing_tasks(summary, reading, group, m):
+    """The task lines of realisations 0 .. m-1 of `group` that the summary lacks."""
+    entry = summary.get(reading, {})
+    have = lambda condition, i: str(i) in entry.get(f"{group}/{condition}", {})
+    if group == "intact":
+        return [f"intact {i}" for i in range(m) if str(i) not in entry.get("intact", {})]
+    if group.startswith("tight-"):
+        return [f"tight {i}" for i in range(m) if not have("active", i)]
+    tasks = []
+    for i in range(m):
+        if not (have("passive", i) and have("active", i)):
+            tasks.append(f"pair {i}")
+        if not have("voided", i):
+            tasks.append(f"voided {i}")
+    return tasks
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--runs", help="directory of run files to summarise into --json")
     ap.add_argument("--json", required=True, help="summary file (read, merged with --runs, written)")
     ap.add_argument("--markdown", help="write the report here")
     ap.add_argument("--insert", nargs="*", default=[], help="documents whose marked tables to replace")
+    ap.add_argument("--missing", nargs=3, metavar=("READING", "GROUP", "M"), help="print the tasks the summary lacks")
     args = ap.parse_args()
     summary = {}
     if os.path.exists(args.json):
         with open(args.json) as f:
             summary = json.load(f)
+    if args.missing:
+        reading, group, m = args.missing
+        print("\n".join(missing_tasks(summary, reading, group, int(m))))
+        return
     if args.runs:
         summary = summarise(args.runs, summary)
         tmp = args.json + ".tmp"

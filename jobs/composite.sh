@@ -11,7 +11,8 @@
 # -options_file options/linkers-slow2x.opts (contraction-protocol control).
 # Environment: NETWORK_OPTIONS go to every run, the voided control included (a network reading,
 # e.g. NETWORK_OPTIONS="-options_file options/network-cut-fibers.opts"); OUT replaces the
-# output directory.
+# output directory; TASKS, when set, replaces the task list ("pair i" and "voided i" lines, one
+# per line; jobs/network-readings.sh passes the realisations its committed summary lacks).
 # Writes runs/composite-<geometry>-<state>/ (resumable: finished realisations are skipped) and
 # prints the table of analysis/composite.py.
 set -euo pipefail
@@ -51,7 +52,14 @@ one_task() { # pair|voided index
   if [ "$1" = voided ]; then one_run voided "$2"; else one_run passive "$2" && one_run active "$2"; fi
 }
 export -f output_of one_run one_task
-for ((i = 0; i < m; ++i)); do
-  for task in pair voided; do echo "$task $i"; done
-done | xargs -P "$workers" -L 1 bash -c 'one_task "$0" "$1" && echo "done: $0 realisation $1"'
+tasks() {
+  if [ -n "${TASKS+set}" ]; then
+    [ -z "$TASKS" ] || echo "$TASKS"
+    return
+  fi
+  for ((i = 0; i < m; ++i)); do
+    for task in pair voided; do echo "$task $i"; done
+  done
+}
+tasks | xargs -P "$workers" -L 1 bash -c 'one_task "$0" "$1" && echo "done: $0 realisation $1"'
 /usr/bin/python3 analysis/composite.py "$out"

@@ -72,6 +72,15 @@ class Report(unittest.TestCase):
         self.assertIn("| 0.833 [", row)      # -0.01 / (8 x -0.0015)
         self.assertTrue(row.endswith("| 0.88 |"), row)  # the paper's 7.14e-3 / (8 x 1.01e-3)
 
+    def test_missing_tasks_are_those_the_summary_lacks(self):
+        s = summary()
+        # Realisations 0-2 are complete; 3 has only its active run, so its pair and voided control run again.
+        self.assertEqual(nr.missing_tasks(s, "loop_cut", "1xR4.77-solid", 5), ["pair 3", "voided 3", "pair 4", "voided 4"])
+        self.assertEqual(nr.missing_tasks(s, "loop_cut", "1xR4.77-solid", 3), [])
+        self.assertEqual(nr.missing_tasks(s, "loop_cut", "tight-1xR4.77-solid", 2), ["tight 0", "tight 1"])
+        self.assertEqual(nr.missing_tasks(s, "loop_cut", "intact", 3), ["intact 2"])
+        self.assertEqual(nr.missing_tasks(s, "literal", "1xR3-fluid", 1), ["pair 0", "voided 0"])
+
     def test_intact_row(self):
         row = next(r for r in nr.intact_table(summary()) if r.startswith("| loop cut"))
         self.assertIn("| 4 ± 1 |", row)  # N_plus = 3, 5: mean 4, SE 1
