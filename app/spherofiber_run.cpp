@@ -1,6 +1,6 @@
 // spherofiber-run: runs the realisations of one scene described by PETSc options
-// (usually -options_file options/<scene>.opts). Realisations are spread over MPI ranks
-// (rank r takes indices r, r + size, ...), each solved on PETSC_COMM_SELF.
+// (usually -options_file options/<scene>.opts). Realisations are handed to the MPI ranks one at a
+// time as they become free (RealizationQueue), each solved on PETSC_COMM_SELF.
 #include <petscsys.h>
 
 #include <exception>
@@ -10,6 +10,7 @@
 #include "core/app_main.hpp"
 #include "core/error.hpp"
 #include "core/options.hpp"
+#include "core/realization_queue.hpp"
 #include "protocol/composite_run.hpp"
 #include "protocol/shear_run.hpp"
 #include "solve/solver_types.hpp"
@@ -26,10 +27,9 @@ static const char help[] =
 
 static PetscErrorCode run()
 {
-  PetscMPIInt rank, size;
+  PetscMPIInt rank;
   PetscFunctionBeginUser;
   PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
-  PetscCallMPI(MPI_Comm_size(PETSC_COMM_WORLD, &size));
   PetscCall(sf::RegisterSolverTypes());
   sf::SceneSpec spec;
   PetscCall(sf::parse_scene_spec(PETSC_COMM_WORLD, &spec));
@@ -55,7 +55,8 @@ static PetscErrorCode run()
 
   bool checked = false;
   std::string failed;
-  for (int index = spec.first_realization + rank; index < spec.first_realization + spec.realizations; index += size) {
+  sf::RealizationQueue queue(PETSC_COMM_WORLD, spec.first_realization, spec.realizations);
+  for (int index; queue.next(&index);) {
     sf::RealizationOutcome outcome;
     auto check_once = [&]() -> PetscErrorCode {
       PetscFunctionBeginUser;

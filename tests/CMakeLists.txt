@@ -10,6 +10,10 @@ gtest_discover_tests(spherofiber-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 6
 add_test(NAME unit.portable_kernels COMMAND spherofiber-tests --gtest_filter=FiberKernels.*:FiberTerms.*:Terms/EveryTerm.*)
 set_tests_properties(unit.portable_kernels PROPERTIES ENVIRONMENT SPHEROFIBER_KERNELS=portable LABELS unit)
 
+# The realisation queue on two ranks (the other tests run on one).
+add_test(NAME unit.realization_queue_2ranks COMMAND mpiexec -n 2 --oversubscribe $<TARGET_FILE:spherofiber-tests> --gtest_filter=RealizationQueue.*)
+set_tests_properties(unit.realization_queue_2ranks PROPERTIES ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1" LABELS unit)
+
 # The fault-injection suite's write-failing shim (LD_PRELOAD).
 add_library(sf-fault-shim SHARED fault_shim.c)
 target_link_libraries(sf-fault-shim PRIVATE ${CMAKE_DL_LIBS})

@@ -3,8 +3,8 @@
 #
 # A figure job names the conditions (scenes) its panels need and the analysis that draws
 # them. Each condition is M realisations of one scene, run by one `mpiexec -n N spherofiber-run
-# ... -realizations M` into its own directory; rank r takes realisations r, r + N, ..., and a
-# realisation's seed depends on -seed and its index only, so the numbers do not depend on N.
+# ... -realizations M` into its own directory; a rank takes the next realisation when it is free,
+# and a realisation's seed depends on -seed and its index only, so the numbers do not depend on N.
 # Conditions shared by several figures (the intact network, the 8xR3 composites, ...) live in
 # one place and run once. Everything resumes: a finished realisation is skipped, an unfinished
 # one continues from its file, a failed one is reported and the others go on.
