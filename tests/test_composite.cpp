@@ -153,7 +153,7 @@ TEST(Composite, ScenesCarryOnlyWhatTheyNeed)
 
   const SpheroidScene composite = build_spheroid_scene(small_spec(true), 4);
   EXPECT_EQ(term_names(composite.energy()),
-            (std::set<std::string>{"FiberStretch", "FiberBend", "CellVolume", "CellArea", "BoundaryTension", "Linker"}));
+            (std::set<std::string>{"FiberStretch", "FiberBend", "VertexModel", "Linker"}));
   EXPECT_EQ(composite.energy().positions().size(), 3u * (composite.vertex_offset() + composite.mesh.num_vertices));
   int free_fiber = 0;
   for (int node : composite.energy().layout().node_of_dof) free_fiber += node < composite.vertex_offset();

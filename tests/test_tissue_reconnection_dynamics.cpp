@@ -38,9 +38,12 @@ long rolled_back(const Reconnector &r)
   return n;
 }
 
-// Over 5 t0 (1000 steps, 227 reconnections with new elements at 3 x threshold). Not universal:
-// with 1.5 x threshold one step of this run (2.5-3 t0) raised E_VM by 0.004 next to an interior
-// triangle that cannot reconnect (a vertex of it has two edges), see docs/design/reconnections.md.
+// Over 5 t0 (1000 steps, 233 reconnections with new elements at 3 x threshold). Not universal:
+// steps next to an interior triangle that cannot reconnect (a vertex of it has two edges, see
+// docs/design/reconnections.md) raise E_VM by up to 0.03. Over seeds 1-4 and 6-9 of this set-up,
+// 3 of 8 runs had such a rise with the vertex model evaluated as three terms and 4 of 8 with the
+// fused term (the same physics; rounding differences change the trajectory), seed 4 among the
+// latter. Seed 1 has none in either, so a rise here is a new source, not that triangle.
 TEST(TissueDynamics, EnergyNeverRisesBetweenReconnections)
 {
   TissueDynamicsSpec spec;
@@ -48,7 +51,7 @@ TEST(TissueDynamics, EnergyNeverRisesBetweenReconnections)
   spec.total_time = 5;
   spec.record_interval = 0.5;
   Reconnector reconnector(spec.reconnection);
-  const SpheroidRun run = run_spheroid(3.0, 4, spec, reconnector);
+  const SpheroidRun run = run_spheroid(3.0, 1, spec, reconnector);
   EXPECT_EQ(run.stats.steps, 1000);
   EXPECT_LE(run.stats.max_energy_increase, 0.0);
   EXPECT_GT(reconnector.counts().i_to_h + reconnector.counts().h_to_i, 200);

@@ -71,9 +71,10 @@ int cells_across_boundary(const Tissue &t)
 std::vector<std::unique_ptr<Term>> vertex_terms(const VertexMesh &m, int which)
 {
   std::vector<std::unique_ptr<Term>> terms;
-  if (which == 0 || which == 3) terms.push_back(std::make_unique<CellVolumeTerm>(m, 0, kKv, kV0));
-  if (which == 1 || which == 3) terms.push_back(std::make_unique<CellAreaTerm>(m, 0, kKa, kS0, kV0));
-  if (which == 2 || which == 3) terms.push_back(std::make_unique<BoundaryTensionTerm>(m, 0, kGamma));
+  if (which == 0) terms.push_back(std::make_unique<CellVolumeTerm>(m, 0, kKv, kV0));
+  if (which == 1) terms.push_back(std::make_unique<CellAreaTerm>(m, 0, kKa, kS0, kV0));
+  if (which == 2) terms.push_back(std::make_unique<BoundaryTensionTerm>(m, 0, kGamma));
+  if (which == 3) append_vertex_model_terms(terms, m, 0, {kKv, kKa, kS0, kGamma, kV0});
   return terms;
 }
 
@@ -94,7 +95,7 @@ PetscErrorCode run_hessian_checks(const Box &box, const VertexMesh &m, int which
   PetscFunctionReturn(0);
 }
 
-const char *kTermNames[4] = {"CellVolume", "CellArea", "BoundaryTension", "all three"};
+const char *kTermNames[4] = {"CellVolume", "CellArea", "BoundaryTension", "all three (fused)"};
 
 class TissueTerms : public ::testing::TestWithParam<bool> {}; // parameter: across the boundary
 
@@ -199,10 +200,35 @@ TEST(TissueTermsPeriodic, TermEnergiesEqualSumsOfMeasuredCells)
   }
   for (int p = 0; p < t.mesh.num_polygons(); ++p)
     if (t.mesh.exterior[p]) eg += kGamma * polygon_area(mp, p);
-  const auto terms = vertex_terms(t.mesh, 3);
-  EXPECT_NEAR(terms[0]->energy(kBox, t.x.data()), ev, 1e-12 * ev);
-  EXPECT_NEAR(terms[1]->energy(kBox, t.x.data()), ea, 1e-12 * ea);
-  EXPECT_NEAR(terms[2]->energy(kBox, t.x.data()), eg, 1e-12 * eg);
+  const auto fused = vertex_terms(t.mesh, 3);
+  std::vector<PartEnergy> parts;
+  fused[0]->part_energies(kBox, t.x.data(), parts);
+  ASSERT_EQ(parts.size(), 3u);
+  const double expected[3] = {ev, ea, eg};
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(parts[k].name, kTermNames[k]);
+    EXPECT_NEAR(parts[k].energy, expected[k], 1e-12 * expected[k]) << kTermNames[k];
+    EXPECT_NEAR(vertex_terms(t.mesh, k)[0]->energy(kBox, t.x.data()), expected[k], 1e-12 * expected[k]) << kTermNames[k];
+  }
+  EXPECT_NEAR(fused[0]->energy(kBox, t.x.data()), ev + ea + eg, 1e-12 * (ev + ea + eg));
+}
+
+// The fused sweep's energy and gradient are the sums of the three single-part evaluations (one
+// polygon pass and one scatter instead of three): equal to rounding, across the boundary.
+TEST(TissueTermsPeriodic, FusedTermIsTheSumOfItsParts)
+{
+  const Tissue t = perturbed_spheroid({16, 0, 0}, true, 53);
+  std::vector<std::unique_ptr<Term>> separate;
+  for (int which = 0; which < 3; ++which) separate.push_back(std::move(vertex_terms(t.mesh, which)[0]));
+  const auto fused = vertex_terms(t.mesh, 3);
+  const std::vector<double> g = gradient(kBox, separate, t.x), gf = gradient(kBox, fused, t.x);
+  double gmax = 0, e = 0, ef = 0;
+  for (double v : g) gmax = std::max(gmax, std::fabs(v));
+  for (std::size_t i = 0; i < g.size(); ++i) EXPECT_NEAR(gf[i], g[i], 1e-14 * gmax) << "entry " << i;
+  std::vector<double> scratch(t.x.size(), 0.0);
+  for (const auto &term : separate) e += term->energy_gradient(kBox, t.x.data(), scratch.data());
+  ef = fused[0]->energy_gradient(kBox, t.x.data(), scratch.data());
+  EXPECT_NEAR(ef, e, 1e-14 * e);
 }
 
 } // namespace

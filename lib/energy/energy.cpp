@@ -98,9 +98,17 @@ PetscErrorCode Energy::check_finite(double total, const double *g)
     std::fill(gt.begin(), gt.end(), 0.0);
     const double e = t->energy_gradient(box_, x_.data(), gt.data());
     const bool bad_g = std::any_of(gt.begin(), gt.end(), [](double v) { return !std::isfinite(v); });
-    if (!std::isfinite(e) || bad_g)
+    if (!std::isfinite(e) || bad_g) {
+      // A fused term names its parts whose energies are not finite.
+      std::vector<PartEnergy> parts;
+      t->part_energies(box_, x_.data(), parts);
+      std::string bad_parts;
+      for (const PartEnergy &p : parts)
+        if (p.name != t->name() && !std::isfinite(p.energy)) bad_parts += (bad_parts.empty() ? "" : ", ") + std::string(p.name);
+      const std::string where = std::string(t->name()) + (bad_parts.empty() ? "" : " (part " + bad_parts + ")");
       SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FP, "non-finite %s (energy %g) in term %s during %s, energy evaluation %ld",
-              bad_g ? "gradient" : "energy", e, std::string(t->name()).c_str(), context_.c_str(), evaluations_);
+              bad_g ? "gradient" : "energy", e, where.c_str(), context_.c_str(), evaluations_);
+    }
   }
   SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FP, "non-finite energy %g during %s, energy evaluation %ld", total, context_.c_str(),
           evaluations_);
@@ -175,8 +183,10 @@ double Energy::group_energy(TermGroup group, const double *x) const
 double Energy::term_energy(std::string_view name) const
 {
   double e = 0;
-  for (const auto &t : terms_)
-    if (t->name() == name) e += t->energy(box_, x_.data());
+  std::vector<PartEnergy> parts;
+  for (const auto &t : terms_) t->part_energies(box_, x_.data(), parts);
+  for (const PartEnergy &p : parts)
+    if (p.name == name) e += p.energy;
   return e;
 }
 

@@ -43,6 +43,7 @@ public:
   double group_energy(TermGroup group) const { return group_energy(group, x_.data()); }
   // The same sum at other positions (node-indexed, as positions()).
   double group_energy(TermGroup group, const double *x) const;
+  // The energy of the named term, or of the named part of a fused term (CellArea, say).
   double term_energy(std::string_view name) const;
   void set_context(std::string context) { context_ = std::move(context); }
   const std::string &context() const { return context_; }

@@ -14,6 +14,12 @@ namespace sf {
 // VertexModel group's; a reconnection rebuilds the VertexModel terms.
 enum class TermGroup { Fiber, VertexModel, Linker, Inclusion };
 
+// The energy of one named part of a term (a fused term sums several).
+struct PartEnergy {
+  std::string_view name;
+  double energy;
+};
+
 class Term {
 public:
   virtual ~Term() = default;
@@ -26,6 +32,11 @@ public:
   virtual void coupled_nodes(std::vector<std::array<int, 2>> &pairs) const = 0;
   // Emits the Hessian as 3x3 node blocks, in the same order on every call for one topology.
   virtual void add_hessian(const Box &box, const double *x, HessianSink &sink) const = 0;
+  // Appends the energies of the parts this term sums; a term of one part is that part.
+  virtual void part_energies(const Box &box, const double *x, std::vector<PartEnergy> &parts) const
+  {
+    parts.push_back({name(), energy(box, x)});
+  }
 };
 
 } // namespace sf

@@ -1,4 +1,4 @@
-#include "tissue/group_sum_term.hpp"
+#include "tissue/group_hessian.hpp"
 
 #include <algorithm>
 
@@ -7,11 +7,11 @@
 
 namespace sf {
 
-GroupSumTerm::GroupSumTerm(std::string name, CellLoops loops, FanQuantity quantity, GroupPenalty penalty, int max_face)
-  : name_(std::move(name)), loops_(std::move(loops)), quantity_(quantity), penalty_(penalty)
+GroupHessian::GroupHessian(const char *term, CellLoops loops, FanQuantity quantity, GroupPenalty penalty)
+  : loops_(std::move(loops)), quantity_(quantity), penalty_(penalty)
 {
-  if (const int n = std::max(loops_.max_face, max_face); n > kMaxPolygonVertices)
-    throw InputError(name_ + ": a polygon has " + std::to_string(n) + " vertices (at most " +
+  if (const int n = loops_.max_face; n > kMaxPolygonVertices)
+    throw InputError(std::string(term) + ": a polygon has " + std::to_string(n) + " vertices (at most " +
                      std::to_string(kMaxPolygonVertices) + " supported)");
   const std::size_t m = loops_.max_nodes, f = loops_.max_face;
   u_.resize(m);
@@ -21,13 +21,13 @@ GroupSumTerm::GroupSumTerm(std::string name, CellLoops loops, FanQuantity quanti
   face_hess_.resize(9 * f * f);
 }
 
-void GroupSumTerm::coupled_nodes(std::vector<std::array<int, 2>> &pairs) const
+void GroupHessian::coupled_nodes(std::vector<std::array<int, 2>> &pairs) const
 {
   const auto own = group_node_pairs(loops_);
   pairs.insert(pairs.end(), own.begin(), own.end());
 }
 
-void GroupSumTerm::add_hessian(const Box &box, const double *x, HessianSink &sink) const
+void GroupHessian::add_hessian(const Box &box, const double *x, HessianSink &sink) const
 {
   const CellLoops &L = loops_;
   const auto fan_hessian = quantity_ == FanQuantity::Area ? fan_area_hessian : fan_volume_hessian;
