@@ -16,8 +16,11 @@ bool is_option_name(const std::string &token)
   return token.size() > 1 && token[0] == '-' && (std::isalpha(static_cast<unsigned char>(token[1])) || token[1] == '_');
 }
 
+// -pretreated_from says where the pretreated state was taken from, which does not change it (the
+// same pretreatment, tests/cli/composite_resume.sh): a run may resume with or without it.
 const std::set<std::string> kNotCompared = {"output", "resume", "progress", "realizations", "first_realization", "abort_after_step",
-                                            "snapshot_strains", "scene_name", "network_write_lammps", "shear_gamma_max", "help"};
+                                            "snapshot_strains", "scene_name", "network_write_lammps", "shear_gamma_max", "help",
+                                            "pretreated_from"};
 } // namespace
 
 std::map<std::string, std::string> parse_option_text(const std::string &text)

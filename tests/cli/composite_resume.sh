@@ -63,6 +63,12 @@ grep -q "already complete" "$WORK/skip.log" || fail "a finished composite file w
 
 "$RUN" $COMPOSITE -output "$WORK/branch.h5" -pretreated_from "$WORK/full.h5" >"$WORK/branch.log" 2>&1 || fail "run from a pretreated state failed"
 $COMPARE "$WORK/full.h5" "$WORK/branch.h5" || fail "the run from the pretreated state differs from the run that made it"
+# Where the pretreated state came from is not part of the model: a run that pretreated itself
+# resumes with -pretreated_from, and a run from a pretreated state resumes without it.
+"$RUN" $COMPOSITE -output "$WORK/sigkilled.h5" -pretreated_from "$WORK/branch.h5" >"$WORK/from-added.log" 2>&1 \
+  || fail "a finished run was refused when -pretreated_from was added"
+grep -q "already complete" "$WORK/from-added.log" || fail "a finished run with -pretreated_from added was not skipped"
+"$RUN" $COMPOSITE -output "$WORK/branch.h5" >"$WORK/from-dropped.log" 2>&1 || fail "a finished run was refused when -pretreated_from was dropped"
 # Spheroids cut from a relaxed bulk tissue: a resumed run and a run from the pretreated state
 # build their spheroids without the bulk relaxation (the saved tissue replaces them), and still
 # continue exactly.
