@@ -1,10 +1,11 @@
 """The realisations of one condition of a figure job (jobs/lib/ensemble.sh), as numpy arrays.
 
-A condition directory holds run.h5 (one realisation) or run-rNNNN.h5 files. Only complete
-files enter the statistics; `Condition.incomplete` counts the others. Per-realisation G(gamma)
-is recomputed from E_FB by numpy.gradient's rule (fits.apparent_modulus) with the file's V_norm.
+A condition directory holds run.h5 (one realisation) or run-rNNNN.h5 files (`RunFile`). The
+statistics are taken from the realisations' summaries (analysis/realisation_summary.py): the
+complete run files are summarised into the store first, and realisations whose run files are
+gone keep their stored summaries, so the numbers are the same either way. Per-realisation G(gamma)
+is recomputed from E_FB by numpy.gradient's rule (fits.apparent_modulus) with the run's V_norm.
 """
-import glob
 import os
 import re
 
@@ -14,7 +15,9 @@ import numpy as np
 from fits import apparent_modulus, mean_se
 
 
-class Realisation:
+class RunFile:
+    """One realisation's run file (HDF5), for the fiber fields and the ParaView snapshots."""
+
     def __init__(self, path):
         self.path = path
         with h5py.File(path, "r") as f:
@@ -26,8 +29,6 @@ class Realisation:
             self.box = float(net.attrs["L"])
             self.height = float(net.attrs["H"])
             self.cavities = net["cavities"][()].reshape(-1, 4) if "cavities" in net else np.zeros((0, 4))
-        if len(self.steps.get("gamma", ())) >= 2:  # a run still at gamma = 0 has no modulus yet
-            self.steps["G"] = apparent_modulus(self.steps["gamma"], self.steps["E_FB"], self.v_norm)
 
     def snapshot_steps(self):
         with h5py.File(self.path, "r") as f:
@@ -43,23 +44,70 @@ class Realisation:
             return name in f
 
 
+class Realisation:
+    """One realisation as its summary holds it; `steps` has G(gamma) added."""
+
+    def __init__(self, summary, run_file=None):
+        self.summary = summary
+        self.index = summary["realisation"]
+        self.box, self.height, self.v_norm = summary["box"], summary["height"], summary["v_norm"]
+        self.cavities = np.array(summary["cavities"], dtype=float).reshape(-1, 4)
+        self.steps = {k: np.array(v, dtype=float) for k, v in summary["steps"].items()}
+        self.run_file = run_file  # the run file's path while it exists (ParaView snapshots)
+        if len(self.steps.get("gamma", ())) >= 2:  # a run still at gamma = 0 has no modulus yet
+            self.steps["G"] = apparent_modulus(self.steps["gamma"], self.steps["E_FB"], self.v_norm)
+
+    def get(self, name, default=None):
+        return self.summary.get(name, default)
+
+
 class Condition:
-    def __init__(self, directory):
-        self.name = os.path.basename(os.path.normpath(directory))
-        paths = sorted(glob.glob(os.path.join(directory, "*.h5")),
-                       key=lambda p: int(m.group(1)) if (m := re.search(r"-r(\d+)\.h5$", p)) else 0)
-        runs = [Realisation(p) for p in paths]
-        self.realisations = [r for r in runs if r.complete]
-        self.incomplete = len(runs) - len(self.realisations)
+    def __init__(self, name, summaries, incomplete=0, runs=None):
+        self.name = name
+        self.realisations = [Realisation(s, self._run_file(runs, name, i)) for i, s in sorted(summaries.items())]
+        self.incomplete = incomplete
+
+    @staticmethod
+    def _run_file(runs, name, index):
+        """The run file of realisation `index` while it exists (run.h5 holds a lone realisation 0)."""
+        if runs is None:
+            return None
+        names = [f"run-r{index:04d}.h5"] + (["run.h5"] if index == 0 else [])
+        return next((p for p in (os.path.join(runs, name, n) for n in names) if os.path.exists(p)), None)
+
+    @classmethod
+    def load(cls, name, store, runs=None):
+        """The condition from the store, after summarising the complete run files of runs/name."""
+        from realisation_summary import update  # imported here: the summariser itself reads RunFile
+
+        incomplete = update(runs, store, name) if runs and os.path.isdir(os.path.join(runs, name)) else 0
+        return cls(name, store.load(name), incomplete, runs)
 
     def __len__(self):
         return len(self.realisations)
+
+    @property
+    def count(self):
+        """N_s of a spheroid or voided condition ('solid-active-8xR3' -> 8)."""
+        return int(re.search(r"(\d+)xR", self.name).group(1))
+
+    @property
+    def radius(self):
+        return float(re.search(r"\d+xR([\d.]+)", self.name).group(1))
+
+    def volume_fraction(self):
+        """phi = 4 pi N_s R^3 / (3 V_box), V_box = L^3 (paper, Methods; not V_norm)."""
+        return self.count * 4 / 3 * np.pi * self.radius**3 / self.first.box**3
 
     @property
     def first(self):
         if not self.realisations:
             raise RuntimeError(f"condition {self.name}: no complete realisation")
         return self.realisations[0]
+
+    @property
+    def indices(self):
+        return [r.index for r in self.realisations]
 
     def has_column(self, name):
         return bool(self.realisations) and name in self.first.steps
@@ -86,6 +134,14 @@ class Condition:
 
     def sigma0(self):
         return self.at("sigma", 0.0)
+
+    def values(self, name):
+        """{realisation index: a scalar of the summaries} (R_b, marked_bonds, ...)."""
+        return {r.index: r.get(name) for r in self.realisations if r.get(name) is not None}
+
+    def wall_seconds(self):
+        """Summed wall time of the realisations: the shear protocol and the pretreatment."""
+        return float(sum(np.sum(r.steps.get("wall_seconds", 0.0)) + r.get("pretreatment_seconds", 0.0) for r in self.realisations))
 
     def summary(self, gamma_m=0.01):
         """The condition's headline numbers as mean, SE and ensemble size (for the report)."""

@@ -102,10 +102,9 @@ def tension_profile(state, bin_width=1.0, max_distance=None):
     return edges, mean
 
 
-def nonaffine_translation(realisation, step, gamma):
-    """Reference positions and the nonaffine translation u = x(gamma) - x(0) - gamma z(0) e_y
-    of the fiber nodes (the snapshots at step 0 and `step`)."""
+def translation(realisation, step):
+    """Reference positions and the total displacement x(gamma) - x(0) of the fiber nodes between
+    the snapshots at step 0 and `step` (paper, Methods: the translation maps show total, not
+    affine-subtracted, displacements)."""
     start, end = FiberState(realisation, 0), FiberState(realisation, step)
-    u = end.positions - start.positions
-    u[:, 1] -= gamma * start.positions[:, 2]
-    return start.positions, u
+    return start.positions, end.positions - start.positions

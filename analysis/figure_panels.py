@@ -1,13 +1,16 @@
-"""Panels shared by the figure jobs: each draws one kind of plot from Conditions on an axis and
-returns the numbers it drew, so that the job summaries (and the reproduction report) hold
-exactly what the figures show."""
+"""Panels shared by the figure jobs: each draws one kind of plot from Conditions (their
+realisations' summaries) on an axis and returns the numbers it drew, so that the job summaries
+hold exactly what the figures show. Ensemble curves are mean +- SE over realisations; the
+paper's values, where it gives numbers, are drawn as red open markers (paper_values.py)."""
 import matplotlib.patches
 import numpy as np
 
 import fits
-from fiber_fields import FiberState, nonaffine_translation, tension_profile
+import laws
+import paper_values as paper
 
 GAMMA_M = 0.01
+PAPER_STYLE = {"marker": "s", "mfc": "none", "mec": "red", "ls": "none", "ms": 6}
 
 
 def label(name):
@@ -21,7 +24,7 @@ def sigma_text(condition):
     return f" ($\\sigma$ = {np.mean(condition.sigma0()):.2e})"
 
 
-def column_curves(ax, conditions, column, ylabel, skip_zero=False, logy=False):
+def column_curves(ax, conditions, column, ylabel, skip_zero=False):
     """Ensemble mean +- SE of one step column against gamma, one curve per condition."""
     drawn = {}
     for c in conditions:
@@ -35,8 +38,6 @@ def column_curves(ax, conditions, column, ylabel, skip_zero=False, logy=False):
         drawn[c.name] = {"gamma": gamma.tolist(), "mean": mean.tolist(), "se": se.tolist(), "M": len(c)}
     ax.set_xlabel(r"shear strain $\gamma$")
     ax.set_ylabel(ylabel)
-    if logy:
-        ax.set_yscale("log")
     if drawn:
         ax.legend(fontsize=6)
     else:
@@ -45,128 +46,156 @@ def column_curves(ax, conditions, column, ylabel, skip_zero=False, logy=False):
 
 
 def modulus_curves(ax, conditions):
-    return column_curves(ax, conditions, "G", r"apparent shear modulus $G$", skip_zero=True)
+    """G(gamma) of every condition, with the paper's G(0.01) where it gives one (Fig. 5a)."""
+    drawn = column_curves(ax, conditions, "G", r"apparent shear modulus $G$", skip_zero=True)
+    marks = [paper.G_M[n] for n in drawn if n in paper.G_M]
+    if marks:
+        ax.plot([GAMMA_M] * len(marks), marks, label="paper", **PAPER_STYLE)
+        ax.legend(fontsize=6)
+    return drawn
 
 
-def modulus_against_prestress(ax, conditions, fit_to):
-    """G(gamma_m) against |sigma(0)| per condition (mean +- SE), and the fit
-    G = G_pass + C |sigma|^alpha over the conditions whose name contains `fit_to`."""
+def law_text(symbol, row):
+    """A law of laws.py for a legend: the value and its 95 % interval, or why there is none."""
+    if row["estimate"] is None:
+        return row["status"]
+    if row["M"] < laws.MIN_M:
+        return f"{symbol} = {row['estimate']:.3g} (M = {row['M']}: no interval)"
+    return f"{symbol} = {row['estimate']:.3g} [{row['ci'][0]:.3g}, {row['ci'][1]:.3g}]"
+
+
+def paired_gain(active, passive):
+    """Per-realisation G(gamma_m) - G_pass(gamma_m) on the realisations both conditions hold."""
+    shared = sorted(set(active.indices) & set(passive.indices))
+    g_a = dict(zip(active.indices, active.at("G", GAMMA_M)))
+    g_p = dict(zip(passive.indices, passive.at("G", GAMMA_M)))
+    return np.array([g_a[i] - g_p[i] for i in shared])
+
+
+def gain_against_prestress(ax, conditions, fit):
+    """Fig. 3b / 4c / 5c: the paired excess G - G_pass at gamma_m against |sigma(0)| (mean +- SE),
+    and the law G - G_pass = C_pre |sigma|^alpha fitted to the solid-like points (laws.py)."""
+    by_name = {c.name: c for c in conditions}
     points = {}
     for c in conditions:
-        if not len(c):
+        passive = by_name.get(c.name.replace("-active-", "-passive-").split("-aim")[0])
+        if "-active-" not in c.name or passive is None or not len(c) or not len(passive):
             continue
+        gain = paired_gain(c, passive)
         s, s_se = fits.mean_se(np.abs(c.sigma0()))
-        g, g_se = fits.mean_se(c.at("G", GAMMA_M))
-        ax.errorbar(s, g, xerr=s_se, yerr=g_se, marker="o", ms=4, capsize=2, label=label(c.name))
-        points[c.name] = {"abs_sigma": float(s), "abs_sigma_se": float(s_se), "G_m": float(g), "G_m_se": float(g_se), "M": len(c)}
+        g, g_se = fits.mean_se(gain)
+        ax.errorbar(s, g, xerr=s_se, yerr=g_se, marker="o" if c.name.startswith("solid") else "^", ms=4, capsize=2, label=label(c.name))
+        points[c.name] = {"abs_sigma": float(s), "abs_sigma_se": float(s_se), "delta_G": float(g), "delta_G_se": float(g_se), "M": len(gain)}
+    alpha, c_pre = fit
+    if alpha["estimate"] is not None and c_pre["estimate"] is not None:
+        x = np.array([p["abs_sigma"] for n, p in points.items() if n.startswith("solid")])
+        xs = np.linspace(x.min(), x.max(), 50)  # the fitted range only
+        ax.plot(xs, c_pre["estimate"] * xs ** alpha["estimate"], "k--", lw=1, label="fit " + law_text(r"$\alpha$", alpha) + " (paper 1.4)")
+    else:
+        ax.text(0.5, 0.05, f"α: {alpha['verdict']}", transform=ax.transAxes, ha="center", fontsize=6, wrap=True)
+    ax.axhline(0.0, color="grey", lw=0.5)
     ax.set_xlabel(r"$|\sigma|$ at $\gamma = 0$")
-    ax.set_ylabel(rf"$G(\gamma_m = {GAMMA_M})$")
-    fit = None
-    chosen = [p for n, p in points.items() if fit_to in n]
-    if len(chosen) >= 4:  # three parameters: a fit needs more points than that
-        x = np.array([p["abs_sigma"] for p in chosen])
-        fit = fits.fit_prestress_stiffening(x, np.array([p["G_m"] for p in chosen]))
-        xs = np.linspace(x.min(), x.max(), 100)  # the fitted range only
-        ax.plot(xs, fit["g_pass"] + fit["c"] * xs ** fit["alpha"], "k--", lw=1,
-                label=rf"fit $\alpha$ = {fit['alpha']:.2f}, MSE {fit['mse']:.1e}")
-    ax.legend(fontsize=6)
-    return {"points": points, "fit": fit, "fit_points": len(chosen)}
+    ax.set_ylabel(rf"$G - G_{{pass}}$ at $\gamma_m$ = {GAMMA_M} (paired)")
+    if points:
+        ax.legend(fontsize=5)
+    return {"points": points, "alpha": alpha, "C_pre": c_pre}
 
 
-def tension_profiles(ax, conditions, step=0):
+def tension_profiles(ax, conditions):
     """Mean pre-shear bond tension against distance from the nearest spheroid surface."""
     drawn = {}
     for c in conditions:
-        if not len(c):
+        profiles = [r.get("tension_profile") for r in c.realisations if r.get("tension_profile")]
+        if not profiles:
             continue
-        profiles = []
-        for r in c.realisations:
-            edges, mean = tension_profile(FiberState(r, step))
-            profiles.append(mean)
-        n = min(len(p) for p in profiles)
-        mean, se = fits.mean_se(np.array([p[:n] for p in profiles]), axis=0)
-        centres = 0.5 * (edges[:n] + edges[1 : n + 1])
+        n = min(len(p["tension"]) for p in profiles)
+        values = np.array([[np.nan if v is None else v for v in p["tension"][:n]] for p in profiles], dtype=float)
+        mean, se = fits.mean_se(values, axis=0)
+        centres = np.array(profiles[0]["distance"][:n])
         ax.errorbar(centres, mean, yerr=se, marker=".", capsize=2, label=label(c.name) + sigma_text(c))
-        drawn[c.name] = {"distance": centres.tolist(), "tension": mean.tolist(), "se": se.tolist()}
+        drawn[c.name] = {"distance": centres.tolist(), "tension": mean.tolist(), "se": se.tolist(), "M": len(profiles)}
     ax.set_xlabel("distance from the spheroid surface")
     ax.set_ylabel("mean fiber tension before shear")
     ax.legend(fontsize=6)
     return drawn
 
 
+def field_image(ax, field, extent, cmap, label_text, vmin=None, vmax=None):
+    """A yz field (rows y, columns z) with its colourbar."""
+    image = ax.imshow(np.array(field, dtype=float).T, origin="lower", extent=extent, cmap=cmap, vmin=vmin, vmax=vmax)
+    bar = ax.figure.colorbar(image, ax=ax, shrink=0.7, pad=0.02)
+    bar.set_label(label_text, fontsize=6)
+    bar.ax.tick_params(labelsize=5)
+    return image
+
+
 def buckling_snapshot(ax, condition, step=0):
-    """yz projection of realisation 0 at `step`: bonds coloured by tension (left half, x < 0)
-    and the centres of the marked bonds (right half), the circle holding 75 % of them; returns
-    R_b as mean +- SE over the realisations."""
-    radii = []
-    for r in condition.realisations:
-        state = FiberState(r, step)
-        sites = state.marked_bond_centres()
-        radii.append(fits.buckling_radius(state.distance_to_centre(sites)) if len(sites) else 0.0)
-    state = FiberState(condition.first, step)
-    mid = state.bond_midpoints()
-    t = state.tension()
-    left = mid[:, 0] < 0
-    scale = max(np.abs(t).max(), 1e-12)
-    ax.scatter(mid[left, 1], mid[left, 2], c=t[left], s=2, cmap="coolwarm", vmin=-scale, vmax=scale)
-    sites = state.marked_bond_centres()
-    right = sites[:, 0] >= 0
-    ax.scatter(sites[right, 1], sites[right, 2], s=2, c="k")
+    """Realisation 0 at `step`, yz maps (summed over x): bond tension on the left half (y < 0),
+    the number of marked bonds on the right half (y >= 0), the cavities (dotted), the ensemble
+    R_b (solid circle) and the paper's (dashed). Returns R_b as mean +- SE over the realisations."""
+    radii = list(condition.values("R_b").values())
     r_b, r_b_se = fits.mean_se(radii)
-    for cav in state.cavities:
+    first = condition.first
+    pictures = first.get("pictures", {})
+    shown = pictures.get(str(step))
+    half = first.box / 2
+    if shown:
+        tension, marked = np.array(shown["tension"], dtype=float), np.array(shown["marked"], dtype=float)
+        n = tension.shape[0] // 2
+        scale = max(np.nanmax(np.abs(tension)), 1e-12)
+        field_image(ax, tension[:n], [-half, 0, -half, half], "coolwarm", "mean bond tension", -scale, scale)
+        field_image(ax, marked[n:], [0, half, -half, half], "Greys", "marked bonds per bin")
+    for cav in first.cavities:
         ax.add_patch(matplotlib.patches.Circle((cav[1], cav[2]), cav[3], fill=False, ls=":", color="grey"))
-        ax.add_patch(matplotlib.patches.Circle((cav[1], cav[2]), radii[0], fill=False, color="k"))
+        if len(radii) and condition.name.startswith(("solid", "fluid")):
+            ax.add_patch(matplotlib.patches.Circle((cav[1], cav[2]), r_b, fill=False, color="k"))
+        if condition.name in paper.R_B and paper.R_B[condition.name] > 0:
+            ax.add_patch(matplotlib.patches.Circle((cav[1], cav[2]), paper.R_B[condition.name], fill=False, ls="--", color="red"))
+    ax.set_xlim(-half, half)
+    ax.set_ylim(-half, half)
     ax.set_aspect("equal")
-    ax.set_title(label(condition.name) + sigma_text(condition) + f"\n$R_b$ = {r_b:.1f}", fontsize=7)
+    gamma = shown["gamma"] if shown else float("nan")
+    paper_text = f" (paper {paper.R_B[condition.name]})" if condition.name in paper.R_B else ""
+    ax.set_title(label(condition.name) + sigma_text(condition) + f"\n$\\gamma$ = {gamma:.3g}, $R_b$ = {r_b:.1f}{paper_text}", fontsize=7)
     ax.set_xlabel("y")
     ax.set_ylabel("z")
-    return {"R_b": float(r_b), "R_b_se": float(r_b_se), "M": len(radii), "marked_bonds_r0": int(len(sites))}
+    return {"R_b": float(r_b), "R_b_se": float(r_b_se), "M": len(radii), "gamma": gamma,
+            "marked_bonds_r0": first.get("marked_bonds")}
 
 
-def translation_map(ax, condition, gamma_target):
-    """Mean nonaffine translation |u| of the fiber nodes in yz bins (averaged over x and the
-    realisations) between gamma = 0 and the snapshot nearest gamma_target."""
-    r0 = condition.first
-    steps = [s for s in r0.snapshot_steps() if s > 0]
-    step = min(steps, key=lambda s: abs(r0.steps["gamma"][s] - gamma_target))
-    gamma = float(r0.steps["gamma"][step])
-    edges = np.arange(-r0.box / 2, r0.box / 2 + 1e-9, 2.0)  # the lattice repeats every 2 in y and z
-    total = np.zeros((len(edges) - 1, len(edges) - 1))
-    count = np.zeros_like(total)
-    for r in condition.realisations:
-        x, u = nonaffine_translation(r, step, gamma)
-        mag = np.linalg.norm(u, axis=1)
-        total += np.histogram2d(x[:, 1], x[:, 2], bins=[edges, edges], weights=mag)[0]
-        count += np.histogram2d(x[:, 1], x[:, 2], bins=[edges, edges])[0]
-    mean = np.where(count > 0, total / np.maximum(count, 1), np.nan)
-    image = ax.imshow(mean.T, origin="lower", extent=[edges[0], edges[-1], edges[0], edges[-1]], cmap="viridis")
+def translation_map(ax, condition):
+    """Fig. S1: mean total fiber translation by reference yz bin, averaged over the realisations."""
+    maps = [r.get("translation") for r in condition.realisations if r.get("translation")]
+    mean = np.nanmean(np.array([[[np.nan if v is None else v for v in row] for row in m["map"]] for m in maps], dtype=float), axis=0)
+    half = condition.first.box / 2
+    field_image(ax, mean, [-half, half, -half, half], "viridis", "mean fiber translation")
+    gamma = maps[0]["gamma"]
     ax.set_title(label(condition.name) + sigma_text(condition) + f", $\\gamma$ = {gamma:.3f}", fontsize=7)
     ax.set_xlabel("y")
     ax.set_ylabel("z")
-    return image, {"gamma": gamma, "mean_translation": float(np.nanmean(mean)), "max_translation": float(np.nanmax(mean))}
+    return {"gamma": gamma, "M": len(maps), "mean_translation": float(np.nanmean(mean)), "max_translation": float(np.nanmax(mean))}
 
 
 def cell_layers(axes, conditions):
-    """tau_max and Delta by cell layer at gamma = 0 (mean +- SE over the realisations' layer means)."""
+    """tau_max and Delta by cell layer at gamma = 0: mean and sample SD over the cells of all
+    realisations (paper, Methods: layer profiles report the SD, not the SE)."""
     drawn = {}
     for c in conditions:
-        if not len(c) or not c.first.has("cells_at_zero"):
+        layers = [r.get("cell_layers") for r in c.realisations if r.get("cell_layers")]
+        if not layers:
             continue
-        per_run = {"tau_max": [], "anisotropy": []}
-        for r in c.realisations:
-            layer = r.read("cells_at_zero/layer")
-            top = int(layer.max())
-            for key in per_run:
-                v = r.read(f"cells_at_zero/{key}")
-                per_run[key].append([v[layer == k].mean() for k in range(1, top + 1)])
-        out = {}
-        for ax, key, name in zip(axes, per_run, (r"$\tau_{max}$", r"$\Delta$")):
-            n = min(len(p) for p in per_run[key])
-            mean, se = fits.mean_se(np.array([p[:n] for p in per_run[key]]), axis=0)
-            ax.errorbar(np.arange(1, n + 1), mean, yerr=se, marker="o", capsize=2, label=label(c.name) + sigma_text(c))
+        n = min(len(lay["count"]) for lay in layers)
+        count = np.sum([lay["count"][:n] for lay in layers], axis=0)
+        out = {"cells": count.tolist(), "M": len(layers)}
+        for ax, key, name in zip(axes, ("tau_max", "anisotropy"), (r"$\tau_{max}$", r"$\Delta$")):
+            total = np.sum([lay[key]["sum"][:n] for lay in layers], axis=0)
+            squares = np.sum([lay[key]["sumsq"][:n] for lay in layers], axis=0)
+            mean = total / count
+            sd = np.sqrt(np.maximum(squares - count * mean**2, 0.0) / np.maximum(count - 1, 1))
+            ax.errorbar(np.arange(1, n + 1), mean, yerr=sd, marker="o", capsize=2, label=label(c.name) + sigma_text(c))
             ax.set_xlabel("cell layer (1 = outermost)")
-            ax.set_ylabel(name)
+            ax.set_ylabel(name + " (mean ± SD over cells)")
             ax.legend(fontsize=6)
-            out[key] = mean.tolist()
+            out[key] = {"mean": mean.tolist(), "sd": sd.tolist()}
         drawn[c.name] = out
     return drawn

@@ -1,14 +1,16 @@
 #!/usr/bin/python3
 """Draws one figure (or table) of the paper from the conditions a job ran.
 
-usage: analysis/figures.py JOB --runs DIR --out DIR --conditions NAME...
-Writes OUT/JOB.png, OUT/JOB.pdf and OUT/JOB.json (the numbers drawn, with ensemble sizes),
-plus ParaView files for the snapshot figures. Called by jobs/lib/ensemble.sh (`analyse`).
+usage: analysis/figures.py JOB --store DIR --out DIR --conditions NAME... [--runs DIR]
+Draws from the realisations' summaries in the store (analysis/realisation_summary.py): with
+--runs, the complete run files there are summarised into the store first, so a figure drawn
+after the run files are gone is the same. Writes OUT/JOB.png, OUT/JOB.pdf and OUT/JOB.json (the
+numbers drawn, with ensemble sizes), plus ParaView files for the snapshot figures while the run
+files exist. Called by jobs/lib/ensemble.sh (`analyse`). Panels are lettered as in the paper.
 """
 import argparse
 import json
 import os
-import re
 import sys
 
 import matplotlib
@@ -19,16 +21,13 @@ import numpy as np  # noqa: E402
 
 import figure_panels as fp  # noqa: E402
 import fits  # noqa: E402
-from ensemble import Condition  # noqa: E402
+import laws  # noqa: E402
+import paper_values as paper  # noqa: E402
+from ensemble import Condition, RunFile  # noqa: E402
+from realisation_summary import OptionsMismatch, SummaryStore  # noqa: E402
 from snapshot_xdmf import write_snapshot  # noqa: E402
 
-
-def radius_of(name):
-    return float(re.search(r"(\d+)xR([\d.]+)", name).group(2))
-
-
-def count_of(name):
-    return int(re.search(r"(\d+)xR", name).group(1))
+FIG1_GAMMA = 0.5  # Fig. 1b: the paper's snapshot at 50 % strain
 
 
 def by_state(conditions, state):
@@ -40,19 +39,25 @@ def composites(conditions):
     return [c for c in conditions if c.name.startswith(("solid", "fluid"))]
 
 
-def volume_fraction(condition):
-    """phi = 4 pi N_s R^3 / (3 V_box) of a spheroid condition, V_box = L^3 (paper, Methods)."""
-    return count_of(condition.name) * 4 / 3 * np.pi * radius_of(condition.name) ** 3 / condition.first.box**3
-
-
 def grid(n, width=4.0):
-    """n panels: one row up to three, else two rows."""
+    """n panels: one row up to three, else two rows; lettered (a), (b), ... when drawn."""
     rows = 1 if n <= 3 else 2
     cols = -(-n // rows)
     fig, axes = plt.subplots(rows, cols, figsize=(width * cols, 3.4 * rows), squeeze=False)
     for ax in axes.flat[n:]:
         ax.set_visible(False)
+    for k, ax in enumerate(axes.flat[:n]):
+        ax.text(-0.14, 1.04, f"({chr(ord('a') + k)})", transform=ax.transAxes, fontweight="bold", fontsize=9)
     return fig, list(axes.flat[:n])
+
+
+def paraview(condition, step, out, stem=None):
+    """ParaView files STEM-step_NNNN (STEM: the condition's name) of realisation 0 at `step` while
+    its run file exists (the summary has no nodes)."""
+    path = condition.first.run_file
+    if path is None:
+        return None
+    return os.path.basename(write_snapshot(RunFile(path), step, os.path.join(out, f"{stem or condition.name}-step_{step:04d}")))
 
 
 def summaries(conditions):
@@ -64,7 +69,10 @@ def table1(conditions, out):
     names = [c.name for c in conditions]
     s = summaries(conditions)
     ax.errorbar(range(len(names)), [abs(s[n].get("sigma0", np.nan)) for n in names],
-                yerr=[s[n].get("sigma0_se", np.nan) for n in names], fmt="o")
+                yerr=[s[n].get("sigma0_se", np.nan) for n in names], fmt="o", label="ours (mean ± SE)")
+    reference = {name: abs(sigma) for _, name, sigma in paper.TABLE1}
+    ax.plot(range(len(names)), [reference.get(n, np.nan) for n in names], label="paper, Table I", **fp.PAPER_STYLE)
+    ax.legend(fontsize=6)
     ax.set_xticks(range(len(names)), [fp.label(n) for n in names], rotation=70, fontsize=6)
     ax.set_yscale("log")
     ax.set_ylabel(r"$|\sigma|$ at $\gamma = 0$")
@@ -72,113 +80,157 @@ def table1(conditions, out):
 
 
 def fig1(conditions, out):
+    """(a) gamma = 0 and (b) the snapshot nearest gamma = 0.5 (the paper's; a run that stops
+    earlier shows its last strain, and the JSON says so)."""
     (c,) = conditions
-    r = c.first
+    gamma = c.first.steps["gamma"]
+    steps = [int(k) for k in c.first.get("pictures", {})]
+    last = min(steps, key=lambda k: abs(gamma[k] - FIG1_GAMMA))
     fig, axes = grid(2)
-    files = []
-    for ax, step in zip(axes, (0, r.snapshot_steps()[-1])):
-        files.append(write_snapshot(r, step, os.path.join(out, f"fig1-deformation-step_{step:04d}")))
-        fp.buckling_snapshot(ax, c, step)
-        ax.set_title(f"{fp.label(c.name)}, $\\gamma$ = {r.steps['gamma'][step]:.3f}", fontsize=7)
-    return fig, {"paraview": [os.path.basename(f) for f in files], "conditions": summaries(conditions)}
+    drawn = [fp.buckling_snapshot(ax, c, step) for ax, step in zip(axes, (0, last))]
+    files = [f for f in (paraview(c, step, out, "fig1-deformation") for step in (0, last)) if f]
+    return fig, {"snapshots": drawn, "gamma_b": float(gamma[last]), "at_paper_strain": bool(abs(gamma[last] - FIG1_GAMMA) < 1e-9),
+                 "paraview": files, "conditions": summaries(conditions)}
+
+
+def scan_law(conditions, scan):
+    """The alpha and C_pre rows of laws.py for the scan, on this job's conditions."""
+    figure, scan_pairs = laws.SCANS[scan]
+    return laws.stiffening({c.name: c for c in conditions}, scan, figure, scan_pairs)
 
 
 def fig3(conditions, out):
     fig, axes = grid(4)
     curves = fp.modulus_curves(axes[0], conditions)
     spheroids = composites(conditions)
-    points = fp.modulus_against_prestress(axes[1], spheroids, fit_to="solid-")  # passive anchors G_pass
+    points = fp.gain_against_prestress(axes[1], spheroids, scan_law(conditions, "prestress (Fig. 3)"))
     profiles = fp.tension_profiles(axes[2], spheroids)
-    axes[3].set_xlabel(r"$\chi_L(\gamma_m)$")
-    axes[3].set_ylabel(r"$\ln(\Delta G / |\sigma|^{1.4})$")
-    turnover = {}
-    for state in ("solid", "fluid"):
-        passive = [c for c in spheroids if c.name.startswith(state + "-passive")]
-        active = [c for c in spheroids if c.name.startswith(state + "-active")]
-        if not passive or not len(passive[0]) or not active:
-            continue
-        g_pass = np.mean(passive[0].at("G", fp.GAMMA_M))
-        chi = np.array([np.mean(c.at("chi_L", fp.GAMMA_M)) for c in active])
-        dg = np.array([np.mean(c.at("G", fp.GAMMA_M)) - g_pass for c in active])
-        sig = np.array([abs(np.mean(c.sigma0())) for c in active])
-        ok = dg > 0  # the logarithm needs a stiffening
-        entry = {"chi_L": chi.tolist(), "delta_G": dg.tolist(), "abs_sigma": sig.tolist(), "points_used": int(ok.sum())}
-        if ok.sum() >= 2:
-            fit = fits.fit_turnover(chi[ok], dg[ok], sig[ok])
-            entry["fit"] = fit
-            axes[3].plot(chi[ok], np.log(dg[ok] / sig[ok] ** 1.4), "o", label=f"{state}: $\\lambda$ = {fit['lam']:.1f}")
-        turnover[state] = entry
-    axes[3].legend(fontsize=6)
+    turnover = turnover_panel(axes[3], {c.name: c for c in conditions})
     return fig, {"G": curves, "G_vs_sigma": points, "tension_profiles": profiles, "turnover": turnover,
                  "conditions": summaries(conditions)}
 
 
-def scan_figure(conditions, scan_panel):
-    """Figs. 4 and 5: (a, b) G(gamma) of the solid- and fluid-like scans, (c) G(0.01) against
-    |sigma| with the alpha fit, (d) the scan's own panel, (e) the pre-shear tension profile,
-    (f) F_L against gamma."""
+def turnover_panel(ax, by_name):
+    """Fig. 3d: y = ln(dG / |sigma|^1.4) against chi_L(gamma_m) per active level (paired dG, mean
+    +- SE of chi_L), and the constrained fits of laws.py (lambda with its 95 % interval)."""
+    ax.set_xlabel(r"$\chi_L(\gamma_m)$")
+    ax.set_ylabel(r"$\ln(\Delta G / |\sigma|^{1.4})$")
+    drawn = {}
+    for state, marker in (("solid", "o"), ("fluid", "^")):
+        fit = laws.turnover(by_name, state, own_alpha=False)
+        points = {}
+        for active, passive in laws.pairs(state, laws.PRESTRESS):
+            if active not in by_name or passive not in by_name:
+                continue
+            gain = fp.paired_gain(by_name[active], by_name[passive])
+            chi, chi_se = fits.mean_se(by_name[active].at("chi_L", fp.GAMMA_M))
+            dg = float(np.mean(gain))
+            y = np.log(dg / np.mean(np.abs(by_name[active].sigma0())) ** paper.ALPHA) if dg > 0 else np.nan
+            points[active] = {"chi_L": float(chi), "chi_L_se": float(chi_se), "delta_G": dg, "y": float(y)}
+        if points:
+            text = fp.law_text(r"$\lambda$", fit)
+            ax.errorbar([p["chi_L"] for p in points.values()], [p["y"] for p in points.values()],
+                        xerr=[p["chi_L_se"] for p in points.values()], fmt=marker, capsize=2,
+                        label=f"{state}: {text} (paper {paper.LAMBDA[state]})")
+        drawn[state] = {"points": points, "fit": fit}
+    ax.legend(fontsize=5)
+    return drawn
+
+
+def scan_figure(conditions, scan_panel, scan):
+    """Figs. 4 and 5: (a, b) G(gamma) of the solid- and fluid-like scans, (c) the paired
+    G - G_pass against |sigma| with the alpha fit, (d) the scan's own panel, (e) the pre-shear
+    tension profile, (f) F_L against gamma."""
     fig, axes = grid(6)
     curves = {s: fp.modulus_curves(ax, by_state(conditions, s)) for ax, s in zip(axes[:2], ("solid", "fluid"))}
-    points = fp.modulus_against_prestress(axes[2], conditions, fit_to="solid-active")
-    scan = {state: scan_panel(axes[3], state, [c for c in by_state(conditions, state) if len(c)])
+    points = fp.gain_against_prestress(axes[2], composites(conditions), scan_law(conditions, scan))
+    active = [c for c in composites(conditions) if "-active-" in c.name and len(c)]
+    scan = {state: scan_panel(axes[3], state, [c for c in active if c.name.startswith(state)])
             for state in ("solid", "fluid")}
-    axes[3].legend(fontsize=6)
-    profiles = fp.tension_profiles(axes[4], conditions)
+    axes[3].legend(fontsize=5, loc="lower right")
+    profiles = fp.tension_profiles(axes[4], active)
     force = fp.column_curves(axes[5], conditions, "F_L", r"linker force $F_L$")
     return fig, {"G": curves, "G_vs_sigma": points, "scan": {k: v for k, v in scan.items() if v},
                  "tension_profiles": profiles, "F_L": force, "conditions": summaries(conditions)}
 
 
 def spacing_panel(ax, state, done):
-    """Fig. 4d: |sigma| / phi^(2/3) against the periodic spacing xi_p = L - 2R."""
+    """Fig. 4d: |sigma| / phi^(2/3) (mean +- SE) against the periodic spacing xi_p = L - 2R, with
+    the paper's values (Table I at L = 32)."""
     ax.set_xlabel(r"$\xi_p = L - 2R$")
     ax.set_ylabel(r"$|\sigma| / \phi^{2/3}$")
     if not done:
         return None
-    points = sorted((c.first.box - 2 * radius_of(c.name), abs(np.mean(c.sigma0())) / volume_fraction(c) ** (2 / 3)) for c in done)
-    xs, ys = [p[0] for p in points], [p[1] for p in points]
-    ax.plot(xs, ys, "o-", label=state)
-    return {"xi_p": xs, "abs_sigma_over_phi23": ys}
+    rows = []
+    for c in sorted(done, key=lambda c: c.radius):
+        m, se = fits.mean_se(np.abs(c.sigma0()) / c.volume_fraction() ** (2 / 3))
+        rows.append((c.first.box - 2 * c.radius, float(m), float(se)))
+    ax.errorbar([r[0] for r in rows], [r[1] for r in rows], yerr=[r[2] for r in rows], marker="o" if state == "solid" else "^",
+                capsize=2, label=f"{state} (ours)")
+    reference = paper.table1_sigma("radius")
+    marks = [(32 - 2 * c.radius, abs(reference[c.name]) / (4 / 3 * np.pi * c.radius**3 / 32**3) ** (2 / 3)) for c in done if c.name in reference]
+    ax.plot([m[0] for m in marks], [m[1] for m in marks], label=f"paper ({state})", **{**fp.PAPER_STYLE, "marker": "s" if state == "solid" else "D"})
+    return {"xi_p": [r[0] for r in rows], "abs_sigma_over_phi23": [r[1] for r in rows], "se": [r[2] for r in rows]}
 
 
 def additivity_panel(ax, state, done):
-    """Fig. 5d: |sigma| against phi with the beta fit, and E_sigma(N_s)."""
+    """Fig. 5d: |sigma| against phi (log axes, mean +- SE) with the beta fit, the additive guide
+    beta = 1 and the paper's values; inset: E_sigma(N_s) with its 95 % interval (laws.py)."""
     ax.set_xlabel(r"$\phi$")
     ax.set_ylabel(r"$|\sigma|$")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
     if len(done) < 2:
         return None
-    n = np.array([count_of(c.name) for c in done])
-    phi = np.array([volume_fraction(c) for c in done])
-    sig = np.array([abs(np.mean(c.sigma0())) for c in done])
-    _, beta = fits.fit_power_law(phi, sig)
-    ratio = fits.additivity_ratio(sig, n, sig[n == 1][0] if np.any(n == 1) else np.nan)
-    ax.loglog(phi, sig, "o", label=rf"{state}: $\beta$ = {beta:.2f}")
-    return {"N_s": n.tolist(), "phi": phi.tolist(), "abs_sigma": sig.tolist(), "beta": beta, "E_sigma": ratio.tolist()}
+    done = sorted(done, key=lambda c: c.count)
+    by_name = {c.name: c for c in done}
+    rows = laws.additivity(by_name, state)
+    beta = rows[0]
+    phi = np.array([c.volume_fraction() for c in done])
+    sig = [fits.mean_se(np.abs(c.sigma0())) for c in done]
+    text = fp.law_text(r"$\beta$", beta)
+    ax.errorbar(phi, [s[0] for s in sig], yerr=[s[1] for s in sig], fmt="o" if state == "solid" else "^", capsize=2,
+                label=f"{state}: {text} (paper {paper.BETA[state]})")
+    if state == "solid":  # one additive guide through the smallest solid-like point
+        ax.plot(phi, sig[0][0] * phi / phi[0], "k:", lw=1, label=r"additive, $\beta$ = 1")
+    reference = paper.table1_sigma("number")
+    ax.plot([c.count * 4 / 3 * np.pi * c.radius**3 / 32**3 for c in done], [abs(reference.get(c.name, np.nan)) for c in done],
+            label=f"paper ({state}, L = 32)", **{**fp.PAPER_STYLE, "marker": "s" if state == "solid" else "D"})
+    inset = ax.inset_axes([0.1, 0.64, 0.32, 0.3]) if state == "solid" else ax.child_axes[0]
+    ratios = [r for r in rows[1:] if r["estimate"] is not None]
+    if ratios:
+        n = [int(r["law"].split("(")[1].split(")")[0]) for r in ratios]
+        inset.errorbar(n, [r["estimate"] for r in ratios],
+                       yerr=np.abs(np.array([r["ci"] for r in ratios]).T - [r["estimate"] for r in ratios]),
+                       fmt="o-" if state == "solid" else "^-", ms=3, capsize=2)
+    inset.plot([8], [paper.E_SIGMA_8[state]], **{**fp.PAPER_STYLE, "ms": 4, "marker": "s" if state == "solid" else "D"})
+    inset.axhline(1.0, color="k", lw=0.5, ls=":")
+    inset.set_xlabel(r"$N_s$", fontsize=6)
+    inset.set_ylabel(r"$\mathcal{E}_\sigma$ (95 % CI)", fontsize=6)
+    inset.tick_params(labelsize=5)
+    return {"N_s": [c.count for c in done], "phi": phi.tolist(), "abs_sigma": [s[0] for s in sig], "abs_sigma_se": [s[1] for s in sig],
+            "beta": beta, "E_sigma": rows[1:]}
 
 
 def fig4(conditions, out):
-    return scan_figure(conditions, spacing_panel)
+    return scan_figure(conditions, spacing_panel, "radius (Fig. 4)")
 
 
 def fig5(conditions, out):
-    return scan_figure(conditions, additivity_panel)
+    return scan_figure(conditions, additivity_panel, "number (Fig. 5)")
 
 
 def translation_maps(conditions, out):
     fig, axes = grid(len(conditions))
-    gamma = 0.03 if max(conditions[0].gamma()) >= 0.03 else 0.01
-    maps = {}
-    for ax, c in zip(axes, conditions):
-        image, maps[c.name] = fp.translation_map(ax, c, gamma)
-        fig.colorbar(image, ax=ax, shrink=0.8, label="mean nonaffine translation")
+    maps = {c.name: fp.translation_map(ax, c) for ax, c in zip(axes, conditions)}
     return fig, {"maps": maps, "conditions": summaries(conditions)}
 
 
 def buckling_snapshots(conditions, out):
-    """The pre-shear snapshot panels, with each condition's realisation 0 also as ParaView files."""
-    fig, axes = grid(len(conditions), 3.2)
+    """The pre-shear snapshot panels (realisation 0), with its ParaView files while the run file exists."""
+    fig, axes = grid(len(conditions), 4.6)
     radii = {c.name: fp.buckling_snapshot(ax, c) for ax, c in zip(axes, conditions)}
-    files = [os.path.basename(write_snapshot(c.first, 0, os.path.join(out, f"{c.name}-step_0000"))) for c in conditions]
+    files = [f for f in (paraview(c, 0, out) for c in conditions) if f]
     return fig, {"R_b": radii, "paraview": files, "conditions": summaries(conditions)}
 
 
@@ -210,25 +262,27 @@ def large_strain_forces(conditions, out):
 
 
 def voided_ratio(conditions, out):
+    """Fig. S12: (a) G(gamma) of the voided networks; (b, c) G_spheroid / G_void, the ratio of the
+    ensemble means over the realisations both hold, with its 95 % bootstrap interval (pairs kept)."""
     fig, axes = grid(3)
-    voided = [c for c in conditions if c.name.startswith("voided")]
-    curves = fp.modulus_curves(axes[0], voided)
+    voided = {c.name: c for c in conditions if c.name.startswith("voided")}
+    curves = fp.modulus_curves(axes[0], list(voided.values()))
     ratios = {}
     for ax, state in zip(axes[1:], ("solid", "fluid")):
         for c in by_state(conditions, state):
-            geometry = c.name.split("-")[2]
-            ref = [v for v in voided if v.name == f"voided-{geometry}"]
-            if not len(c) or not ref or not len(ref[0]):
+            ref = voided.get("voided-" + c.name.split("-")[2])
+            shared = sorted(set(c.indices) & set(ref.indices)) if ref else []
+            if len(shared) < 2:
                 continue
-            gamma, g, _ = c.curve("G")
-            _, g_void, _ = ref[0].curve("G")
-            n = min(len(g), len(g_void))
-            ratio = g[1:n] / g_void[1:n]
-            ax.plot(gamma[1:n], ratio, ".-", label=geometry)
-            ratios[c.name] = {"gamma": gamma[1:n].tolist(), "ratio": ratio.tolist()}
+            n = min(len(c.gamma()), len(ref.gamma()))
+            rows = {cond.name: [cond.indices.index(i) for i in shared] for cond in (c, ref)}
+            ratio, ci = laws.ratio_of_means(c.column("G")[rows[c.name], 1:n], ref.column("G")[rows[ref.name], 1:n])
+            gamma = c.gamma()[1:n]
+            ax.errorbar(gamma, ratio, yerr=np.abs(ci - ratio), marker=".", capsize=2, label=f"{c.name.split('-')[2]} (M = {len(shared)})")
+            ratios[c.name] = {"gamma": gamma.tolist(), "ratio": ratio.tolist(), "ci": ci.T.tolist(), "M": len(shared)}
         ax.axhline(1.0, color="k", lw=0.5)
         ax.set_xlabel(r"$\gamma$")
-        ax.set_ylabel(rf"$G_{{spheroid}} / G_{{void}}$ ({state})")
+        ax.set_ylabel(rf"$G_{{spheroid}} / G_{{void}}$ ({state}, 95 % CI)")
         ax.legend(fontsize=6)
     return fig, {"G_void": curves, "ratio": ratios, "conditions": summaries(conditions)}
 
@@ -262,25 +316,45 @@ FIGURES = {
 }
 
 
+def finite(value):
+    """The figure's numbers as strict JSON: numpy scalars as floats, NaN as null."""
+    if isinstance(value, dict):
+        return {k: finite(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [finite(v) for v in value]
+    if isinstance(value, (float, np.floating)):
+        return float(value) if np.isfinite(value) else None
+    return value.item() if isinstance(value, np.generic) else value
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("job", choices=sorted(FIGURES))
-    parser.add_argument("--runs", required=True)
+    parser.add_argument("--store", required=True, help="the realisations' summaries (STORE/<condition>/rNNNN.json)")
+    parser.add_argument("--runs", help="run files to summarise into the store first")
     parser.add_argument("--out", required=True)
     parser.add_argument("--conditions", nargs="+", required=True)
     a = parser.parse_args()
     os.makedirs(a.out, exist_ok=True)
-    conditions = [Condition(os.path.join(a.runs, name)) for name in dict.fromkeys(a.conditions)]
+    store = SummaryStore(a.store)
+    try:
+        conditions = [Condition.load(name, store, a.runs) for name in dict.fromkeys(a.conditions)]
+    except OptionsMismatch as e:
+        print(f"{a.job}: {e}", file=sys.stderr)
+        return 2
     empty = [c.name for c in conditions if not len(c)]
+    if len(empty) == len(conditions):  # leaves an earlier figure in place rather than an empty one
+        print(f"{a.job}: no condition has a summarised realisation in {a.store}; nothing drawn", file=sys.stderr)
+        return 1
     if empty:
         print(f"{a.job}: no complete realisation yet in {', '.join(empty)}; drawing the others", file=sys.stderr)
     fig, numbers = FIGURES[a.job]([c for c in conditions if len(c)], a.out)
-    fig.suptitle(f"{a.job}: M = {min(len(c) for c in conditions)} realisation(s) per condition", fontsize=8)
+    fig.suptitle(f"{a.job}: M = {min(len(c) for c in conditions)} realisation(s) per condition (mean ± SE; paper's values red)", fontsize=8)
     fig.tight_layout()
     for ext in ("png", "pdf"):
         fig.savefig(os.path.join(a.out, f"{a.job}.{ext}"), dpi=150)
     with open(os.path.join(a.out, f"{a.job}.json"), "w") as f:
-        json.dump({"job": a.job, "runs": os.path.abspath(a.runs), "numbers": numbers}, f, indent=1, default=float)
+        json.dump(finite({"job": a.job, "store": os.path.relpath(a.store, a.out), "numbers": numbers}), f, indent=1, allow_nan=False)
     print(f"{a.job}: wrote {a.out}/{a.job}.png, .pdf, .json")
     return 1 if empty else 0
 

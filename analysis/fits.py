@@ -4,14 +4,12 @@ Every function takes plain numpy arrays and returns numbers, so the figure scrip
 tests (tests/analysis/test_fits.py) share them:
   apparent_modulus       G(gamma) = dE_FB/dgamma / (V_norm gamma) by numpy.gradient's rule
   mean_se                ensemble mean and standard error
-  fit_prestress_stiffening  G = G_pass + C |sigma|^alpha            (alpha, MSE)
   fit_turnover           ln(dG / |sigma|^alpha) = a - lambda chi_L, lambda >= 0
   fit_power_law          |sigma| = A phi^beta (log-log least squares)
   additivity_ratio       E_sigma(N_s) = |sigma(N_s)| / (N_s |sigma(1)|)
   buckling_radius        R_b: the 75th percentile of the buckled-bond distances
 """
 import numpy as np
-from scipy.optimize import curve_fit
 
 V_NORM = 27000.0  # (30 l)^3, paper Eq. (mechanical normalisation volume)
 
@@ -37,17 +35,6 @@ def mean_se(values, axis=0):
     n = v.shape[axis]
     se = v.std(axis=axis, ddof=1) / np.sqrt(n) if n > 1 else np.full(np.mean(v, axis=axis).shape, np.nan)
     return v.mean(axis=axis), se
-
-
-def fit_prestress_stiffening(sigma_abs, g, alpha0=1.4):
-    """G = G_pass + C |sigma|^alpha by nonlinear least squares. Returns dict with g_pass, c,
-    alpha and mse (mean squared residual)."""
-    s = np.asarray(sigma_abs, dtype=float)
-    y = np.asarray(g, dtype=float)
-    model = lambda x, g_pass, c, alpha: g_pass + c * x**alpha  # noqa: E731
-    guess = (float(y.min()), float((y.max() - y.min()) / max(s.max() ** alpha0, 1e-300)), alpha0)
-    (g_pass, c, alpha), _ = curve_fit(model, s, y, p0=guess, maxfev=20000)
-    return {"g_pass": g_pass, "c": c, "alpha": alpha, "mse": float(np.mean((model(s, g_pass, c, alpha) - y) ** 2))}
 
 
 def fit_turnover(chi, delta_g, sigma_abs, alpha=1.4):

@@ -1,127 +1,182 @@
 #!/usr/bin/python3
-"""The reproduction report: our numbers beside the paper's, from the figure jobs' summaries.
+"""The reproduction report, written whole from the realisations' summaries (issue 22).
 
-usage: analysis/report.py FIGURES_DIR REPORT.md [--command "the command that ran the jobs"]
-Reads FIGURES_DIR/<job>.json (written by analysis/figures.py) and replaces the part of
-REPORT.md between the markers <!-- generated:begin --> and <!-- generated:end --> (the rest,
-the discussion, is kept); a new file gets the markers. A value deviates when it differs from
-the paper's by more than 2 standard errors (or, with no SE, when it is off by more than 20 %).
+usage: analysis/report.py FIGURES_DIR REPORT.md [--command "the command that regenerates it"]
+Reads the summaries in FIGURES_DIR/realisations (the small-strain ensembles) and, when present,
+FIGURES_DIR/large-strain/realisations (the runs to the paper's gamma = 0.5), and writes REPORT.md
+entirely: what was run (ensemble sizes, option sets, commands, wall times), the laws with their
+bootstrap 95 % intervals (analysis/laws.py), and our numbers beside the paper's
+(analysis/paper_values.py) with M and SE on every row. No text of the file is kept.
 """
 import argparse
-import datetime
-import glob
-import json
 import os
 
-BEGIN, END = "<!-- generated:begin -->", "<!-- generated:end -->"
+import numpy as np
 
-# Paper, Table I: (row label, condition, sigma).
-TABLE1 = [
-    ("prestress scan, solid, active high", "solid-active-1xR4.77-aim0.02", -3.12e-3),
-    ("prestress scan, solid, active intermediate", "solid-active-1xR4.77-aim0.1", -2.74e-3),
-    ("prestress scan, solid, active low", "solid-active-1xR4.77", -2.11e-3),
-    ("prestress scan, solid, passive", "solid-passive-1xR4.77", -3.30e-5),
-    ("prestress scan, fluid, active high", "fluid-active-1xR4.77-aim0.02", -2.36e-3),
-    ("prestress scan, fluid, active intermediate", "fluid-active-1xR4.77-aim0.1", -2.29e-3),
-    ("prestress scan, fluid, active low", "fluid-active-1xR4.77", -1.34e-3),
-    ("prestress scan, fluid, passive", "fluid-passive-1xR4.77", -3.33e-5),
-    ("radius scan, solid, R = 3", "solid-active-1xR3", -8.34e-4),
-    ("radius scan, solid, R = 3.78", "solid-active-1xR3.78", -1.67e-3),
-    ("radius scan, solid, R = 4.77", "solid-active-1xR4.77", -2.11e-3),
-    ("radius scan, solid, R = 6", "solid-active-1xR6", -1.13e-2),
-    ("radius scan, fluid, R = 3", "fluid-active-1xR3", -4.94e-4),
-    ("radius scan, fluid, R = 3.78", "fluid-active-1xR3.78", -1.29e-3),
-    ("radius scan, fluid, R = 4.77", "fluid-active-1xR4.77", -1.34e-3),
-    ("radius scan, fluid, R = 6", "fluid-active-1xR6", -1.24e-2),
-    ("number scan, solid, 1 spheroid", "solid-active-1xR3", -1.01e-3),
-    ("number scan, solid, 2 spheroids", "solid-active-2xR3", -2.01e-3),
-    ("number scan, solid, 4 spheroids", "solid-active-4xR3", -3.77e-3),
-    ("number scan, solid, 8 spheroids", "solid-active-8xR3", -7.14e-3),
-    ("number scan, fluid, 1 spheroid", "fluid-active-1xR3", -8.78e-4),
-    ("number scan, fluid, 2 spheroids", "fluid-active-2xR3", -1.47e-3),
-    ("number scan, fluid, 4 spheroids", "fluid-active-4xR3", -2.39e-3),
-    ("number scan, fluid, 8 spheroids", "fluid-active-8xR3", -4.66e-3),
-]
-R_B = [("figS2-prestress-snapshots", "solid-passive-1xR4.77", 0.0), ("figS2-prestress-snapshots", "solid-active-1xR4.77", 10.5),
-       ("figS2-prestress-snapshots", "solid-active-1xR4.77-aim0.1", 12.0), ("figS2-prestress-snapshots", "solid-active-1xR4.77-aim0.02", 12.5)]
-R_B += [("figS6-pretension-single", f"{s}-active-1xR{r}", v) for s, values in (("solid", (4.0, 8.7, 10.5, 15.0)), ("fluid", (3.4, 9.0, 10.7, 14.2)))
-        for r, v in zip(("3", "3.78", "4.77", "6"), values)]
+import fits
+import laws
+import paper_values as paper
+from ensemble import Condition
+from realisation_summary import SummaryStore
 
 
-def fmt(v, se=None):
+
+def target_m(name):
+    """The issue's ensemble size for a condition: 30 for Fig. 3's, 16 for Fig. 4's and 5's, else None."""
+    geometry = name.split("-", 2)[-1] if name.startswith(("solid", "fluid")) else name.split("-", 1)[-1]
+    if name.startswith(("solid", "fluid", "voided")) and geometry in laws.PRESTRESS:
+        return 30
+    if name.startswith(("solid", "fluid", "voided")) and geometry in laws.RADII + laws.NUMBERS:
+        return 16
+    return None
+
+
+LARGE_STRAIN_TARGET_M = 8  # Fig. 2 to gamma = 0.5
+
+
+def cell(text):
+    """Markdown table cell text: a literal | (as in |σ|) must not end the cell."""
+    return str(text).replace("|", "\\|")
+
+
+def fmt(v, se=None, digits=3):
     if v is None or v != v:
         return "–"
-    text = f"{v:.3g}"
+    text = f"{v:.{digits}g}"
     return text + (f" ± {se:.2g}" if se is not None and se == se else "")
 
 
-def verdict(ours, se, paper):
-    if ours is None or ours != ours:
-        return "not measured"
-    if se is not None and se == se and se > 0:
-        k = abs(ours - paper) / se
-        return f"{k:.1f} SE" + (" **deviates**" if k > 2 else "")
-    off = abs(ours - paper) / abs(paper) if paper else abs(ours)
-    return f"{100 * off:.0f} % (no SE)" + (" **deviates**" if off > 0.2 else "")
+def load(store_dir):
+    store = SummaryStore(store_dir)
+    names = sorted(d for d in os.listdir(store_dir) if os.path.isdir(os.path.join(store_dir, d))) if os.path.isdir(store_dir) else []
+    return {n: Condition(n, store.load(n)) for n in names}
 
 
-def row(label, ours, se, paper, m):
-    return f"| {label} | {fmt(ours, se)} | {paper:.3g} | {m} | {verdict(ours, se, paper)} |"
+def commands(store_dir):
+    path = os.path.join(store_dir, "commands")
+    return open(path).read().split("\n")[:-1] if os.path.exists(path) else []
 
 
-def generated(figures, command):
-    summaries = {os.path.basename(path)[:-5]: json.load(open(path))["numbers"]
-                 for path in sorted(glob.glob(os.path.join(figures, "*.json")))}
+def reading(condition):
+    """The option values that name the reading and the protocol of a condition's runs."""
+    o = condition.first.get("options", {})
+    return f"{o.get('network_construction', 'loop_cut')}, p = {o.get('network_p', '0.91')}, L = {condition.first.box:g}, γ ≤ {o.get('shear_gamma_max', '0.5')}"
 
-    def load(job):
-        return summaries.get(job)
 
-    lines = [f"Generated {datetime.date.today()} from `{os.path.abspath(figures)}` by `{command}`.", ""]
-    header = "| quantity | ours (mean ± SE) | paper | M | ours − paper |\n|---|---|---|---|---|"
-    t1 = load("table1-prestress")
-    lines += ["### Table I: prestress σ at γ = 0", "", header]
-    for label, name, paper in TABLE1:
-        s = (t1 or {}).get("conditions", {}).get(name, {})
-        lines.append(row(label, s.get("sigma0"), s.get("sigma0_se"), paper, s.get("M", 0)))
+def runs_section(conditions, large, store_dirs):
+    everything = {**conditions, **{f"{n} (γ = 0.5)": c for n, c in large.items()}}
+    total = sum(c.wall_seconds() for c in everything.values())
+    readings = sorted({reading(c).split(", L =")[0] + ", γ ≤" + reading(c).split("γ ≤")[1] for c in everything.values() if len(c)})
+    lines = ["## What was run", "",
+             f"{sum(len(c) for c in everything.values())} realisations of {len(everything)} conditions are summarised "
+             f"({', '.join(f'`{d}`' for d in store_dirs) or 'no summary store yet'}) in the network reading(s) {'; '.join(readings) or '–'}; wall time {total / 3600:.2f} core-hours "
+             "(shear protocol and pretreatment, as the summaries record them).", "",
+             "Commands that made the summaries:", ""]
+    lines += [f"    {c}" for d in store_dirs for c in commands(d)] or ["    (none recorded)"]
+    lines += ["", "| condition | M | issue's M | reading | options hash | core-hours |", "|---|---|---|---|---|---|"]
+    for name, c in everything.items():
+        target = LARGE_STRAIN_TARGET_M if name.endswith("(γ = 0.5)") else target_m(name)
+        short = " (**too small**)" if target and len(c) < target else ""
+        lines.append(f"| {name} | {len(c)}{short} | {target or '–'} | {reading(c) if len(c) else '–'} | "
+                     f"{c.first.get('options_hash') if len(c) else '–'} | {c.wall_seconds() / 3600:.3f} |")
+    return lines
 
-    lines += ["", "### Moduli and fitted laws", "", header]
-    f5 = load("fig5-multiple") or {}
-    for name, paper in (("solid-active-1xR3", 0.049), ("solid-active-8xR3", 0.142)):
-        s = f5.get("conditions", {}).get(name, {})
-        lines.append(row(f"G(0.01), {name}", s.get("G_m"), s.get("G_m_se"), paper, s.get("M", 0)))
-    for job in ("fig3-single-spheroid", "fig4-radius", "fig5-multiple"):
-        fit = ((load(job) or {}).get("G_vs_sigma") or {}).get("fit")
-        lines.append(row(f"α ({job}, solid-like active)", fit["alpha"] if fit else None, None, 1.4,
-                         (load(job) or {}).get("G_vs_sigma", {}).get("fit_points", 0)))
-    turnover = (load("fig3-single-spheroid") or {}).get("turnover", {})
-    for state, paper in (("solid", 0.0), ("fluid", 32.7)):
-        fit = turnover.get(state, {}).get("fit")
-        lines.append(row(f"λ_{state[0]} (turnover fit)", fit["lam"] if fit else None, None, paper, turnover.get(state, {}).get("points_used", 0)))
-    scaling = f5.get("scan", {})
-    for state, beta, ratio in (("solid", 0.94, 0.88), ("fluid", 0.79, 0.66)):
-        s = scaling.get(state, {})
-        lines.append(row(f"β ({state}, \\|σ\\| ∝ φ^β)", s.get("beta"), None, beta, len(s.get("N_s", []))))
-        e8 = s.get("E_sigma", [None])[-1] if s.get("N_s", [None])[-1] == 8 else None
-        lines.append(row(f"E_σ(8) ({state})", e8, None, ratio, len(s.get("N_s", []))))
 
-    lines += ["", "### Buckling radius R_b (75 % of the buckled bonds)", "", header]
-    for job, name, paper in R_B:
-        s = ((load(job) or {}).get("R_b") or {}).get(name, {})
-        lines.append(row(f"R_b, {name}", s.get("R_b"), s.get("R_b_se"), paper, s.get("M", 0)))
+def laws_section(conditions):
+    lines = ["## The laws", "",
+             f"Bootstrap 95 % intervals over realisations ({laws.BOOTSTRAP} resamples of the realisation indices the "
+             f"law's conditions share, seed {laws.SEED}; voided, passive and active runs of one index stay together). "
+             "A law is *resolved* when its interval excludes the alternative named; fits need as many resolved points "
+             f"(paired mean beyond 2 SE) as parameters; with fewer than {laws.MIN_M} realisations no interval is read.", "",
+             "| law | ours [95 % CI] | paper | alternative | M | points / parameters | verdict |", "|---|---|---|---|---|---|---|"]
+    for row in laws.evaluate(conditions):
+        if row["estimate"] is None:
+            ours = "–"
+        elif row["M"] < laws.MIN_M:
+            ours = f"{row['estimate']:.3g} (no interval)"
+        else:
+            ours = f"{row['estimate']:.3g} [{row['ci'][0]:.3g}, {row['ci'][1]:.3g}]"
+        points = f"{row['points']} / {row['parameters']}" if row["points"] is not None else "–"
+        lines.append(f"| {cell(row['law'])} | {ours} | {fmt(row['paper'])} | {row['alternative']:g} | {row['M']} | {points} | {cell(row['verdict'])} |")
+    return lines
 
-    lines += ["", "### Large strain: G_spheroid / G_void at the largest strain (paper: → 1)", "",
-              "| condition | γ | ratio |", "|---|---|---|"]
-    for name, r in ((load("figS12-voided-networks") or {}).get("ratio") or {}).items():
-        if r["ratio"]:
-            lines.append(f"| {name} | {r['gamma'][-1]:.3g} | {r['ratio'][-1]:.3g} |")
-    conditions = {}
-    for numbers in summaries.values():
-        conditions.update(numbers.get("conditions", {}))
-    lines += ["", "### Every condition measured (σ at γ = 0, G and F_L at γ_m = 0.01)", "",
-              "| condition | M | σ(0) | G(0.01) | F_L(0.01) |", "|---|---|---|---|---|"]
-    for name, s in sorted(conditions.items()):
-        lines.append(f"| {name} | {s.get('M', 0)} | {fmt(s.get('sigma0'), s.get('sigma0_se'))} | "
-                     f"{fmt(s.get('G_m'), s.get('G_m_se'))} | {fmt(s.get('F_L_m'), s.get('F_L_m_se'))} |")
+
+def compare_row(label, values, reference):
+    mean, se = fits.mean_se(values) if len(values) else (None, None)
+    if mean is None:
+        return f"| {label} | – | {reference:.3g} | 0 | not measured |"
+    off = f"{abs(mean - reference) / se:.1f} SE" if se == se and se > 0 else "no SE"
+    return f"| {label} | {fmt(mean, se)} | {reference:.3g} | {len(values)} | {off} |"
+
+
+def comparison_section(conditions):
+    header = "| quantity | ours (mean ± SE) | paper | M | \\|ours − paper\\| |\n|---|---|---|---|---|"
+    values = lambda name, get: get(conditions[name]) if name in conditions and len(conditions[name]) else []  # noqa: E731
+    lines = ["## Table I: prestress σ at γ = 0", "", header]
+    lines += [compare_row(label, values(name, lambda c: c.sigma0()), sigma) for label, name, sigma in paper.TABLE1]
+    lines += ["", "## G(γ_m = 0.01) where the paper gives it (Fig. 5a)", "", header]
+    lines += [compare_row(name, values(name, lambda c: c.at("G", laws.GAMMA_M)), g) for name, g in paper.G_M.items()]
+    lines += ["", "## Buckling radius R_b (75th percentile of the marked-bond centres' distances, Figs. S2, S6)", "", header]
+    lines += [compare_row(name, values(name, lambda c: np.array(list(c.values("R_b").values()))), r) for name, r in paper.R_B.items()]
+    return lines
+
+
+def large_strain_section(large):
+    lines = ["## Large strain: G_spheroid / G_void at the last strain (paper: → 1, Figs. 2, S12)", ""]
+    voided = {n: c for n, c in large.items() if n.startswith("voided") and len(c)}
+    rows = []
+    for name, c in large.items():
+        ref = voided.get("voided-" + name.split("-")[-1]) if name.startswith(("solid-active", "fluid-active")) else None
+        shared = sorted(set(c.indices) & set(ref.indices)) if ref else []
+        if len(shared) < 2:
+            continue
+        pick = lambda cond: cond.at("G", cond.gamma()[-1])[[cond.indices.index(i) for i in shared]]  # noqa: E731
+        r, ci = laws.ratio_of_means(pick(c), pick(ref))
+        rows.append(f"| {name} | {c.gamma()[-1]:.3g} | {len(shared)} | {r:.3g} [{ci[0]:.3g}, {ci[1]:.3g}] |")
+    if not rows:
+        return lines + ["No paired large-strain runs are summarised yet (`jobs/reproduction-report.sh` runs them into `large-strain/`)."]
+    return lines + ["| condition | γ | M | ratio of means [95 % CI] |", "|---|---|---|---|"] + rows
+
+
+def conditions_section(conditions):
+    lines = ["## Every condition (σ at γ = 0; G, F_L, χ_L at γ_m = 0.01; mean ± SE)", "",
+             "| condition | M | σ(0) | G(0.01) | F_L(0.01) | χ_L(0.01) |", "|---|---|---|---|---|---|"]
+    for name, c in conditions.items():
+        s = c.summary(laws.GAMMA_M)
+        lines.append(f"| {name} | {s['M']} | {fmt(s.get('sigma0'), s.get('sigma0_se'))} | {fmt(s.get('G_m'), s.get('G_m_se'))} | "
+                     f"{fmt(s.get('F_L_m'), s.get('F_L_m_se'))} | {fmt(s.get('chi_L_m'), s.get('chi_L_m_se'))} |")
+    return lines
+
+
+def small_m_section(conditions, large):
+    short = [f"{n} ({len(c)} of {target_m(n)})" for n, c in conditions.items() if target_m(n) and len(c) < target_m(n)]
+    short += [f"{n}, γ = 0.5 ({len(c)} of {LARGE_STRAIN_TARGET_M})" for n, c in large.items() if len(c) < LARGE_STRAIN_TARGET_M]
+    expected = [f"{s}-{kind}-{g}" for s in ("solid", "fluid") for kind in ("passive", "active") for g in laws.RADII + laws.NUMBERS]
+    expected += [f"{s}-active-{g}" for s in ("solid", "fluid") for g in laws.PRESTRESS[1:]]
+    expected += [f"voided-{g}" for g in dict.fromkeys(laws.RADII + laws.NUMBERS)]
+    missing = [n for n in dict.fromkeys(expected) if n not in conditions]
+    lines = ["## Where M is too small", ""]
+    if not short and not missing:
+        return lines + ["Every condition has the issue's ensemble size."]
+    if short:
+        lines.append("Below the issue's ensemble size (M of the target): " + ", ".join(short) + ". Their intervals are not yet a test of the paper.")
+    if missing:
+        lines.append("Not summarised at all: " + ", ".join(missing) + ".")
+    return lines
+
+
+def generate(figures, command):
+    main_store, large_store = os.path.join(figures, "realisations"), os.path.join(figures, "large-strain", "realisations")
+    conditions, large = load(main_store), load(large_store)
+    stores = [d for d in (main_store, large_store) if os.path.isdir(d)]
+    lines = ["<!-- generated by analysis/report.py from the committed realisation summaries; do not edit -->",
+             "# Reproduction report", "",
+             f"Our numbers beside the paper's, written whole by `{command}` from the realisations' summaries in "
+             f"`{figures}/realisations` (and `large-strain/realisations`), so it regenerates without the run files. "
+             "Ensemble values are mean ± SE over realisations; the figures are in the same directory.", ""]
+    for section in (runs_section(conditions, large, stores), laws_section(conditions), comparison_section(conditions),
+                    large_strain_section(large), conditions_section(conditions), small_m_section(conditions, large)):
+        lines += section + [""]
     return "\n".join(lines)
 
 
@@ -129,15 +184,10 @@ def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("figures")
     p.add_argument("report")
-    p.add_argument("--command", default="jobs/reproduction-report.sh")
+    p.add_argument("--command", default="jobs/reproduction-report.sh --redraw")
     a = p.parse_args()
-    text = open(a.report).read() if os.path.exists(a.report) else f"# Reproduction report\n\n{BEGIN}\n{END}\n"
-    if BEGIN not in text or END not in text:
-        raise SystemExit(f"{a.report}: lacks the markers {BEGIN} and {END}")
-    head, rest = text.split(BEGIN, 1)
-    tail = rest.split(END, 1)[1]
     with open(a.report + ".tmp", "w") as f:
-        f.write(head + BEGIN + "\n" + generated(a.figures, a.command) + "\n" + END + tail)
+        f.write(generate(a.figures, a.command))
     os.replace(a.report + ".tmp", a.report)
     print(f"report: wrote {a.report}")
 

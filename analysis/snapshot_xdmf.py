@@ -17,7 +17,7 @@ import sys
 import h5py
 import numpy as np
 
-from ensemble import Realisation
+from ensemble import RunFile
 from fiber_fields import FiberState
 
 
@@ -87,7 +87,7 @@ def main():
     ap.add_argument("--step", type=int, nargs="*", help="snapshot steps (default: all)")
     ap.add_argument("--out", help="stem of the files written (default: the run file without .h5)")
     args = ap.parse_args()
-    realisation = Realisation(args.run)
+    realisation = RunFile(args.run)
     kept = realisation.snapshot_steps()
     steps = args.step if args.step else kept
     missing = [k for k in steps if k not in kept]

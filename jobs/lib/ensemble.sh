@@ -17,7 +17,10 @@
 #   -m M           realisations per condition (default 100, as in the paper; quick: 2)
 #   -n N           MPI ranks (default: the number of cores)
 #   --runs DIR     condition directories (default runs/ensemble; quick: runs/quick)
-#   --out DIR      figures and summaries (default DIR-of-runs/figures)
+#   --out DIR      figures and summaries (default DIR-of-runs/figures); each finished realisation's
+#                  summary goes to OUT/realisations/<condition>/rNNNN.json as its condition ends
+#                  (analysis/realisation_summary.py: commit these, they outlive the run files)
+#   --redraw       run nothing: draw the figure from the summaries in OUT/realisations alone
 #   --states S     spheroid states to run: "solid fluid" (default), "solid" or "fluid"; the
 #                  other state's conditions are left out of the job and its figure
 #   --gamma-max G  shear to G (default: each scene's own, 0.5 or the toy's 0.1; quick: 0.015)
@@ -32,7 +35,9 @@ set -euo pipefail
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 cd "$top"
 JOB=$(basename "$0" .sh)
-QUICK=0 M="" RANKS=$(nproc) RUNS="" OUT="" GAMMA_MAX="" STATES="solid fluid"
+COMMAND="jobs/$JOB.sh${*:+ $(printf '%q ' "$@")}"
+COMMAND=${COMMAND% }
+QUICK=0 REDRAW=0 M="" RANKS=$(nproc) RUNS="" OUT="" GAMMA_MAX="" STATES="solid fluid"
 NETWORK_EXTRA=() COMPOSITE_EXTRA=() READING=""
 extra_options() { # option file: checks that the file can be read
   [ -r "$2" ] && [ -f "$2" ] || { echo "$JOB: $1 needs a readable options file, got '$2'" >&2; exit 2; }
@@ -42,6 +47,7 @@ while [ $# -gt 0 ]; do
     --network-options) extra_options "$1" "${2:-}"; NETWORK_EXTRA+=(-options_file "$2"); READING+="+$(basename "$2" .opts)"; shift ;;
     --composite-options) extra_options "$1" "${2:-}"; COMPOSITE_EXTRA+=(-options_file "$2"); READING+="+$(basename "$2" .opts)"; shift ;;
     --quick) QUICK=1 ;;
+    --redraw) REDRAW=1 ;;
     -m) M=$2; shift ;;
     -n) RANKS=$2; shift ;;
     --runs) RUNS=$2; shift ;;
@@ -63,26 +69,33 @@ else
   : "${M:=100}" "${RUNS:=runs/ensemble${READING}}"
   SNAPSHOT_MID=0.03
 fi
-: "${OUT:=$RUNS/figures}"
 [[ $M =~ ^[1-9][0-9]*$ ]] || { echo "$JOB: -m needs a positive integer, got '$M'" >&2; exit 2; }
 for state in $STATES; do
   [[ $state =~ ^(solid|fluid)$ ]] || { echo "$JOB: --states takes solid and/or fluid, got '$state'" >&2; exit 2; }
 done
 [[ $RANKS =~ ^[1-9][0-9]*$ ]] || { echo "$JOB: -n needs a positive integer, got '$RANKS'" >&2; exit 2; }
-RUN=${SPHEROFIBER_RUN:-build/app/spherofiber-run}
-[ -x "$RUN" ] || { echo "$JOB: $RUN is not an executable (build first: bash jobs/setup.sh)" >&2; exit 2; }
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+: "${OUT:=$RUNS/figures}"
+STORE=$OUT/realisations
 CONDITIONS=() FAILED=()
-mkdir -p "$RUNS" "$OUT"
-# The extra options files a runs directory was made with ("loop_cut": none, the default reading), kept in the directory.
-reading=${READING#+}
-reading=${reading:-loop_cut}
-if [ -s "$RUNS/reading" ] && [ "$(cat "$RUNS/reading")" != "$reading" ]; then
-  echo "$JOB: $RUNS was made with the options '$(cat "$RUNS/reading")', not '$reading': pass another --runs" >&2
-  exit 2
+if [ "$REDRAW" = 1 ]; then
+  echo "[$JOB] redrawing from the summaries in $STORE"
+else
+  RUN=${SPHEROFIBER_RUN:-build/app/spherofiber-run}
+  [ -x "$RUN" ] || { echo "$JOB: $RUN is not an executable (build first: bash jobs/setup.sh)" >&2; exit 2; }
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+  mkdir -p "$RUNS" "$STORE"
+  # The commands that made the summaries, for the report.
+  grep -qxF "$COMMAND" "$STORE/commands" 2>/dev/null || echo "$COMMAND" >>"$STORE/commands"
+  # The extra options files a runs directory was made with ("loop_cut": none, the default reading), kept in the directory.
+  reading=${READING#+}
+  reading=${reading:-loop_cut}
+  if [ -s "$RUNS/reading" ] && [ "$(cat "$RUNS/reading")" != "$reading" ]; then
+    echo "$JOB: $RUNS was made with the options '$(cat "$RUNS/reading")', not '$reading': pass another --runs" >&2
+    exit 2
+  fi
+  echo "$reading" >"$RUNS/reading"
+  echo "[$JOB] $M realisation(s) per condition on $RANKS rank(s), runs in $RUNS, figures in $OUT$([ "$QUICK" = 1 ] && echo ' (quick mode)')"
 fi
-echo "$reading" >"$RUNS/reading"
-echo "[$JOB] $M realisation(s) per condition on $RANKS rank(s), runs in $RUNS, figures in $OUT$([ "$QUICK" = 1 ] && echo ' (quick mode)')"
 
 # Box side of a geometry: the paper's 32, or in quick mode the smallest that holds its cavities.
 box_of() {
@@ -99,9 +112,10 @@ shrink() { # geometry: SHRINK holds what quick mode changes in every scene of it
 condition() {
   local name=$1
   shift
+  CONDITIONS+=("$name")
+  [ "$REDRAW" = 0 ] || return 0
   local dir=$RUNS/$name
   mkdir -p "$dir"
-  CONDITIONS+=("$name")
   echo "[$JOB] $name: $M realisation(s) (progress: tail -f $dir/log)"
   local snapshots
   snapshots=$(awk -v last="${GAMMA_MAX:-$SCENE_GAMMA_MAX}" -v mid="$SNAPSHOT_MID" 'BEGIN { printf "0"; if (mid + 0 < last + 0) printf ",%s", mid; printf ",%s", last }')
@@ -159,7 +173,9 @@ toy() { # inclusion (floppy|rigid) linkers (noncontractile|active)
 
 # analyse: draws the job's figure from its conditions, then reports failures (exit 1).
 analyse() {
-  /usr/bin/python3 analysis/figures.py "$JOB" --runs "$RUNS" --out "$OUT" --conditions "${CONDITIONS[@]}" || FAILED+=("analysis")
+  local runs=()
+  [ "$REDRAW" = 1 ] || runs=(--runs "$RUNS")
+  /usr/bin/python3 analysis/figures.py "$JOB" --store "$STORE" "${runs[@]}" --out "$OUT" --conditions "${CONDITIONS[@]}" || FAILED+=("analysis")
   if [ ${#FAILED[@]} -gt 0 ]; then
     echo "[$JOB] incomplete: ${FAILED[*]} (rerun the same command to resume)"
     exit 1

@@ -10,8 +10,9 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "analysis"))
-from ensemble import Condition  # noqa: E402
-from fiber_fields import FiberState, nonaffine_translation, tension_profile  # noqa: E402
+from ensemble import Condition, RunFile  # noqa: E402
+from fiber_fields import FiberState, tension_profile, translation  # noqa: E402
+from realisation_summary import SummaryStore  # noqa: E402
 from snapshot_xdmf import write_snapshot  # noqa: E402
 
 BOX, K_S = 10.0, 4.0
@@ -52,14 +53,15 @@ class FiberFields(unittest.TestCase):
         sheared[3] += [0.0, 0.0, 0.3]  # ... plus one nonaffine move
         os.makedirs(os.path.join(self.dir, "c"))
         write_run(os.path.join(self.dir, "c", "run.h5"), [bent, sheared], [0.0, 0.1])
-        self.condition = Condition(os.path.join(self.dir, "c"))
+        self.run = RunFile(os.path.join(self.dir, "c", "run.h5"))
+        self.condition = Condition.load("c", SummaryStore(os.path.join(self.dir, "store")), runs=self.dir)
 
     def test_tension_of_a_stretched_bond_and_the_periodic_one(self):
-        t = FiberState(self.condition.first, 0).tension()
+        t = FiberState(self.run, 0).tension()
         np.testing.assert_allclose(t, [0.0, 0.0, K_S * 0.5], atol=1e-12)  # bent bond keeps its length 1
 
     def test_buckled_site_and_distances(self):
-        state = FiberState(self.condition.first, 0)
+        state = FiberState(self.run, 0)
         np.testing.assert_allclose(state.triplet_angles(), [120.0], atol=1e-9)
         sites = state.buckled_sites()
         np.testing.assert_allclose(sites, [LATTICE[0]])
@@ -69,7 +71,7 @@ class FiberFields(unittest.TestCase):
         np.testing.assert_allclose(state.distance_to_centre(np.array([[4.9, 0.0, 0.0]])), [4.9])
 
     def test_marked_bonds_are_both_bonds_of_the_buckled_triplet(self):
-        state = FiberState(self.condition.first, 0)
+        state = FiberState(self.run, 0)
         centres = state.marked_bond_centres()
         # bond 0 (0-1) and bond 1 (2-0, across the boundary: its centre is x = 5, i.e. -5)
         bent1 = LATTICE[0] + [np.cos(np.radians(60)), np.sin(np.radians(60)), 0.0]
@@ -77,15 +79,16 @@ class FiberFields(unittest.TestCase):
         np.testing.assert_allclose(state.distance_to_centre(centres)[1], np.hypot(5.0, 2.0))
 
     def test_tension_profile_bins_the_stretched_bond(self):
-        edges, mean = tension_profile(FiberState(self.condition.first, 0), bin_width=1.0, max_distance=4.0)
+        edges, mean = tension_profile(FiberState(self.run, 0), bin_width=1.0, max_distance=4.0)
         # the lone bond's midpoint (0, 3.75, 0) lies 2.75 from the surface: bin [2, 3)
         self.assertAlmostEqual(mean[2], K_S * 0.5)
         self.assertTrue(np.isnan(mean[0]))
 
-    def test_nonaffine_translation_removes_the_shear(self):
-        _, u = nonaffine_translation(self.condition.first, 1, 0.1)
+    def test_translation_is_the_total_displacement(self):
+        x0, u = translation(self.run, 1)
         expected = np.zeros_like(u)
-        expected[3, 2] = 0.3
+        expected[:, 1] = 0.1 * x0[:, 2]  # the affine shear is kept (paper, Methods) ...
+        expected[3, 2] = 0.3             # ... with the nonaffine move
         np.testing.assert_allclose(u, expected, atol=1e-12)
 
     def test_condition_modulus_by_the_gradient_rule(self):
@@ -94,7 +97,7 @@ class FiberFields(unittest.TestCase):
 
     def test_paraview_file_is_consistent(self):
         stem = os.path.join(self.dir, "snap")
-        write_snapshot(self.condition.first, 0, stem)
+        write_snapshot(self.run, 0, stem)
         root = ET.parse(stem + ".xdmf").getroot()
         with h5py.File(stem + ".h5", "r") as f:
             for item in root.iter("DataItem"):

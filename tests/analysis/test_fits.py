@@ -34,19 +34,6 @@ class ApparentModulus(unittest.TestCase):
         self.assertTrue(all(np.isnan(fits.mean_se([]))))
 
 
-class PrestressStiffening(unittest.TestCase):
-    def test_recovers_exponent_and_offset(self):
-        rng = np.random.default_rng(3)
-        sigma = np.linspace(1e-3, 5e-3, 12)
-        g = 0.05 + 100.0 * sigma**1.4
-        noisy = g * (1 + 1e-4 * rng.standard_normal(g.size))
-        fit = fits.fit_prestress_stiffening(sigma, noisy)
-        self.assertAlmostEqual(fit["alpha"], 1.4, delta=0.02)
-        self.assertAlmostEqual(fit["g_pass"], 0.05, delta=5e-4)
-        # Least squares can do no worse than the true parameters, whose residual is the noise.
-        self.assertLessEqual(fit["mse"], np.mean((noisy - g) ** 2))
-
-
 class Turnover(unittest.TestCase):
     def test_known_lambda(self):
         chi = np.linspace(0.0, 0.1, 8)

@@ -1,0 +1,178 @@
+"""The summary -> laws -> report -> figures pipeline (issue 22) on synthetic run files with known
+answers (run by ctest): the laws are recovered exactly with exact intervals when the pairs are
+kept together, the numbers are the same after the run files are gone, and a summary of other
+options is refused."""
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import h5py
+import numpy as np
+
+here = os.path.dirname(os.path.abspath(__file__))
+top = os.path.join(here, "..", "..")
+sys.path.insert(0, os.path.join(top, "analysis"))
+import laws  # noqa: E402
+from ensemble import Condition  # noqa: E402
+from realisation_summary import OptionsMismatch, SummaryStore, summarise  # noqa: E402
+
+M, BOX, V_NORM, GAMMA = 10, 32.0, 27000.0, np.array([0.0, 0.005, 0.01, 0.015])
+ALPHA, C_PRE, LAMBDA_F, BETA_SHORTFALL = 1.4, 50.0, 20.0, 0.1
+# A straight fiber of three nodes along x at z = 2 (one bond bent by 60 degrees at step 0: two
+# marked bonds) and a lone bond, as in test_fiber_fields.py.
+LATTICE = np.array([[-4.5, 0.0, 2.0], [-3.5, 0.0, 2.0], [4.5, 0.0, 2.0], [0.0, 3.0, 0.0], [0.0, 4.0, 0.0]])
+BENT = LATTICE.copy()
+BENT[1] = BENT[0] + [0.5, np.sqrt(3) / 2, 0.0]
+
+
+def network_modulus(i):
+    """The passive modulus of realisation i's network: varies strongly between networks (ropes)."""
+    return 0.05 + 0.04 * i
+
+
+def write_run(path, i, g, sigma, chi, options=""):
+    """A complete run file whose G(gamma) is g at every strain (E_FB = V g gamma^2 / 2: the
+    gradient rule is exact for a quadratic inside, and at the ends up to gamma_1 / gamma_n)."""
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with h5py.File(path, "w") as f:
+        f.attrs.update({"complete": 1, "realization": i, "seed": 100 + i,
+                        "options": f"-box_side 32 -network_ks 10.0 -shear_gamma_max 0.015 -output {path} -realizations {M} {options}"})
+        net = f.create_group("network")
+        net.attrs.update({"N_n": len(LATTICE), "L": BOX, "H": 30.0, "V_norm": V_NORM})
+        net["positions"], net["bonds"], net["triplets"] = LATTICE, np.array([[0, 1], [2, 0], [3, 4]]), np.array([[2, 0, 1]])
+        net["fixed"] = np.zeros(len(LATTICE), dtype=np.int64)
+        net["cavities"] = np.array([[0.0, 0.0, 0.0, 1.0]])
+        steps = f.create_group("steps")
+        steps["gamma"], steps["E_FB"] = GAMMA, 0.5 * V_NORM * g * GAMMA**2
+        steps["sigma"] = np.full(len(GAMMA), -sigma)
+        steps["chi_L"] = np.array([0.0, chi / 2, chi, chi])
+        steps["wall_seconds"] = np.full(len(GAMMA), 9.0)
+        f["snapshots/steps"] = np.array([0, 3])
+        f["snapshots/step_0000/positions"] = BENT
+        f["snapshots/step_0003/positions"] = BENT + [0.0, 0.01, 0.0]
+
+
+def write_ensemble(runs):
+    """Fig. 3 (1 x R4.77, three active levels) and Fig. 5 (1, 2, 4, 8 x R3) conditions in which
+    every law holds exactly per realisation:
+      G_act,i - G_pass,i = C |sigma|^1.4 exp(-lambda chi) with sigma and chi fixed per level
+      (solid: chi = 0; fluid: lambda = 20), G_pass,i = network_modulus(i);
+      sigma(N x R3)_i = s_i N^(1 - 0.1) (E_sigma(N) = N^-0.1, beta = 0.9), s_i varying."""
+    levels = {"1xR4.77": (2e-3, 0.00), "1xR4.77-aim0.1": (3e-3, 0.05), "1xR4.77-aim0.02": (4e-3, 0.10)}
+    for i in range(M):
+        g_pass = network_modulus(i)
+        write_run(f"{runs}/voided-1xR4.77/run-r{i:04d}.h5", i, g_pass * 0.9, 0.0, 0.0)
+        for state, lam in (("solid", 0.0), ("fluid", LAMBDA_F)):
+            write_run(f"{runs}/{state}-passive-1xR4.77/run-r{i:04d}.h5", i, g_pass, 3e-5, 0.0)
+            for tag, (sigma, chi) in levels.items():
+                chi = chi if state == "fluid" else 0.0
+                write_run(f"{runs}/{state}-active-{tag}/run-r{i:04d}.h5", i, g_pass + C_PRE * sigma**ALPHA * np.exp(-lam * chi), sigma, chi)
+            s_i = 1e-3 * (1 + 0.3 * i)
+            for n in (1, 2, 4, 8):
+                sigma = s_i * n ** (1 - BETA_SHORTFALL)
+                write_run(f"{runs}/{state}-passive-{n}xR3/run-r{i:04d}.h5", i, g_pass, 1e-5, 0.0)
+                write_run(f"{runs}/{state}-active-{n}xR3/run-r{i:04d}.h5", i, g_pass + C_PRE * sigma**ALPHA, sigma, 0.0)
+
+
+def by_law(rows):
+    return {r["law"]: r for r in rows}
+
+
+class Pipeline(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = tempfile.mkdtemp()
+        cls.runs, cls.out = os.path.join(cls.dir, "runs"), os.path.join(cls.dir, "figures")
+        write_ensemble(cls.runs)
+        cls.store = SummaryStore(os.path.join(cls.out, "realisations"))
+        names = sorted(os.listdir(cls.runs))
+        cls.conditions = {n: Condition.load(n, cls.store, cls.runs) for n in names}
+        cls.laws = by_law(laws.evaluate(cls.conditions))
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.dir)
+
+    def assertExact(self, row, value, places=9):
+        self.assertEqual(row["status"], "measured", row["verdict"])
+        self.assertAlmostEqual(row["estimate"], value, places=places)
+        for end in row["ci"]:  # every resample keeps the pairs, so every resample gives the law itself
+            self.assertAlmostEqual(end, value, places=places)
+
+    def test_alpha_and_c_pre_of_exact_paired_gains(self):
+        # G_pass varies fivefold between networks; only paired differences give an exact law.
+        self.assertExact(self.laws["α, prestress (Fig. 3)"], ALPHA)
+        self.assertAlmostEqual(self.laws["C_pre, prestress (Fig. 3)"]["estimate"] / C_PRE, 1.0, places=9)
+        self.assertExact(self.laws["α, number (Fig. 5)"], ALPHA)
+        self.assertIn("resolved: the interval excludes 1", self.laws["α, prestress (Fig. 3)"]["verdict"])
+        self.assertIn("consistent with the paper's 1.4", self.laws["α, prestress (Fig. 3)"]["verdict"])
+
+    def test_additivity_ratio_and_beta(self):
+        for n in (2, 4, 8):
+            self.assertExact(self.laws[f"E_σ({n}) (solid)"], n ** -BETA_SHORTFALL)
+        self.assertExact(self.laws["β (fluid), |σ| ∝ φ^β"], 1 - BETA_SHORTFALL)
+
+    def test_turnover_fit(self):
+        self.assertExact(self.laws["λ_f, α = 1.4"], LAMBDA_F, places=6)
+        self.assertExact(self.laws["λ_f, α ours (Fig. 3)"], LAMBDA_F, places=6)  # our alpha is 1.4 here
+        # chi_L = 0 at every solid-like level: one distinct point for two parameters.
+        self.assertTrue(self.laws["λ_s, α = 1.4"]["status"].startswith("not enough points"))
+
+    def test_ratio_of_means_and_missing_conditions(self):
+        expected = np.mean([network_modulus(i) + C_PRE * (1e-3 * (1 + 0.3 * i) * 8**0.9) ** ALPHA for i in range(M)]) / \
+            np.mean([network_modulus(i) + C_PRE * (1e-3 * (1 + 0.3 * i)) ** ALPHA for i in range(M)])
+        self.assertAlmostEqual(self.laws["G(0.01) 8 × R3 / 1 × R3 (solid)"]["estimate"], expected, places=12)
+        self.assertTrue(self.laws["α, radius (Fig. 4)"]["status"].startswith("not measured"))
+
+    def test_bootstrap_interval_of_a_spread_covers_it(self):
+        paired = laws.Paired(self.conditions, ["solid-active-1xR3"])
+        _, ci, failed = paired.bootstrap(lambda mean: mean("solid-active-1xR3", "sigma"))
+        sigma = np.abs(self.conditions["solid-active-1xR3"].sigma0())
+        self.assertEqual(failed, 0.0)
+        self.assertTrue(sigma.min() < ci[0][0] < sigma.mean() < ci[1][0] < sigma.max())
+
+    def test_too_few_realisations_are_not_read(self):
+        few = {n: Condition(n, dict(list(self.store.load(n).items())[:2])) for n in self.conditions}
+        row = by_law(laws.evaluate(few))["α, prestress (Fig. 3)"]
+        self.assertIn("too small", row["verdict"])
+        self.assertTrue(row["verdict"].startswith("not resolved"))
+
+    def test_summary_of_other_options_is_refused(self):
+        path = os.path.join(self.dir, "other", "solid-active-1xR3", "run-r0000.h5")
+        write_run(path, 0, 0.1, 1e-3, 0.0, options="-network_p 0.80")
+        with self.assertRaises(OptionsMismatch):
+            self.store.put(summarise(path))
+
+    def test_the_report_and_figures_are_the_same_without_the_run_files(self):
+        def redraw(runs):
+            out = {}
+            for job in ("fig3-single-spheroid", "fig5-multiple"):
+                names = [n for n in self.conditions if ("R4.77" in n) == (job.startswith("fig3"))]
+                cmd = [sys.executable, os.path.join(top, "analysis", "figures.py"), job, "--store", self.store.root,
+                       "--out", self.out, "--conditions", *names] + (["--runs", runs] if runs else [])
+                subprocess.run(cmd, check=True, capture_output=True)
+                with open(os.path.join(self.out, f"{job}.json")) as f:
+                    out[job] = json.load(f)["numbers"]
+            report = os.path.join(self.dir, "report.md")
+            subprocess.run([sys.executable, os.path.join(top, "analysis", "report.py"), self.out, report], check=True, capture_output=True)
+            with open(report) as f:
+                return out, f.read()
+
+        with_runs = redraw(self.runs)
+        moved = self.runs + "-gone"
+        os.rename(self.runs, moved)
+        try:
+            without = redraw(None)
+        finally:
+            os.rename(moved, self.runs)
+        self.assertEqual(with_runs, without)
+        self.assertIn("| α, prestress (Fig. 3) | 1.4 [1.4, 1.4] |", without[1])
+        self.assertEqual(without[0]["fig5-multiple"]["scan"]["solid"]["N_s"], [1, 2, 4, 8])
+
+
+if __name__ == "__main__":
+    unittest.main()
