@@ -18,8 +18,9 @@
 #   -n N           MPI ranks (default: the number of cores)
 #   --runs DIR     condition directories (default runs/ensemble; quick: runs/quick)
 #   --out DIR      figures and summaries (default DIR-of-runs/figures); each finished realisation's
-#                  summary goes to OUT/realisations/<condition>/rNNNN.json as its condition ends
-#                  (analysis/realisation_summary.py: commit these, they outlive the run files)
+#                  summary goes to OUT/realisations/<condition>/rNNNN.json while its condition runs
+#                  (every SUMMARY_INTERVAL seconds, default 300, and at its end;
+#                  analysis/realisation_summary.py: commit these, they outlive the run files)
 #   --redraw       run nothing: draw the figure from the summaries in OUT/realisations alone
 #   --states S     spheroid states to run: "solid fluid" (default), "solid" or "fluid"; the
 #                  other state's conditions are left out of the job and its figure
@@ -109,6 +110,9 @@ shrink() { # geometry: SHRINK holds what quick mode changes in every scene of it
 }
 
 # condition NAME OPTIONS...: M realisations of the scene into $RUNS/NAME (resumable).
+summarise() { # condition: its finished realisations into the store
+  /usr/bin/python3 analysis/realisation_summary.py --runs "$RUNS" --store "$STORE" --conditions "$1" >>"$RUNS/$1/log" 2>&1
+}
 condition() {
   local name=$1
   shift
@@ -119,8 +123,25 @@ condition() {
   echo "[$JOB] $name: $M realisation(s) (progress: tail -f $dir/log)"
   local snapshots
   snapshots=$(awk -v last="${GAMMA_MAX:-$SCENE_GAMMA_MAX}" -v mid="$SNAPSHOT_MID" 'BEGIN { printf "0"; if (mid + 0 < last + 0) printf ",%s", mid; printf ",%s", last }')
-  if mpiexec -n "$RANKS" "$RUN" "$@" "${NETWORK_EXTRA[@]}" ${GAMMA_MAX:+-shear_gamma_max "$GAMMA_MAX"} -snapshot_strains "$snapshots" -realizations "$M" -scene_name "$name" \
-       -output "$dir/run.h5" >>"$dir/log" 2>&1; then
+  # A long condition is summarised while it runs, so that a lost machine loses at most the
+  # realisations of the last interval (run files are renamed into place whole, so the summariser
+  # never reads one half-written).
+  (
+    trap 'kill "$pause" 2>/dev/null; exit 0' TERM
+    while :; do
+      sleep "${SUMMARY_INTERVAL:-300}" &
+      pause=$!
+      wait "$pause"
+      summarise "$name"
+    done
+  ) &
+  local summariser=$! status=0
+  mpiexec -n "$RANKS" "$RUN" "$@" "${NETWORK_EXTRA[@]}" ${GAMMA_MAX:+-shear_gamma_max "$GAMMA_MAX"} -snapshot_strains "$snapshots" -realizations "$M" -scene_name "$name" \
+    -output "$dir/run.h5" >>"$dir/log" 2>&1 || status=$?
+  kill "$summariser" 2>/dev/null
+  wait "$summariser" 2>/dev/null || true
+  summarise "$name" || status=1
+  if [ "$status" = 0 ]; then
     echo "[$JOB] $name: done"
   else
     FAILED+=("$name")
