@@ -38,8 +38,10 @@ VertexModelTerm::VertexModelTerm(const VertexMesh &mesh, int node_offset, const 
   volume_penalty_ = {parts.volume ? k_v : 0.0, v0, true};
   area_penalty_ = {parts.area ? k_a : 0.0, s0 * std::cbrt(v0 * v0), true};
   tension_penalty_ = {parts.tension ? gamma : 0.0, 0.0, false};
-  if (parts.volume) hessians_.emplace_back("CellVolume", cell_loops(mesh, node_offset), FanQuantity::Volume, volume_penalty_);
-  if (parts.area) hessians_.emplace_back("CellArea", cell_loops(mesh, node_offset), FanQuantity::Area, area_penalty_);
+  // The volume and area parts share the cells' loops: built once (a reconnection rebuilds the term).
+  const CellLoops cells = parts.volume || parts.area ? cell_loops(mesh, node_offset) : CellLoops{};
+  if (parts.volume) hessians_.emplace_back("CellVolume", cells, FanQuantity::Volume, volume_penalty_);
+  if (parts.area) hessians_.emplace_back("CellArea", cells, FanQuantity::Area, area_penalty_);
   if (parts.tension) hessians_.emplace_back("BoundaryTension", exterior_loops(mesh, node_offset), FanQuantity::Area, tension_penalty_);
   for (int p = 0; p < mesh.num_polygons(); ++p)
     if (mesh.exterior[p]) exterior_.push_back(p);
