@@ -1,7 +1,8 @@
 // Benchmark of the vertex-model hot paths on standalone Voronoi spheroids (prints figures;
 // never a test): energy + gradient of the three terms, and an overdamped forward-Euler step
 // with its reconnection sweeps, for R = 4.77 and R = 6; then the overdamped step of the
-// composite scenes 1 x R4.77 and 8 x R3 (energy + gradient, FIRE iteration). Options: -help.
+// composite scenes 1 x R4.77 and 8 x R3 (energy + gradient, FIRE iteration); then the mesh upkeep
+// of one reconnection in a bulk tissue. Options: -help.
 #include <petscsys.h>
 
 #include <algorithm>
@@ -118,6 +119,34 @@ PetscErrorCode time_composite(int count, double radius, PetscInt steps, PetscInt
   PetscFunctionReturn(0);
 }
 
+// The mesh upkeep of one reconnection on the bulk tissue that spheroids are cut from (side 14,
+// as for R = 4.77): rebuilding the derived arrays, the local check and the rollback copy, each
+// the best of 10 batches.
+PetscErrorCode time_mesh_upkeep(std::uint64_t seed)
+{
+  PetscFunctionBeginUser;
+  sf::Box box;
+  box.L = 14;
+  box.periodic_z = true;
+  sf::VoronoiTissue t = sf::build_periodic_bulk_tissue(box, seed);
+  auto best_ms = [](auto &&work) {
+    double best = 1e300;
+    for (int batch = 0; batch < 10; ++batch) {
+      const double t0 = now();
+      for (int i = 0; i < 20; ++i) work();
+      best = std::min(best, (now() - t0) / 20);
+    }
+    return 1e3 * best;
+  };
+  volatile std::size_t sink = 0; // keeps the work from being optimised away
+  const double rebuild = best_ms([&] { t.mesh.build_incidence(); });
+  const double check = best_ms([&] { sink = sink + t.mesh.validate_near({0, 1, 2}).size(); });
+  const double copy = best_ms([&] { sink = sink + sf::VertexMesh(t.mesh).edges.size(); });
+  PetscCall(PetscPrintf(PETSC_COMM_SELF, "bulk tissue side 14: %d cells, %d polygons\n", t.mesh.num_cells(), t.mesh.num_polygons()));
+  PetscCall(PetscPrintf(PETSC_COMM_SELF, "  build_incidence %8.4f ms, validate_near %8.4f ms, mesh copy %8.4f ms\n", rebuild, check, copy));
+  PetscFunctionReturn(0);
+}
+
 } // namespace
 
 int main(int argc, char **argv)
@@ -141,6 +170,7 @@ int main(int argc, char **argv)
   PetscCall(PetscPrintf(PETSC_COMM_SELF, "%s kernels\n", SF_KERNELS));
   PetscCall(time_composite(1, 4.77, steps, 20 * evaluations, static_cast<std::uint64_t>(seed)));
   PetscCall(time_composite(8, 3.0, steps, 20 * evaluations, static_cast<std::uint64_t>(seed)));
+  PetscCall(time_mesh_upkeep(static_cast<std::uint64_t>(seed)));
   PetscCall(PetscFinalize());
   return 0;
 }

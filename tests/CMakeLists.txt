@@ -6,8 +6,8 @@ target_compile_definitions(spherofiber-tests PRIVATE SPHEROFIBER_SOURCE_DIR="${C
 include(GoogleTest)
 gtest_discover_tests(spherofiber-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS unit)
 
-# The element kernels and every term again on the portable (non-AVX2) path.
-add_test(NAME unit.portable_kernels COMMAND spherofiber-tests --gtest_filter=FiberKernels.*:FiberTerms.*:Terms/EveryTerm.*)
+# The element and polygon kernels and every term again on the portable (non-AVX2) path.
+add_test(NAME unit.portable_kernels COMMAND spherofiber-tests --gtest_filter=FiberKernels.*:FiberTerms.*:FanKernels.*:TissueTermsPeriodic.*:Terms/EveryTerm.*)
 set_tests_properties(unit.portable_kernels PROPERTIES ENVIRONMENT SPHEROFIBER_KERNELS=portable LABELS unit)
 
 # The realisation queue on two ranks (the other tests run on one).

@@ -246,7 +246,9 @@ TEST(FanKernels, CoincidentVerticesGiveFiniteAreaDerivatives)
   for (const Vec3 &v : doubled) x.insert(x.end(), {v.x, v.y, v.z});
   Vec3 grad[5];
   double area = 0;
-  FanAreaBatch({0, 5}, {0, 1, 2, 3, 4}).evaluate(kBox, x.data(), &area, grad);
+  const FanAreaBatch batch({0, 5}, {0, 1, 2, 3, 4});
+  batch.evaluate(kBox, x.data(), &area);
+  batch.area_gradient(grad);
   EXPECT_NEAR(area, 1.0, 1e-15);
   for (const Vec3 &g : grad)
     for (int c = 0; c < 3; ++c) EXPECT_TRUE(std::isfinite(g[c]));
@@ -258,17 +260,17 @@ TEST(FanKernels, CoincidentVerticesGiveFiniteAreaDerivatives)
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(hgrad[k][c], grad[k][c], 1e-14);
 }
 
-// One batch of 105 non-planar polygons of 3 to 9 vertices (630 loop entries, so the batch
-// works in several chunks): each polygon's area is exactly fan_area's of its vertices relative
-// to the first one (same operations in the same order), its gradient is the Hessian kernel's
-// (independent per-triangle derivation), and polygons in one batch, or at the edge of a chunk,
-// do not see each other.
+// One batch of 490 non-planar polygons of 3 to 9 vertices, 70 of each size (so each size fills
+// one block of lanes and part of a second): each polygon's area is exactly fan_area's of its
+// vertices relative to the first one (same operations in the same order), its gradient is the
+// Hessian kernel's (independent per-triangle derivation), and polygons in one block, or in
+// different blocks, do not see each other.
 TEST(FanKernels, BatchOfPolygonsMatchesThePerPolygonKernels)
 {
   Rng rng(7, 0);
   std::vector<int> offsets{0};
   std::vector<Vec3> u;
-  for (int m = 0; m < 105; ++m) {
+  for (int m = 0; m < 490; ++m) {
     const int n = 3 + m % 7;
     for (int k = 0; k < n; ++k) {
       const double phi = 2 * M_PI * k / n;
@@ -285,7 +287,9 @@ TEST(FanKernels, BatchOfPolygonsMatchesThePerPolygonKernels)
     nodes[j] = static_cast<int>(j);
     x.insert(x.end(), {u[j].x, u[j].y, u[j].z});
   }
-  FanAreaBatch(offsets, nodes).evaluate(kBox, x.data(), area.data(), grad.data());
+  const FanAreaBatch batch(offsets, nodes);
+  batch.evaluate(kBox, x.data(), area.data());
+  batch.area_gradient(grad.data());
   for (int p = 0; p < polygons; ++p) {
     const int n = offsets[p + 1] - offsets[p];
     std::vector<Vec3> up(n); // relative to the first vertex, as the batch unwraps

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/image_wrap.hpp"
 #include "core/kernel_isa.hpp"
 
 namespace sf {
@@ -19,36 +20,18 @@ ElementTable<R>::ElementTable(const std::vector<std::array<int, R>> &elements, s
 
 namespace {
 
-// Minimum image of one coordinate difference as Box::wrap, written as selects: d - 0.0 == d
-// exactly (also for -0.0), and at most one of the two shifts applies.
-inline double wrap(double d, double half, double side)
-{
-  d -= d > half ? side : 0.0;
-  d -= d < -half ? -side : 0.0;
-  return d;
-}
-
-struct Wrap {
-  double half, side, half_z, side_z; // z never shifts unless the box is periodic in z
-  explicit Wrap(const Box &box)
-    : half(0.5 * box.L), side(box.L), half_z(box.periodic_z ? 0.5 * box.L : INFINITY), side_z(box.periodic_z ? box.L : 0.0)
-  {
-  }
-};
-
 // Minimum image of x_to - x_from, as Box::delta(x_from, x_to).
 struct Arm {
   double x, y, z;
 };
-[[gnu::always_inline]] inline Arm arm(const Wrap &w, const double *__restrict x, int from, int to)
+[[gnu::always_inline]] inline Arm arm(const ImageWrap &w, const double *__restrict x, int from, int to)
 {
-  return {wrap(x[3 * to] - x[3 * from], w.half, w.side), wrap(x[3 * to + 1] - x[3 * from + 1], w.half, w.side),
-          wrap(x[3 * to + 2] - x[3 * from + 2], w.half_z, w.side_z)};
+  return {w.x(x[3 * to] - x[3 * from]), w.y(x[3 * to + 1] - x[3 * from + 1]), w.z(x[3 * to + 2] - x[3 * from + 2])};
 }
 
 // One element pass: positions, the elements' node columns and the contribution columns.
 struct PassArgs {
-  Wrap w;
+  ImageWrap w;
   const double *x;
   std::array<const int *, 3> node;
   std::array<double *, 3> c;
@@ -58,7 +41,7 @@ struct PassArgs {
 template <std::size_t R>
 PassArgs chunk_args(const Box &box, const double *x, const ElementTable<R> &t, ElementScratch<R> &s, std::size_t first, std::size_t count)
 {
-  PassArgs a{Wrap(box), x, {}, {s.contribution[0].data(), s.contribution[1].data(), s.contribution[2].data()}, count};
+  PassArgs a{ImageWrap(box), x, {}, {s.contribution[0].data(), s.contribution[1].data(), s.contribution[2].data()}, count};
   for (std::size_t r = 0; r < R; ++r) a.node[r] = t.nodes[r].data() + first;
   return a;
 }

@@ -1,127 +1,237 @@
+// Compiled with -fno-trapping-math and -fopenmp-simd (CMakeLists.txt): the minimum-image
+// selects if-convert and the lane loops vectorise; values are unchanged by either flag. No FMA
+// on either path, so every lane rounds exactly as the per-polygon kernels.
 #include "tissue/fan_area_batch.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
-#include "tissue/cell_loops.hpp"
+#include "core/image_wrap.hpp"
+#include "core/kernel_isa.hpp"
 
 namespace sf {
 
 namespace {
 
-// Triangle t has arms e1 = (e1x, e1y, e1z)[t] (first vertex) and e2 (second vertex) from the
-// vertex mean: normal n = e1 x e2 (stored), h = n / (2 |n|) (0 for a degenerate triangle: a kink of the
-// area, where 0 is a valid subgradient), gradients e2 x h (first vertex) and h x e1 (second).
-// Cloned for AVX2 (no FMA, so every lane rounds exactly as the scalar code).
-__attribute__((target_clones("avx2", "default"))) void
-triangle_gradients(int count, const double *__restrict e1x, const double *__restrict e1y, const double *__restrict e1z,
-                   const double *__restrict e2x, const double *__restrict e2y, const double *__restrict e2z,
-                   double *__restrict length, double *__restrict nx_out, double *__restrict ny_out, double *__restrict nz_out,
-                   double *__restrict g1x, double *__restrict g1y, double *__restrict g1z,
-                   double *__restrict g2x, double *__restrict g2y, double *__restrict g2z)
+constexpr int kLanes = 64; // polygons per block: a block's scratch stays in the L1 cache
+
+// One block: `count` lanes of `size` vertices; per entry arrays at entry j * count + b.
+struct BlockArgs {
+  ImageWrap w;
+  const double *x;
+  const int *node;
+  int size, count;
+  double *ux, *uy, *uz, *gx, *gy, *gz;        // unwrapped vertices, area gradients
+  double *g1x, *g1y, *g1z, *g2x, *g2y, *g2z;  // per triangle: first- and second-vertex gradients
+  double *area, *cx, *cy, *cz, *sx, *sy, *sz; // per lane: area, vertex mean, vector area
+  double *hx, *hy, *hz;                       // per lane: d area / d (vertex mean)
+};
+
+// fan_area (and its gradient) for every lane. Triangle j is (vertex j - 1, vertex j) with arms
+// e1, e2 from the vertex mean: normal n = e1 x e2, h = n / (2 |n|) (0 for a degenerate triangle:
+// a kink of the area, where 0 is a valid subgradient), gradients e2 x h (first vertex) and
+// h x e1 (second); vertex j is the second vertex of triangle j and the first of triangle j + 1.
+[[gnu::always_inline]] inline void fan_block_body(const BlockArgs a)
 {
-  for (int t = 0; t < count; ++t) {
-    const double nx = e1y[t] * e2z[t] - e1z[t] * e2y[t];
-    const double ny = e1z[t] * e2x[t] - e1x[t] * e2z[t];
-    const double nz = e1x[t] * e2y[t] - e1y[t] * e2x[t];
-    const double len = std::sqrt(nx * nx + ny * ny + nz * nz);
-    const bool flat = !(len > 0);
-    const double q = 0.5 / (flat ? 1.0 : len); // always executed: a select, not a branch
-    const double s = flat ? 0.0 : q;
-    const double hx = s * nx, hy = s * ny, hz = s * nz;
-    length[t] = len;
-    nx_out[t] = nx;
-    ny_out[t] = ny;
-    nz_out[t] = nz;
-    g1x[t] = e2y[t] * hz - e2z[t] * hy;
-    g1y[t] = e2z[t] * hx - e2x[t] * hz;
-    g1z[t] = e2x[t] * hy - e2y[t] * hx;
-    g2x[t] = hy * e1z[t] - hz * e1y[t];
-    g2y[t] = hz * e1x[t] - hx * e1z[t];
-    g2z[t] = hx * e1y[t] - hy * e1x[t];
+  const int n = a.size, B = a.count;
+  const double inverse_size = 1.0 / n;
+#pragma omp simd
+  for (int b = 0; b < B; ++b) {
+    a.ux[b] = a.uy[b] = a.uz[b] = 0.0;
+    a.cx[b] = a.cy[b] = a.cz[b] = 0.0;
   }
+  for (int j = 1; j < n; ++j) {
+    const int e = j * B;
+#pragma omp simd
+    for (int b = 0; b < B; ++b) {
+      const int r = 3 * a.node[b], q = 3 * a.node[e + b];
+      a.ux[e + b] = a.w.x(a.x[q] - a.x[r]);
+      a.uy[e + b] = a.w.y(a.x[q + 1] - a.x[r + 1]);
+      a.uz[e + b] = a.w.z(a.x[q + 2] - a.x[r + 2]);
+    }
+  }
+  for (int j = 0; j < n; ++j) {
+    const int e = j * B;
+#pragma omp simd
+    for (int b = 0; b < B; ++b) {
+      a.cx[b] += a.ux[e + b];
+      a.cy[b] += a.uy[e + b];
+      a.cz[b] += a.uz[e + b];
+    }
+  }
+#pragma omp simd
+  for (int b = 0; b < B; ++b) {
+    a.cx[b] = inverse_size * a.cx[b];
+    a.cy[b] = inverse_size * a.cy[b];
+    a.cz[b] = inverse_size * a.cz[b];
+    a.area[b] = a.hx[b] = a.hy[b] = a.hz[b] = a.sx[b] = a.sy[b] = a.sz[b] = 0.0;
+  }
+  for (int j = 0; j < n; ++j) {
+    const int e = j * B, i = (j > 0 ? j - 1 : n - 1) * B;
+#pragma omp simd
+    for (int b = 0; b < B; ++b) {
+      const double e1x = a.ux[i + b] - a.cx[b], e1y = a.uy[i + b] - a.cy[b], e1z = a.uz[i + b] - a.cz[b];
+      const double e2x = a.ux[e + b] - a.cx[b], e2y = a.uy[e + b] - a.cy[b], e2z = a.uz[e + b] - a.cz[b];
+      const double nx = e1y * e2z - e1z * e2y;
+      const double ny = e1z * e2x - e1x * e2z;
+      const double nz = e1x * e2y - e1y * e2x;
+      const double len = std::sqrt(nx * nx + ny * ny + nz * nz);
+      const bool flat = !(len > 0);
+      const double q = 0.5 / (flat ? 1.0 : len); // always executed: a select, not a branch
+      const double s = flat ? 0.0 : q;
+      const double hx = s * nx, hy = s * ny, hz = s * nz;
+      const double g1x = e2y * hz - e2z * hy, g1y = e2z * hx - e2x * hz, g1z = e2x * hy - e2y * hx;
+      const double g2x = hy * e1z - hz * e1y, g2y = hz * e1x - hx * e1z, g2z = hx * e1y - hy * e1x;
+      a.g1x[e + b] = g1x;
+      a.g1y[e + b] = g1y;
+      a.g1z[e + b] = g1z;
+      a.g2x[e + b] = g2x;
+      a.g2y[e + b] = g2y;
+      a.g2z[e + b] = g2z;
+      a.area[b] += len;
+      a.hx[b] -= g1x + g2x;
+      a.hy[b] -= g1y + g2y;
+      a.hz[b] -= g1z + g2z;
+      a.sx[b] += nx;
+      a.sy[b] += ny;
+      a.sz[b] += nz;
+    }
+  }
+#pragma omp simd
+  for (int b = 0; b < B; ++b) {
+    a.hx[b] = inverse_size * a.hx[b]; // the mean's share of each vertex
+    a.hy[b] = inverse_size * a.hy[b];
+    a.hz[b] = inverse_size * a.hz[b];
+    a.area[b] = 0.5 * a.area[b];
+    a.sx[b] = 0.5 * a.sx[b];
+    a.sy[b] = 0.5 * a.sy[b];
+    a.sz[b] = 0.5 * a.sz[b];
+  }
+  for (int j = 0; j < n; ++j) {
+    const int e = j * B, k = (j + 1 < n ? j + 1 : 0) * B;
+#pragma omp simd
+    for (int b = 0; b < B; ++b) {
+      a.gx[e + b] = (a.g2x[e + b] + a.g1x[k + b]) + a.hx[b];
+      a.gy[e + b] = (a.g2y[e + b] + a.g1y[k + b]) + a.hy[b];
+      a.gz[e + b] = (a.g2z[e + b] + a.g1z[k + b]) + a.hz[b];
+    }
+  }
+}
+
+// add_gradient's contributions of one block: per entry sigma dA/du_k + share + (u_{k+1} - u_{k-1}) x w
+// with the lane's coefficients.
+struct ContributionArgs {
+  int size, count;
+  const double *ux, *uy, *uz, *gx, *gy, *gz; // the block's entries, from evaluate
+  const double *sigma, *share_x, *share_y, *share_z, *w_x, *w_y, *w_z; // per lane
+  double *out_x, *out_y, *out_z; // per entry
+};
+
+[[gnu::always_inline]] inline void contribution_block_body(const ContributionArgs a)
+{
+  const int n = a.size, B = a.count;
+  for (int j = 0; j < n; ++j) {
+    const int e = j * B, next = (j + 1 < n ? j + 1 : 0) * B, previous = (j > 0 ? j - 1 : n - 1) * B;
+#pragma omp simd
+    for (int b = 0; b < B; ++b) {
+      const double dx = a.ux[next + b] - a.ux[previous + b], dy = a.uy[next + b] - a.uy[previous + b],
+                   dz = a.uz[next + b] - a.uz[previous + b];
+      const double s = a.sigma[b], wx = a.w_x[b], wy = a.w_y[b], wz = a.w_z[b];
+      a.out_x[e + b] = (s * a.gx[e + b] + a.share_x[b]) + (dy * wz - dz * wy);
+      a.out_y[e + b] = (s * a.gy[e + b] + a.share_y[b]) + (dz * wx - dx * wz);
+      a.out_z[e + b] = (s * a.gz[e + b] + a.share_z[b]) + (dx * wy - dy * wx);
+    }
+  }
+}
+
+[[gnu::target("avx2")]] void fan_block_avx2(const BlockArgs a) { fan_block_body(a); }
+void fan_block_portable(const BlockArgs a) { fan_block_body(a); }
+[[gnu::target("avx2")]] void contribution_block_avx2(const ContributionArgs a) { contribution_block_body(a); }
+void contribution_block_portable(const ContributionArgs a) { contribution_block_body(a); }
+
+// Per-lane scratch slots: evaluate's sums, or add_gradient's coefficients.
+enum Lane { kArea, kMeanX, kMeanY, kMeanZ, kSumX, kSumY, kSumZ, kMeanShareX, kMeanShareY, kMeanShareZ, kLaneSlots };
+enum CoefficientLane { kSigma = 0, kShareX, kShareY, kShareZ, kWX, kWY, kWZ };
+
+std::array<double *, kLaneSlots> lane_slots(std::vector<double> &lanes)
+{
+  std::array<double *, kLaneSlots> slot;
+  for (int s = 0; s < kLaneSlots; ++s) slot[s] = lanes.data() + s * kLanes;
+  return slot;
 }
 
 } // namespace
 
-// Loop entries per chunk: 19 doubles of scratch each (with the unwrapped vertices), 38 kB in all.
-constexpr int kChunkEntries = 256;
-
-FanAreaBatch::FanAreaBatch(std::vector<int> loop_offsets, std::vector<int> loop_nodes)
-  : offsets_(std::move(loop_offsets)), nodes_(std::move(loop_nodes)), chunks_{0}
+FanAreaBatch::FanAreaBatch(const std::vector<int> &loop_offsets, const std::vector<int> &loop_nodes)
 {
-  const int polygons = static_cast<int>(offsets_.size()) - 1;
+  std::map<int, std::vector<int>> by_size; // vertex count -> its polygons, in order
+  for (int p = 0; p + 1 < static_cast<int>(loop_offsets.size()); ++p) by_size[loop_offsets[p + 1] - loop_offsets[p]].push_back(p);
   int largest = 0;
-  for (int p = 0; p < polygons; ++p) {
-    if (offsets_[p + 1] - offsets_[chunks_.back()] > kChunkEntries && p > chunks_.back()) chunks_.push_back(p);
-    largest = std::max(largest, offsets_[p + 1] - offsets_[chunks_.back()]);
-  }
-  chunks_.push_back(polygons);
-  for (int p = 0; p < polygons; ++p) inverse_size_.push_back(1.0 / (offsets_[p + 1] - offsets_[p]));
-  for (auto *v : {&arm_, &previous_arm_, &normal_, &grad_first_, &grad_second_})
+  for (const auto &[size, polygons] : by_size)
+    for (std::size_t first = 0; first < polygons.size(); first += kLanes) {
+      const int count = static_cast<int>(std::min<std::size_t>(kLanes, polygons.size() - first));
+      blocks_.push_back({size, count, static_cast<int>(block_polygon_.size()), static_cast<int>(block_node_.size())});
+      block_polygon_.insert(block_polygon_.end(), polygons.begin() + first, polygons.begin() + first + count);
+      for (int j = 0; j < size; ++j)
+        for (int b = 0; b < count; ++b) {
+          const int entry = loop_offsets[polygons[first + b]] + j;
+          block_node_.push_back(loop_nodes[entry]);
+          loop_entry_.push_back(entry);
+        }
+      largest = std::max(largest, size * count);
+    }
+  for (auto *v : {&u_, &grad_})
+    for (auto &c : *v) c.resize(block_node_.size());
+  for (auto *v : {&first_, &second_})
     for (auto &c : *v) c.resize(largest);
-  length_.resize(largest);
-  unwrapped_.resize(largest);
+  lanes_.resize(kLaneSlots * kLanes);
 }
 
-void FanAreaBatch::evaluate(const Box &box, const double *x, double *area, Vec3 *grad, const Moments *moments) const
+void FanAreaBatch::evaluate(const Box &box, const double *x, double *area, Vec3 *mean, Vec3 *vector_area) const
 {
-  for (std::size_t c = 0; c + 1 < chunks_.size(); ++c) {
-    const int first = chunks_[c], last = chunks_[c + 1], base = offsets_[first];
-    Vec3 *u = moments ? moments->unwrapped + base : unwrapped_.data();
-    for (int p = first; p < last; ++p)
-      unwrap_nodes(box, x, nodes_.data() + offsets_[p], offsets_[p + 1] - offsets_[p], u + offsets_[p] - base);
-    evaluate_chunk(first, last, u, area, grad, moments);
+  const bool avx2 = kernel_isa() == KernelIsa::Avx2;
+  const std::array<double *, kLaneSlots> lane = lane_slots(lanes_);
+  for (const Block &k : blocks_) {
+    const int e = k.entry;
+    const BlockArgs a{ImageWrap(box), x, block_node_.data() + e, k.size, k.count,
+                      u_[0].data() + e, u_[1].data() + e, u_[2].data() + e, grad_[0].data() + e, grad_[1].data() + e, grad_[2].data() + e,
+                      first_[0].data(), first_[1].data(), first_[2].data(), second_[0].data(), second_[1].data(), second_[2].data(),
+                      lane[kArea], lane[kMeanX], lane[kMeanY], lane[kMeanZ], lane[kSumX], lane[kSumY], lane[kSumZ],
+                      lane[kMeanShareX], lane[kMeanShareY], lane[kMeanShareZ]};
+    avx2 ? fan_block_avx2(a) : fan_block_portable(a);
+    for (int b = 0; b < k.count; ++b) {
+      const int p = block_polygon_[k.first + b];
+      area[p] = a.area[b];
+      if (mean) mean[p] = {a.cx[b], a.cy[b], a.cz[b]};
+      if (vector_area) vector_area[p] = {a.sx[b], a.sy[b], a.sz[b]};
+    }
   }
 }
 
-void FanAreaBatch::evaluate_chunk(int first, int last, const Vec3 *u, double *area, Vec3 *grad_all, const Moments *moments) const
+void FanAreaBatch::area_gradient(Vec3 *grad) const
 {
-  const int base = offsets_[first];
-  Vec3 *grad = grad_all + base;
-  double *ax = arm_[0].data(), *ay = arm_[1].data(), *az = arm_[2].data();
-  double *px = previous_arm_[0].data(), *py = previous_arm_[1].data(), *pz = previous_arm_[2].data();
-  for (int p = first; p < last; ++p) {
-    const int begin = offsets_[p] - base, end = offsets_[p + 1] - base;
-    Vec3 c;
-    for (int j = begin; j < end; ++j) c += u[j];
-    c = inverse_size_[p] * c;
-    if (moments) moments->mean[p] = c;
-    for (int j = begin; j < end; ++j) {
-      ax[j] = u[j].x - c.x;
-      ay[j] = u[j].y - c.y;
-      az[j] = u[j].z - c.z;
+  for (std::size_t e = 0; e < loop_entry_.size(); ++e) grad[loop_entry_[e]] = {grad_[0][e], grad_[1][e], grad_[2][e]};
+}
+
+void FanAreaBatch::add_gradient(const double *sigma, const Vec3 *share, const Vec3 *w, double *g) const
+{
+  const bool avx2 = kernel_isa() == KernelIsa::Avx2;
+  const std::array<double *, kLaneSlots> lane = lane_slots(lanes_);
+  for (const Block &k : blocks_) {
+    for (int b = 0; b < k.count; ++b) {
+      const int p = block_polygon_[k.first + b];
+      lane[kSigma][b] = sigma[p];
+      lane[kShareX][b] = share[p].x, lane[kShareY][b] = share[p].y, lane[kShareZ][b] = share[p].z;
+      lane[kWX][b] = w[p].x, lane[kWY][b] = w[p].y, lane[kWZ][b] = w[p].z;
     }
-    for (int j = begin, i = end - 1; j < end; i = j++) {
-      px[j] = ax[i];
-      py[j] = ay[i];
-      pz[j] = az[i];
-    }
-  }
-  double *g1x = grad_first_[0].data(), *g1y = grad_first_[1].data(), *g1z = grad_first_[2].data();
-  double *g2x = grad_second_[0].data(), *g2y = grad_second_[1].data(), *g2z = grad_second_[2].data();
-  double *nx = normal_[0].data(), *ny = normal_[1].data(), *nz = normal_[2].data();
-  triangle_gradients(offsets_[last] - base, px, py, pz, ax, ay, az, length_.data(), nx, ny, nz, g1x, g1y, g1z, g2x, g2y, g2z);
-  for (int p = first; p < last; ++p) {
-    const int begin = offsets_[p] - base, end = offsets_[p + 1] - base;
-    double a = 0;
-    Vec3 gc; // d area / d (vertex mean)
-    for (int j = begin; j < end; ++j) {
-      a += length_[j];
-      gc -= Vec3{g1x[j] + g2x[j], g1y[j] + g2y[j], g1z[j] + g2z[j]};
-    }
-    const Vec3 share = inverse_size_[p] * gc;
-    if (moments) {
-      Vec3 s;
-      for (int j = begin; j < end; ++j) s += Vec3{nx[j], ny[j], nz[j]};
-      moments->vector_area[p] = 0.5 * s;
-    }
-    // Vertex j is the second vertex of triangle j and the first of triangle j + 1.
-    for (int j = begin; j < end; ++j) {
-      const int k = j + 1 < end ? j + 1 : begin;
-      grad[j] = Vec3{g2x[j] + g1x[k], g2y[j] + g1y[k], g2z[j] + g1z[k]} + share;
-    }
-    area[p] = 0.5 * a;
+    const int e = k.entry;
+    const ContributionArgs a{k.size, k.count, u_[0].data() + e, u_[1].data() + e, u_[2].data() + e,
+                             grad_[0].data() + e, grad_[1].data() + e, grad_[2].data() + e,
+                             lane[kSigma], lane[kShareX], lane[kShareY], lane[kShareZ], lane[kWX], lane[kWY], lane[kWZ],
+                             first_[0].data(), first_[1].data(), first_[2].data()};
+    avx2 ? contribution_block_avx2(a) : contribution_block_portable(a);
+    for (int i = 0; i < k.size * k.count; ++i) add_to(g, block_node_[e + i], {a.out_x[i], a.out_y[i], a.out_z[i]});
   }
 }
 

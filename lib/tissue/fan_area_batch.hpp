@@ -1,8 +1,9 @@
 #pragma once
 // Fan areas (fan_kernels.hpp) and their gradients for a whole polygon set at once, with each
-// polygon's vertex mean and vector area: the hot path of the vertex model (VertexModelTerm). The per-triangle work (normal, its length, the two
-// vertex gradients) runs over structure-of-arrays scratch, so that it vectorises; the sums
-// over a polygon then run in loop order, as in fan_area, whose value it reproduces exactly.
+// polygon's vertex mean and vector area: the hot path of the vertex model (VertexModelTerm).
+// Polygons with the same vertex count are taken in blocks, one polygon per SIMD lane, over
+// structure-of-arrays scratch; each lane runs fan_area's operations in its order, so every value
+// is the per-polygon kernel's bit for bit, on either instruction set (core/kernel_isa.hpp).
 #include <array>
 #include <vector>
 
@@ -14,31 +15,35 @@ namespace sf {
 class FanAreaBatch {
 public:
   // Polygon p is the loop of nodes loop_nodes[loop_offsets[p] .. loop_offsets[p + 1]).
-  FanAreaBatch(std::vector<int> loop_offsets, std::vector<int> loop_nodes);
-  // Per-polygon results besides the area (positions relative to the polygon's first vertex).
-  struct Moments {
-    Vec3 *mean;        // per polygon: the vertex mean c_p
-    Vec3 *vector_area; // per polygon: S_p = (1/2) sum of the fan triangles' normals
-    Vec3 *unwrapped;   // per loop entry: the unwrapped vertex
-  };
+  FanAreaBatch(const std::vector<int> &loop_offsets, const std::vector<int> &loop_nodes);
   // Positions x (flat, 3 per node; each polygon unwrapped around its first vertex). Writes
-  // area[p] and grad[j], the gradient of its polygon's area with respect to loop entry j, and,
-  // when `moments` is given, those too.
-  void evaluate(const Box &box, const double *x, double *area, Vec3 *grad, const Moments *moments = nullptr) const;
+  // area[p] and, where given, the vertex mean c_p and the vector area S_p = (1/2) sum of the fan
+  // triangles' normals. Keeps the unwrapped vertices u and the area gradients for the two below.
+  void evaluate(const Box &box, const double *x, double *area, Vec3 *mean = nullptr, Vec3 *vector_area = nullptr) const;
+  // grad[j]: the gradient of its polygon's area with respect to loop entry j (last evaluate).
+  void area_gradient(Vec3 *grad) const;
+  // Adds to g, for loop entry k of polygon p (of n entries), sigma[p] dA_p/du_k + share[p] +
+  // (u_{k+1 mod n} - u_{k-1 mod n}) x w[p] (last evaluate), block by block.
+  void add_gradient(const double *sigma, const Vec3 *share, const Vec3 *w, double *g) const;
 
 private:
-  // Polygons [first, last), whose loop entries fit the scratch (small enough to stay cached), with
-  // their unwrapped vertices u (u[0]: the chunk's first loop entry).
-  void evaluate_chunk(int first, int last, const Vec3 *u, double *area, Vec3 *grad, const Moments *moments) const;
+  // `count` polygons of `size` vertices, block_polygon_[first .. first + count); their entries are
+  // [entry, entry + size * count) of the block arrays, vertex-major: vertex j of lane b at
+  // entry + j * count + b.
+  struct Block {
+    int size, count, first, entry;
+  };
 
-  std::vector<int> offsets_, nodes_, chunks_; // chunk c: polygons [chunks_[c], chunks_[c + 1])
-  std::vector<double> inverse_size_;          // per polygon: 1 / its vertex count
-  mutable std::vector<Vec3> unwrapped_;          // one chunk's vertices (when the caller keeps none)
-  // Per loop entry j of a chunk, i.e. per fan triangle (the entry before j in its loop, j): the
-  // two arms from the vertex mean, the normal's length and the gradients at its first and
-  // second vertex.
-  mutable std::array<std::vector<double>, 3> arm_, previous_arm_, normal_, grad_first_, grad_second_;
-  mutable std::vector<double> length_;
+  std::vector<Block> blocks_;
+  std::vector<int> block_polygon_; // block order -> polygon
+  std::vector<int> block_node_;    // per block entry: its node
+  std::vector<int> loop_entry_;    // per block entry: its loop entry
+  // Per block entry, from the last evaluate: the unwrapped vertex and the area gradient.
+  mutable std::array<std::vector<double>, 3> u_, grad_;
+  // One block's scratch: per entry the fan triangles' first- and second-vertex gradients (and
+  // add_gradient's contributions), per lane the polygon's sums and coefficients.
+  mutable std::array<std::vector<double>, 3> first_, second_;
+  mutable std::vector<double> lanes_;
 };
 
 } // namespace sf

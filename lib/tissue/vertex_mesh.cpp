@@ -65,18 +65,22 @@ std::string check_polygon_cells(const VertexMesh &m)
   return {};
 }
 
-// Edge list sorted without repeats, and every polygon side is the edge recorded for it.
-std::string check_edges(const VertexMesh &m)
+// Edge list sorted without repeats, and every side of `polygons` is the edge recorded for it.
+std::string check_edges(const VertexMesh &m, const std::vector<int> &polygons)
 {
+  // Element by element: std::array's comparisons call memcmp, which dominated this check.
   for (std::size_t e = 0; e < m.edges.size(); ++e) {
-    if (m.edges[e][0] >= m.edges[e][1]) return "edge " + std::to_string(e) + " is not stored as (a < b)";
-    if (e > 0 && !(m.edges[e - 1] < m.edges[e])) return "edge list is unsorted or has a duplicate at " + std::to_string(e);
+    const auto [a, b] = m.edges[e];
+    if (a >= b) return "edge " + std::to_string(e) + " is not stored as (a < b)";
+    if (e > 0 && !(m.edges[e - 1][0] < a || (m.edges[e - 1][0] == a && m.edges[e - 1][1] < b)))
+      return "edge list is unsorted or has a duplicate at " + std::to_string(e);
   }
-  for (int p = 0; p < m.num_polygons(); ++p) {
+  for (int p : polygons) {
     const int n = m.polygon_size(p), *loop = m.polygon_loop(p);
     for (int k = 0; k < n; ++k) {
       const int e = m.polygon_edges[m.polygon_offsets[p] + k];
-      if (e < 0 || e >= static_cast<int>(m.edges.size()) || m.edges[e] != sorted_pair(loop[k], loop[(k + 1) % n]))
+      const auto side = sorted_pair(loop[k], loop[k + 1 < n ? k + 1 : 0]);
+      if (e < 0 || e >= static_cast<int>(m.edges.size()) || m.edges[e][0] != side[0] || m.edges[e][1] != side[1])
         return polygon_name(p) + ": side " + std::to_string(k) + " does not match its recorded edge";
     }
   }
@@ -175,37 +179,35 @@ void VertexMesh::build_incidence()
   exterior.assign(np, 0);
   for (int p = 0; p < np; ++p) exterior[p] = count[p] == 1;
 
-  // Edges sorted by (a, b) without a global sort: bucket each side's larger end under its
-  // smaller one, then sort the (few) entries of each bucket.
+  // Edges sorted by (a, b) without a global sort: bucket each side under its smaller end, then
+  // sort the (few) entries of each bucket. A side with a vertex out of range gets no edge (-1).
+  std::vector<std::array<int, 2>> side(polygon_vertices.size());
   std::vector<int> start(num_vertices + 1, 0);
-  polygon_edges.assign(polygon_vertices.size(), -1); // -1: a side with a vertex out of range
-  auto for_each_side = [&](auto visit) {
-    for (int p = 0; p < np; ++p) {
-      const int n = polygon_size(p), *loop = polygon_loop(p);
-      for (int k = 0; k < n; ++k) {
-        const auto e = sorted_pair(loop[k], loop[(k + 1) % n]);
-        if (e[0] >= 0 && e[1] < num_vertices) visit(polygon_offsets[p] + k, e);
-      }
+  for (int p = 0; p < np; ++p) {
+    const int begin = polygon_offsets[p], end = polygon_offsets[p + 1];
+    for (int i = begin; i < end; ++i) {
+      side[i] = sorted_pair(polygon_vertices[i], polygon_vertices[i + 1 < end ? i + 1 : begin]);
+      if (side[i][0] >= 0 && side[i][1] < num_vertices) ++start[side[i][0] + 1];
+      else side[i] = {-1, -1};
     }
-  };
-  for_each_side([&](int, std::array<int, 2> e) { ++start[e[0] + 1]; });
+  }
   for (int v = 0; v < num_vertices; ++v) start[v + 1] += start[v];
-  std::vector<int> bucket(start.back()), fill(start.begin(), start.end() - 1);
-  for_each_side([&](int, std::array<int, 2> e) { bucket[fill[e[0]]++] = e[1]; });
-  std::vector<int> first_edge(num_vertices + 1, 0), unique_end(num_vertices);
+  // Each bucket entry is (the side's larger end, the side): sorted by end, a run of equal ends
+  // is one edge, numbered as it is reached, which every side in the run records.
+  std::vector<std::array<int, 2>> bucket(start.back());
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (std::size_t i = 0; i < side.size(); ++i)
+    if (side[i][0] >= 0) bucket[fill[side[i][0]]++] = {side[i][1], static_cast<int>(i)};
+  polygon_edges.assign(side.size(), -1);
   edges.clear();
   for (int a = 0; a < num_vertices; ++a) {
     const auto begin = bucket.begin() + start[a], end = bucket.begin() + start[a + 1];
-    std::sort(begin, end);
-    const auto last = std::unique(begin, end);
-    first_edge[a] = static_cast<int>(edges.size());
-    unique_end[a] = static_cast<int>(last - bucket.begin());
-    for (auto it = begin; it != last; ++it) edges.push_back({a, *it});
+    std::sort(begin, end, [](const auto &u, const auto &v) { return u[0] < v[0] || (u[0] == v[0] && u[1] < v[1]); });
+    for (auto it = begin; it != end; ++it) {
+      if (it == begin || (*it)[0] != it[-1][0]) edges.push_back({a, (*it)[0]});
+      polygon_edges[(*it)[1]] = static_cast<int>(edges.size()) - 1;
+    }
   }
-  for_each_side([&](int side, std::array<int, 2> e) {
-    const auto begin = bucket.begin() + start[e[0]];
-    polygon_edges[side] = first_edge[e[0]] + static_cast<int>(std::find(begin, bucket.begin() + unique_end[e[0]], e[1]) - begin);
-  });
 }
 
 std::string VertexMesh::validate() const
@@ -244,8 +246,8 @@ std::string VertexMesh::validate_subset(const std::vector<int> &cells, const std
   for (int p : polygons)
     if (p < 0 || p >= num_polygons()) return "a cell refers to polygon " + std::to_string(p) + " out of range";
   if (std::string error = check_polygons(*this, polygons); !error.empty()) return error;
-  for (auto check : {check_polygon_cells, check_edges})
-    if (std::string error = check(*this); !error.empty()) return error;
+  if (std::string error = check_polygon_cells(*this); !error.empty()) return error;
+  if (std::string error = check_edges(*this, polygons); !error.empty()) return error;
   if (std::string error = check_cell_surfaces(*this, cells); !error.empty()) return error;
   return check_cell_pairs(*this, polygons);
 }

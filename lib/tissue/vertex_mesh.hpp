@@ -51,8 +51,9 @@ struct VertexMesh {
   // otherwise a description of the first problem found.
   std::string validate() const;
   // The same checks for what an edit at `vertices` can break: the cells with a polygon through
-  // one of them (surfaces, V - E + F, shared polygons, duplicate polygons among theirs), plus
-  // the linear whole-mesh consistency checks. A reconnection touches only such cells.
+  // one of them (surfaces, V - E + F, shared polygons, duplicate polygons among theirs, their
+  // polygons' sides against the edge list), plus the whole-mesh checks of the cell incidence and
+  // of the edge list's order. A reconnection touches only such cells.
   std::string validate_near(const std::vector<int> &vertices) const;
 
 private:

@@ -47,11 +47,9 @@ VertexModelTerm::VertexModelTerm(const VertexMesh &mesh, int node_offset, const 
     if (mesh.exterior[p]) exterior_.push_back(p);
   const PolygonGroups &P = polygons_;
   for (int j = 0; j < P.num_groups(); ++j) reference_.push_back(P.loop_nodes[P.loop_offsets[P.faces[P.group_offsets[j]]]]);
-  const std::size_t entries = P.loop_nodes.size(), polygons = P.num_polygons();
-  unwrapped_.resize(entries);
-  area_grad_.resize(entries);
+  const std::size_t polygons = P.num_polygons();
   for (auto *v : {&area_, &sigma_area_, &sigma_volume_}) v->resize(polygons);
-  for (auto *v : {&mean_, &vector_area_, &weight_}) v->resize(polygons);
+  for (auto *v : {&mean_, &vector_area_, &weight_, &share_}) v->resize(polygons);
   for (int p = 0; p < P.num_polygons(); ++p) volume_share_.push_back(1.0 / (3.0 * (P.loop_offsets[p + 1] - P.loop_offsets[p])));
   offsets_.resize(P.faces.size());
 }
@@ -76,13 +74,12 @@ void VertexModelTerm::part_energies(const Box &box, const double *x, std::vector
 
 // dV_j/du_k for vertex k of polygon p (sign s): (s/3) [S_p / n + (u_k+1 - u_k-1) x (c_p - r_j) / 2]
 // (dV_j/dr_j = -(1/3) sum_p s_p S_p = 0 for a closed cell), so that one scatter per loop entry
-// carries sigma_area dA_p/du_k + sigma_volume S_p / (3 n) + (u_k+1 - u_k-1) x weight / 6.
+// (FanAreaBatch::add_gradient) carries sigma_area dA_p/du_k + sigma_volume S_p / (3 n) +
+// (u_k+1 - u_k-1) x weight / 6.
 VertexModelEnergies VertexModelTerm::sweep(const Box &box, const double *__restrict x, double *__restrict g) const
 {
   const PolygonGroups &P = polygons_;
-  const Vec3 *u = unwrapped_.data();
-  const FanAreaBatch::Moments moments{mean_.data(), vector_area_.data(), unwrapped_.data()};
-  batch_.evaluate(box, x, area_.data(), area_grad_.data(), &moments);
+  batch_.evaluate(box, x, area_.data(), mean_.data(), vector_area_.data());
   const bool gradient = g != nullptr;
   if (gradient) {
     std::fill(sigma_area_.begin(), sigma_area_.end(), 0.0);
@@ -128,14 +125,10 @@ VertexModelEnergies VertexModelTerm::sweep(const Box &box, const double *__restr
     }
   if (!gradient) return e;
   for (int p = 0; p < P.num_polygons(); ++p) {
-    const int begin = P.loop_offsets[p], n = P.loop_offsets[p + 1] - begin;
-    const int *nodes = P.loop_nodes.data() + begin;
-    const Vec3 *up = u + begin, *ga = area_grad_.data() + begin;
-    const double s = sigma_area_[p];
-    const Vec3 share = (sigma_volume_[p] * volume_share_[p]) * vector_area_[p], w = (1.0 / 6.0) * weight_[p];
-    for (int k = 0; k < n; ++k)
-      add_to(g, nodes[k], s * ga[k] + share + cross(up[k + 1 < n ? k + 1 : 0] - up[k > 0 ? k - 1 : n - 1], w));
+    share_[p] = (sigma_volume_[p] * volume_share_[p]) * vector_area_[p];
+    weight_[p] = (1.0 / 6.0) * weight_[p];
   }
+  batch_.add_gradient(sigma_area_.data(), share_.data(), weight_.data(), g);
   return e;
 }
 

@@ -65,12 +65,11 @@ private:
   std::vector<double> volume_share_; // per polygon: 1 / (3 n), n its vertex count
   FanAreaBatch batch_;
   std::vector<GroupHessian> hessians_; // one per part
-  // Per loop entry: the unwrapped vertex and the gradient of its polygon's area.
-  mutable std::vector<Vec3> unwrapped_, area_grad_;
   // Per polygon: area, vertex mean, vector area, and the gradient coefficients: sigma_area =
-  // the summed f'(A), sigma_volume = sum s f'(V), weight = sum s f'(V) (c_p - r_j).
+  // the summed f'(A), sigma_volume = sum s f'(V), weight = sum s f'(V) (c_p - r_j) (then / 6),
+  // share = sigma_volume S_p / (3 n).
   mutable std::vector<double> area_, sigma_area_, sigma_volume_;
-  mutable std::vector<Vec3> mean_, vector_area_, weight_;
+  mutable std::vector<Vec3> mean_, vector_area_, weight_, share_;
   mutable std::vector<Vec3> offsets_; // per cell entry: c_p - r_j
 };
 
