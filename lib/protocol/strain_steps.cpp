@@ -22,9 +22,10 @@ PetscErrorCode run_strain_steps(const SceneSpec &spec, RunRecord &run, StrainSte
     const std::string line = scene.record(k, strains.size() - 1, gamma, stats);
     run.complete = k + 1 == strains.size();
     if (!stats.converged()) ++outcome->unconverged;
-    if (spec.progress) PetscCall(PetscPrintf(PETSC_COMM_SELF, "%s\n", line.c_str()));
     bool written = false;
     PetscCall(scene.write(stats, &written));
+    // Reported after the write, so a reported step is one a kill cannot lose.
+    if (spec.progress) PetscCall(PetscPrintf(PETSC_COMM_SELF, "%s\n", line.c_str()));
     if (written && static_cast<int>(k) == spec.abort_after_step) std::_Exit(137);
   }
   PetscFunctionReturn(0);
