@@ -20,9 +20,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 import figure_panels as fp  # noqa: E402
+import finite_size  # noqa: E402
 import fits  # noqa: E402
 import laws  # noqa: E402
 import paper_values as paper  # noqa: E402
+import sensitivity  # noqa: E402
 from ensemble import Condition, RunFile  # noqa: E402
 from realisation_summary import OptionsMismatch, SummaryStore  # noqa: E402
 from snapshot_xdmf import write_snapshot  # noqa: E402
@@ -303,6 +305,53 @@ def linker_contraction(conditions, out):
     return fig, {"G": curves, "F_L": force, "conditions": summaries(conditions)}
 
 
+def sensitivity_study(conditions, out):
+    """Issue 22: (a) G(gamma) of every condition; (b, c) the paired differences of G - G_pass and
+    sigma(0) from ours per variant (95 % intervals), both selections (analysis/sensitivity.py)."""
+    fig, axes = grid(3)
+    curves = fp.modulus_curves(axes[0], conditions)
+    rows = sensitivity.evaluate({c.name: c for c in conditions})
+    variants = [v for v in sensitivity.VARIANTS if sensitivity.VARIANTS[v][0] != sensitivity.OURS]
+    for ax, q, ylabel in ((axes[1], "gain", r"$\Delta(G - G_{pass})$ vs ours"), (axes[2], "sigma0", r"$\Delta\sigma(0)$ vs ours")):
+        for k, selection in enumerate(sensitivity.SELECTIONS):
+            drawn = [(j, r) for j, v in enumerate(variants) for r in rows if r["variant"] == v and r["selection"] == selection and q in r["difference"]]
+            if drawn:
+                d = [r["difference"][q] for _, r in drawn]
+                ax.errorbar([j + 0.15 * k for j, _ in drawn], [x["estimate"] for x in d],
+                            yerr=np.abs(np.array([x["ci"] for x in d]).T - [x["estimate"] for x in d]), fmt="os"[k], capsize=2,
+                            label=f"{selection} (M = {', '.join(str(r['M']) for _, r in drawn)})")
+        ax.axhline(0.0, color="k", lw=0.5)
+        ax.set_xlim(-0.5, len(variants) - 0.5)
+        ax.set_xticks(range(len(variants)), [v.split(" (")[0] for v in variants], fontsize=6)
+        ax.set_ylabel(ylabel + " (95 % CI)")
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=5)
+    return fig, {"G": curves, "variants": rows, "conditions": summaries(conditions)}
+
+
+def finite_size_study(conditions, out):
+    """Issue 22: the rescaled |sigma|/phi^(2/3) and G - G_pass at R = 6 against the box side L,
+    per state with 95 % intervals, and the band of the small-R values (analysis/finite_size.py)."""
+    fig, axes = grid(2)
+    study = finite_size.evaluate({c.name: c for c in conditions})
+    for ax, q in zip(axes, finite_size.QUANTITIES):
+        for state, marker in zip(finite_size.STATES, "o^"):
+            rows = [r for r in study[state]["rows"] if r["status"] == "measured"]
+            if rows:
+                v = [r["values"][q] for r in rows]
+                ax.errorbar([r["box"] for r in rows], [x["rescaled"] for x in v],
+                            yerr=np.abs(np.array([x["rescaled_ci"] for x in v]).T - [x["rescaled"] for x in v]),
+                            fmt=marker + "-", capsize=2, label=f"{state} (M = {', '.join(str(r['M']) for r in rows)})")
+            small = study[state]["small_r"]
+            if small:
+                ax.axhspan(*small[q], alpha=0.15, color="C0" if state == "solid" else "C1", label=f"{state}, R = {small['radii'][0]}–{small['radii'][-1]}")
+        ax.set_xlabel("box side $L$")
+        ax.set_ylabel(f"{finite_size.QUANTITIES[q]}, rescaled to the reference box (95 % CI)", fontsize=7)
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=5)
+    return fig, {"study": study, "conditions": summaries(conditions)}
+
+
 FIGURES = {
     "table1-prestress": table1, "fig1-deformation": fig1, "fig2-large-strain": moduli, "fig3-single-spheroid": fig3,
     "fig4-radius": fig4, "fig5-multiple": fig5, "figS1-translation-maps": translation_maps,
@@ -313,6 +362,7 @@ FIGURES = {
     "figS10-lability-number": lability, "figS11-large-strain-forces": large_strain_forces,
     "figS12-voided-networks": voided_ratio, "figS13-nonaffinity-energy": nonaffinity_energy,
     "figS14-linker-contraction": linker_contraction,
+    "sensitivity-fluid-protocol": sensitivity_study, "finite-size-R6": finite_size_study,
 }
 
 

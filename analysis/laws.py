@@ -38,17 +38,20 @@ SCANS = {"prestress (Fig. 3)": ("Fig. 3", pairs("solid", PRESTRESS)),
 
 
 class Paired:
-    """G(gamma_m), |sigma(0)| and chi_L(gamma_m) of several conditions on their shared realisations."""
+    """G(gamma_m), |sigma(0)| (and signed, "sigma0") and chi_L(gamma_m) of several conditions on
+    their shared realisations (only those in `keep`, when given)."""
 
-    def __init__(self, conditions, names):
+    def __init__(self, conditions, names, keep=None):
         names = list(dict.fromkeys(names))
         present = [conditions[n] for n in names if n in conditions and len(conditions[n])]
         self.missing = [n for n in names if n not in [c.name for c in present]]
-        self.indices = sorted(set.intersection(*(set(c.indices) for c in present))) if present and not self.missing else []
+        shared = set.intersection(*(set(c.indices) for c in present)) if present and not self.missing else set()
+        self.indices = sorted(shared if keep is None else shared & set(keep))
         self.values = {}
         for c in present:
             rows = [c.indices.index(i) for i in self.indices]
-            self.values[c.name, "sigma"] = np.abs(c.sigma0())[rows]
+            self.values[c.name, "sigma0"] = c.sigma0()[rows]
+            self.values[c.name, "sigma"] = np.abs(self.values[c.name, "sigma0"])
             for q, column in (("G", "G"), ("chi", "chi_L")):
                 self.values[c.name, q] = c.at(column, GAMMA_M)[rows] if c.has_column(column) else np.full(len(rows), np.nan)
 
@@ -65,16 +68,41 @@ class Paired:
         """Per-realisation G_act - G_pass."""
         return self.values[active, "G"] - self.values[passive, "G"]
 
+    def evaluate(self, statistic, picks=None):
+        """statistic(mean) as a vector, mean(name, q) being the mean over the realisations at
+        positions `picks` (all of them when None)."""
+        rows = slice(None) if picks is None else picks
+        return np.atleast_1d(np.asarray(statistic(lambda n, q: self.values[n, q][rows].mean()), dtype=float))
+
+    def resamples(self, rng):
+        """BOOTSTRAP draws of m positions with replacement (m = the shared realisations)."""
+        return rng.integers(0, self.m, size=(BOOTSTRAP, self.m))
+
     def bootstrap(self, statistic):
         """statistic(mean) -> vector, where mean(name, q) is the mean over the drawn realisations.
         Returns the full-sample estimate, the 95 % interval and the fraction of draws without a value."""
-        estimate = np.atleast_1d(np.asarray(statistic(lambda n, q: self.values[n, q].mean()), dtype=float))
-        rng = np.random.default_rng(SEED)
-        draws = np.array([np.atleast_1d(statistic(lambda n, q, p=p: self.values[n, q][p].mean()))
-                          for p in rng.integers(0, self.m, size=(BOOTSTRAP, self.m))], dtype=float)
-        ok = np.all(np.isfinite(draws), axis=1)
-        ci = np.percentile(draws[ok], [2.5, 97.5], axis=0) if ok.any() else np.full((2, len(estimate)), np.nan)
-        return estimate, ci, 1.0 - ok.mean()
+        estimate = self.evaluate(statistic)
+        draws = np.array([self.evaluate(statistic, p) for p in self.resamples(np.random.default_rng(SEED))], dtype=float)
+        return (estimate,) + interval(draws, len(estimate))
+
+
+def interval(draws, width):
+    """The 2.5-97.5 percentile range of (draws x width) values over the finite draws, and the
+    fraction of draws without a value."""
+    ok = np.all(np.isfinite(draws), axis=1)
+    ci = np.percentile(draws[ok], [2.5, 97.5], axis=0) if ok.any() else np.full((2, width), np.nan)
+    return ci, 1.0 - ok.mean()
+
+
+def independent_ratio(numerator, denominator):
+    """statistic_a / statistic_b of two ensembles with different networks (no pairing between
+    them), each given as (Paired, statistic): the estimate and the 95 % interval of resampling each
+    ensemble's realisations on its own (same seed, reproducible)."""
+    (num, f), (den, g) = numerator, denominator
+    rng = np.random.default_rng(SEED)
+    draws = [num.evaluate(f, p)[0] / den.evaluate(g, q)[0] for p, q in zip(num.resamples(rng), den.resamples(rng))]
+    ci, failed = interval(np.array(draws, dtype=float).reshape(-1, 1), 1)
+    return float(num.evaluate(f)[0] / den.evaluate(g)[0]), [float(ci[0][0]), float(ci[1][0])], failed
 
 
 def ratio_of_means(numerator, denominator):

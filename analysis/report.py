@@ -13,16 +13,23 @@ import os
 
 import numpy as np
 
+import finite_size
 import fits
 import laws
 import paper_values as paper
+import sensitivity
 from ensemble import Condition
 from realisation_summary import SummaryStore
 
 
 
 def target_m(name):
-    """The issue's ensemble size for a condition: 30 for Fig. 3's, 16 for Fig. 4's and 5's, else None."""
+    """The issue's ensemble size for a condition: 30 for Fig. 3's, 16 for Fig. 4's and 5's, 8 for
+    the sensitivity and finite-size studies' own conditions, else None."""
+    if name in sensitivity.VARIANT_CONDITIONS:
+        return sensitivity.TARGET_M
+    if finite_size.is_study_condition(name):
+        return finite_size.TARGET_M
     geometry = name.split("-", 2)[-1] if name.startswith(("solid", "fluid")) else name.split("-", 1)[-1]
     if name.startswith(("solid", "fluid", "voided")) and geometry in laws.PRESTRESS:
         return 30
@@ -101,6 +108,73 @@ def laws_section(conditions):
     return lines
 
 
+def with_ci(estimate, ci, m):
+    """An estimate with its 95 % interval, or without one below laws.MIN_M realisations."""
+    if estimate is None or estimate != estimate:
+        return "–"
+    return f"{estimate:.3g} (no interval)" if m < laws.MIN_M else f"{estimate:.3g} [{ci[0]:.3g}, {ci[1]:.3g}]"
+
+
+def sensitivity_section(conditions):
+    lines = ["## Sensitivity of the fluid-like low-ℓ_aim condition (issue 22)", "",
+             f"`{sensitivity.OURS}` (Fig. 3's fluid-like 1 × R4.77 at the lowest aim length, ℓ_aim = 0.02) with the paper's "
+             "reconnection cadence (`-fire_reconnect_interval 1000`) and with the literal FIRE 2.0 (`-relax_fire_local_power false`), "
+             "against ours; each variant's G − G_pass uses its matched passive control (the cadence acts only while linkers "
+             f"shorten, so the cadence variant's is ours, `{sensitivity.PASSIVE}`). Differences from ours are means of "
+             "per-realisation differences on the realisations both hold, with bootstrap 95 % intervals (pairs kept; "
+             f"with fewer than {laws.MIN_M} realisations no interval is read). The second selection keeps the realisations whose "
+             f"stages up to the strain after γ_m = {laws.GAMMA_M:g} all ended by the paper's criterion, in the variant and in ours. "
+             f"Values at γ_m = {laws.GAMMA_M:g} (G, χ_L) and γ = 0 (σ); mean ± SE.", "",
+             "| variant | selection | M (shared) | G(0.01) | σ(0) | G − G_pass | χ_L(0.01) | ΔG(0.01) | Δσ(0) | Δ(G − G_pass) |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    rows = sensitivity.evaluate(conditions)
+    for r in rows:
+        v = r["values"]
+        cells = [fmt(*v[q]) if q in v else "–" for q in sensitivity.QUANTITIES] + [fmt(*r["chi_L"]) if "chi_L" in r else "–"]
+        cells += [with_ci(r["difference"][q]["estimate"], r["difference"][q]["ci"], r["M"]) if q in r["difference"] else "–"
+                  for q in sensitivity.QUANTITIES]
+        lines.append(f"| {cell(r['variant'])} | {r['selection']} | {r['M']} ({r['shared']}) | " + " | ".join(cell(c) for c in cells) + " |")
+    lines.append("")
+    lines += [f"- {r['variant']}, {r['selection']}: {r['verdict']}." for r in rows]
+    voided = conditions.get(sensitivity.VOIDED)
+    if voided is not None and len(voided):
+        lines += ["", f"Voided control `{sensitivity.VOIDED}`: G(0.01) = {fmt(*fits.mean_se(voided.at('G', laws.GAMMA_M)))} (M = {len(voided)})."]
+    return lines
+
+
+def finite_size_section(conditions):
+    lines = ["## Finite size at R = 6 (issue 22, beyond the paper)", "",
+             "One R = 6 spheroid in the paper's box (Fig. 4's conditions) and in larger ones (`jobs/finite-size-R6.sh`, "
+             "`options/box-L<L>.opts`). The code derives everything from the box side L: the fixed layers are the outermost FCC "
+             "site layers at z = ±(L/2 − 1), so H = L − 2, and V_norm = H³ (the columns H and V_norm below are the runs' own). "
+             "G − G_pass is paired per realisation with the passive control of the same network; the boxes have different networks, "
+             "so a box is compared with the reference box by the ratio of the two ensembles' means, each resampled on its own. "
+             "*Rescaled* values are referred to the reference box: |σ|/φ^(2/3) × (V_norm/V_norm,ref)(L_ref/L)² and "
+             "(G − G_pass) × V_norm/V_norm,ref, which stay constant for an inclusion that does not feel its periodic images "
+             "(the literal values fall with the box alone, as L²/V_norm and 1/V_norm). φ = 4πN_sR³/(3L³). Bootstrap 95 % intervals.", "",
+             "| state | L | H | V_norm | M | φ | \|σ\|/φ^(2/3) | rescaled | G − G_pass | rescaled | G_void(0.01) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    study = finite_size.evaluate(conditions)
+    sentences = []
+    for state, s in study.items():
+        for r in s["rows"]:
+            g_void = fmt(*r["G_void"]) if "G_void" in r else "–"
+            if r["status"] != "measured":
+                lines.append(f"| {state} | {r['tag']} | – | – | {r['M']} | – | {cell(r['status'])} | – | – | – | {g_void} |")
+                continue
+            v = r["values"]
+            cells = [with_ci(v[q][k], v[q][k + "_ci"], r["M"]) for q in finite_size.QUANTITIES for k in ("literal", "rescaled")]
+            lines.append(f"| {state} | {r['box']:g} | {r['height']:g} | {r['v_norm']:g} | {r['M']} | {r['phi']:.3g} | " + " | ".join(cells) + f" | {g_void} |")
+            sentences += [f"- {state}-like: {t['verdict']}." for t in r.get("trend", {}).values()]
+        small = s["small_r"]
+        if small:
+            sentences.append(f"- {state}-like small-R values (R = {', '.join(small['radii'])}, rescaled to the reference box, M ≥ {small['M']}): "
+                             + "; ".join(f"{finite_size.QUANTITIES[q]} {small[q][0]:.3g}–{small[q][1]:.3g}" for q in finite_size.QUANTITIES) + ".")
+    if not finite_size.box_tags(conditions):
+        sentences.append("- No larger box is summarised yet (`jobs/finite-size-R6.sh`).")
+    return lines + [""] + sentences
+
+
 def compare_row(label, values, reference):
     mean, se = fits.mean_se(values) if len(values) else (None, None)
     if mean is None:
@@ -153,7 +227,7 @@ def small_m_section(conditions, large):
     short += [f"{n}, γ = 0.5 ({len(c)} of {LARGE_STRAIN_TARGET_M})" for n, c in large.items() if len(c) < LARGE_STRAIN_TARGET_M]
     expected = [f"{s}-{kind}-{g}" for s in ("solid", "fluid") for kind in ("passive", "active") for g in laws.RADII + laws.NUMBERS]
     expected += [f"{s}-active-{g}" for s in ("solid", "fluid") for g in laws.PRESTRESS[1:]]
-    expected += [f"voided-{g}" for g in dict.fromkeys(laws.RADII + laws.NUMBERS)]
+    expected += [f"voided-{g}" for g in dict.fromkeys(laws.RADII + laws.NUMBERS)] + sensitivity.CONDITIONS
     missing = [n for n in dict.fromkeys(expected) if n not in conditions]
     lines = ["## Where M is too small", ""]
     if not short and not missing:
@@ -175,7 +249,8 @@ def generate(figures, command):
              f"`{figures}/realisations` (and `large-strain/realisations`), so it regenerates without the run files. "
              "Ensemble values are mean ± SE over realisations; the figures are in the same directory.", ""]
     for section in (runs_section(conditions, large, stores), laws_section(conditions), comparison_section(conditions),
-                    large_strain_section(large), conditions_section(conditions), small_m_section(conditions, large)):
+                    large_strain_section(large), sensitivity_section(conditions), finite_size_section(conditions),
+                    conditions_section(conditions), small_m_section(conditions, large)):
         lines += section + [""]
     return "\n".join(lines)
 

@@ -12,7 +12,11 @@
 # --gamma-max  cuts the small-strain jobs; the large-strain ones (Figs. 1, 2, S11, S12) then run to
 #              their scenes' own gamma = 0.5 with --large-m M realisations (default: -m) into
 #              RUNS/large-strain, figures and summaries in OUT/large-strain.
-# --jobs restricts the run to some jobs (default: all twenty); the report shows what exists.
+# --jobs restricts the run to some jobs (default: all twenty-two); the report shows what exists.
+# Jobs: the twenty figure and table jobs of the paper and issue 22's two studies,
+# sensitivity-fluid-protocol (the fluid-like low-l_aim condition with the paper's reconnection
+# cadence and the literal FIRE 2.0) and finite-size-R6 (R = 6 in larger boxes; FINITE_SIZE_BOXES,
+# default "48"), whose default M is 8 (issue 22) unless -m is given.
 set -uo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 cd "$top" || exit 1
@@ -20,7 +24,7 @@ all_jobs=(table1-prestress fig1-deformation fig2-large-strain fig3-single-sphero
   figS1-translation-maps figS2-prestress-snapshots figS3-toy-model figS4-linker-lability-sigma figS5-cell-layers
   figS6-pretension-single figS7-lability-radius figS8-aggregated-dispersed figS9-pretension-multiple
   figS10-lability-number figS11-large-strain-forces figS12-voided-networks figS13-nonaffinity-energy
-  figS14-linker-contraction)
+  figS14-linker-contraction sensitivity-fluid-protocol finite-size-R6)
 large_jobs=" fig1-deformation fig2-large-strain figS11-large-strain-forces figS12-voided-networks "
 args=() report="" quick=0 redraw=0 runs="" out="" gamma_max="" m="" large_m="" jobs=("${all_jobs[@]}")
 while [ $# -gt 0 ]; do

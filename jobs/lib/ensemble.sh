@@ -12,9 +12,10 @@
 # Options of every job:
 #   --quick        smoke mode: M = 2, each geometry in the smallest box that holds it
 #                  (20, 24 or 28 instead of 32), 0.5 t0 pre-relaxation, 1 t0 pretreatment,
-#                  shear to 0.015, every composite stage capped at 2000 FIRE iterations,
-#                  the toy's force criterion at 1e-6
-#   -m M           realisations per condition (default 100, as in the paper; quick: 2)
+#                  shear to 0.015, every composite stage capped at 2000 FIRE iterations
+#                  (500 in the issue-22 studies' own conditions), the toy's force criterion at 1e-6
+#   -m M           realisations per condition (default 100, as in the paper; a job may set
+#                  DEFAULT_M before sourcing this file: the issue-22 studies use 8; quick: 2)
 #   -n N           MPI ranks (default: the number of cores)
 #   --runs DIR     condition directories (default runs/ensemble; quick: runs/quick)
 #   --out DIR      figures and summaries (default DIR-of-runs/figures); each finished realisation's
@@ -31,12 +32,14 @@
 #                  options/spheroid-from-bulk.opts (repeatable)
 #                  With either, the default --runs directory is named after the files, and a
 #                  runs directory made with other files is refused (its conditions would mix).
-# Environment: SPHEROFIBER_RUN (default build/app/spherofiber-run).
+# Environment: SPHEROFIBER_RUN (default build/app/spherofiber-run). A job that reads an environment
+# variable of its own sets COMMAND_ENV (e.g. "FINITE_SIZE_BOXES='48 64'") before sourcing this file,
+# so the command recorded with the summaries says it.
 set -euo pipefail
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 cd "$top"
 JOB=$(basename "$0" .sh)
-COMMAND="jobs/$JOB.sh${*:+ $(printf '%q ' "$@")}"
+COMMAND="${COMMAND_ENV:+$COMMAND_ENV }jobs/$JOB.sh${*:+ $(printf '%q ' "$@")}"
 COMMAND=${COMMAND% }
 QUICK=0 REDRAW=0 M="" RANKS=$(nproc) RUNS="" OUT="" GAMMA_MAX="" STATES="solid fluid"
 NETWORK_EXTRA=() COMPOSITE_EXTRA=() READING=""
@@ -63,11 +66,16 @@ done
 # Snapshots (ParaView files, Figs. 1, S2, S6, S9): gamma = 0, SNAPSHOT_MID when below the last
 # strain, and the last strain (--gamma-max, or the scene's own SCENE_GAMMA_MAX).
 SCENE_GAMMA_MAX=0.5
+# QUICK_SHORT: what a study job (issue 22) adds to its own composite conditions, those no figure
+# shares: in quick mode their stages are capped at 500 FIRE iterations instead of 2000, so that
+# the studies add little to the quick run of every job.
+QUICK_SHORT=()
 if [ "$QUICK" = 1 ]; then
   : "${M:=2}" "${RUNS:=runs/quick${READING}}" "${GAMMA_MAX:=0.015}"
   SNAPSHOT_MID=0.01
+  QUICK_SHORT=(-stage_max_iterations 500)
 else
-  : "${M:=100}" "${RUNS:=runs/ensemble${READING}}"
+  : "${M:=${DEFAULT_M:-100}}" "${RUNS:=runs/ensemble${READING}}"
   SNAPSHOT_MID=0.03
 fi
 [[ $M =~ ^[1-9][0-9]*$ ]] || { echo "$JOB: -m needs a positive integer, got '$M'" >&2; exit 2; }
@@ -158,22 +166,31 @@ intact() { # [geometry whose box to use: only matters in quick mode]
   shrink "${1:-1xR3}"
   condition "$name" -options_file options/intact.opts "${SHRINK[@]}"
 }
-voided() { # geometry
-  shrink "$1"
-  condition "voided-$1" -options_file options/intact.opts -options_file "options/cavities-$1.opts" "${SHRINK[@]}"
+voided() { # geometry [tag options...]: the tag and its options as for spheroids
+  local geometry=$1 tag=${2:-}
+  shift $(($# < 2 ? $# : 2))
+  shrink "$geometry"
+  condition "voided-$geometry${tag:+-$tag}" -options_file options/intact.opts -options_file "options/cavities-$geometry.opts" "${SHRINK[@]}" "$@"
 }
-# spheroids STATE LINKERS GEOMETRY [TAG OPTIONS...]: the composite. An active condition starts
-# from the pretreated state of the matched passive one when that has run, a tagged variant
-# (prestress or contraction scan) otherwise from the untagged active one's: the pretreatment
-# does not depend on the linker activity, l_aim or q, so it is done once (the result does not
-# depend on where it comes from, see tests/cli/composite_resume.sh).
+# spheroids STATE LINKERS GEOMETRY [TAG OPTIONS...]: the composite. An active condition, and a
+# tagged passive one (a protocol variant), start from the pretreated state of the untagged passive
+# condition when that has run, a tagged active variant (prestress, contraction or protocol scan)
+# otherwise from the untagged active one's: the pretreatment is overdamped dynamics with fixed rest
+# lengths, independent of the linker activity, l_aim, q, the FIRE variant and the FIRE
+# reconnection cadence, so it is done once (the result does not depend on where it comes from, see
+# tests/cli/composite_resume.sh). A tag word L<n> names another box (options/box-L<n>.opts):
+# another network, so "untagged" means "with the same box words only" there
+# (solid-active-1xR6-L48 from solid-passive-1xR6-L48, which pretreats itself).
 spheroids() {
   local state=$1 linkers=$2 geometry=$3 tag=${4:-}
   shift $(($# < 4 ? $# : 4))
   [[ " $STATES " == *" $state "* ]] || return 0
-  local name=$state-$linkers-$geometry${tag:+-$tag} from=() source
-  for source in "$RUNS/$state-passive-$geometry" ${tag:+"$RUNS/$state-active-$geometry"}; do
-    if [ "$linkers" = active ] && ls "$source"/*.h5 >/dev/null 2>&1; then
+  local name=$state-$linkers-$geometry${tag:+-$tag} from=() source word box=""
+  for word in ${tag//-/ }; do if [[ $word =~ ^L[0-9]+$ ]]; then box+=${box:+-}$word; fi; done
+  local base=$geometry${box:+-$box}
+  for source in "$RUNS/$state-passive-$base" ${tag:+"$RUNS/$state-active-$base"}; do
+    [ "$source" != "$RUNS/$name" ] || continue
+    if { [ "$linkers" = active ] || [ "$tag" != "$box" ]; } && ls "$source"/*.h5 >/dev/null 2>&1; then
       from=(-pretreated_from "$source/run.h5")
       break
     fi

@@ -1,7 +1,7 @@
 """The summary -> laws -> report -> figures pipeline (issue 22) on synthetic run files with known
-answers (run by ctest): the laws are recovered exactly with exact intervals when the pairs are
-kept together, the numbers are the same after the run files are gone, and a summary of other
-options is refused."""
+answers (run by ctest): the laws, the sensitivity study's paired differences and the finite-size
+study's trends are recovered exactly with exact intervals when the pairs are kept together, the
+numbers are the same after the run files are gone, and a summary of other options is refused."""
 import json
 import os
 import shutil
@@ -16,7 +16,9 @@ import numpy as np
 here = os.path.dirname(os.path.abspath(__file__))
 top = os.path.join(here, "..", "..")
 sys.path.insert(0, os.path.join(top, "analysis"))
+import finite_size  # noqa: E402
 import laws  # noqa: E402
+import sensitivity  # noqa: E402
 from ensemble import Condition  # noqa: E402
 from realisation_summary import OptionsMismatch, SummaryStore, summarise  # noqa: E402
 
@@ -34,23 +36,28 @@ def network_modulus(i):
     return 0.05 + 0.04 * i
 
 
-def write_run(path, i, g, sigma, chi, options=""):
+def write_run(path, i, g, sigma, chi, options="", box=BOX, reason=None):
     """A complete run file whose G(gamma) is g at every strain (E_FB = V g gamma^2 / 2: the
-    gradient rule is exact for a quadratic inside, and at the ends up to gamma_1 / gamma_n)."""
+    gradient rule is exact for a quadratic inside, and at the ends up to gamma_1 / gamma_n), in a
+    box of side `box` (H = box - 2, V_norm = H^3, as the program has it); reason: the stages' TAO
+    reasons (default: every stage converged)."""
     os.makedirs(os.path.dirname(path), exist_ok=True)
+    height = box - 2.0
+    v_norm = height**3
     with h5py.File(path, "w") as f:
         f.attrs.update({"complete": 1, "realization": i, "seed": 100 + i,
-                        "options": f"-box_side 32 -network_ks 10.0 -shear_gamma_max 0.015 -output {path} -realizations {M} {options}"})
+                        "options": f"-box_side {box:g} -network_ks 10.0 -shear_gamma_max 0.015 -output {path} -realizations {M} {options}"})
         net = f.create_group("network")
-        net.attrs.update({"N_n": len(LATTICE), "L": BOX, "H": 30.0, "V_norm": V_NORM})
+        net.attrs.update({"N_n": len(LATTICE), "L": box, "H": height, "V_norm": v_norm})
         net["positions"], net["bonds"], net["triplets"] = LATTICE, np.array([[0, 1], [2, 0], [3, 4]]), np.array([[2, 0, 1]])
         net["fixed"] = np.zeros(len(LATTICE), dtype=np.int64)
         net["cavities"] = np.array([[0.0, 0.0, 0.0, 1.0]])
         steps = f.create_group("steps")
-        steps["gamma"], steps["E_FB"] = GAMMA, 0.5 * V_NORM * g * GAMMA**2
+        steps["gamma"], steps["E_FB"] = GAMMA, 0.5 * v_norm * g * GAMMA**2
         steps["sigma"] = np.full(len(GAMMA), -sigma)
         steps["chi_L"] = np.array([0.0, chi / 2, chi, chi])
         steps["wall_seconds"] = np.full(len(GAMMA), 9.0)
+        steps["reason"] = np.full(len(GAMMA), 4) if reason is None else np.asarray(reason)
         f["snapshots/steps"] = np.array([0, 3])
         f["snapshots/step_0000/positions"] = BENT
         f["snapshots/step_0003/positions"] = BENT + [0.0, 0.01, 0.0]
@@ -78,6 +85,54 @@ def write_ensemble(runs):
                 write_run(f"{runs}/{state}-active-{n}xR3/run-r{i:04d}.h5", i, g_pass + C_PRE * sigma**ALPHA, sigma, 0.0)
 
 
+# The sensitivity study (fluid-like 1 x R4.77 at l_aim = 0.02, write_ensemble's "aim0.02" level):
+# the paper's cadence shifts G by CADENCE_SHIFT and sigma by -SIGMA_SHIFT in every realisation, and
+# two of its realisations end a stage by the iteration cap; the literal FIRE 2.0 moves G by
+# +-FIRE_JITTER alternately (mean zero), its passive control not at all.
+CADENCE_SHIFT, SIGMA_SHIFT, FIRE_JITTER, CAPPED = 0.01, 1e-4, 1e-3, (0, 1)
+# The finite-size study: R = 6 with |sigma|/phi^(2/3) and G - G_pass AMPLIFIED times the largest
+# small-R value at L = 32; at L = 48 the solid-like values, rescaled to L = 32, are half of that,
+# the fluid-like ones the same (what a dilute inclusion gives).
+AMPLIFIED, BIG = 5.0, 48.0
+
+
+def phi(radius, box):
+    return 4 / 3 * np.pi * radius**3 / box**3
+
+
+def small_r_largest():
+    """The largest small-R |sigma|/phi^(2/3) and G - G_pass (mean over realisations) of write_ensemble."""
+    s_mean = np.mean([1e-3 * (1 + 0.3 * i) for i in range(M)])
+    sigma = max(s_mean / phi(3, BOX) ** (2 / 3), 2e-3 / phi(4.77, BOX) ** (2 / 3))
+    gain = max(np.mean([C_PRE * (1e-3 * (1 + 0.3 * i)) ** ALPHA for i in range(M)]), C_PRE * 2e-3**ALPHA)
+    return sigma, gain
+
+
+def write_studies(runs):
+    for i in range(M):
+        g_pass, sigma, chi = network_modulus(i), 4e-3, 0.10
+        ours = g_pass + C_PRE * sigma**ALPHA * np.exp(-LAMBDA_F * chi)
+        reason = [4, -2, 4, 4] if i in CAPPED else None
+        write_run(f"{runs}/{sensitivity.OURS}-reconnect1000/run-r{i:04d}.h5", i, ours + CADENCE_SHIFT, sigma + SIGMA_SHIFT, chi,
+                  "-fire_reconnect_interval 1000", reason=reason)
+        write_run(f"{runs}/{sensitivity.PASSIVE}-fire2/run-r{i:04d}.h5", i, g_pass, 3e-5, 0.0, "-relax_fire_local_power false")
+        write_run(f"{runs}/{sensitivity.OURS}-fire2/run-r{i:04d}.h5", i, ours + FIRE_JITTER * (-1) ** i, sigma, chi,
+                  "-relax_fire_local_power false")
+    x_sigma, x_gain = small_r_largest()
+    for box, tag in ((BOX, ""), (BIG, "-L48")):
+        v_ratio = (box - 2) ** 3 / (BOX - 2) ** 3
+        for state in ("solid", "fluid"):
+            fall = 0.5 if (state == "solid" and tag) else 1.0  # the rescaled value against L = 32
+            sigma = fall * AMPLIFIED * x_sigma / v_ratio * (box / BOX) ** 2 * phi(6, box) ** (2 / 3)
+            gain = fall * AMPLIFIED * x_gain / v_ratio
+            for i in range(M):
+                g_pass = network_modulus(i)
+                write_run(f"{runs}/{state}-passive-1xR6{tag}/run-r{i:04d}.h5", i, g_pass, 1e-5, 0.0, box=box)
+                write_run(f"{runs}/{state}-active-1xR6{tag}/run-r{i:04d}.h5", i, g_pass + gain, sigma, 0.0, box=box)
+        for i in range(M):
+            write_run(f"{runs}/voided-1xR6{tag}/run-r{i:04d}.h5", i, 0.9 * network_modulus(i), 0.0, 0.0, box=box)
+
+
 def by_law(rows):
     return {r["law"]: r for r in rows}
 
@@ -88,6 +143,7 @@ class Pipeline(unittest.TestCase):
         cls.dir = tempfile.mkdtemp()
         cls.runs, cls.out = os.path.join(cls.dir, "runs"), os.path.join(cls.dir, "figures")
         write_ensemble(cls.runs)
+        write_studies(cls.runs)
         cls.store = SummaryStore(os.path.join(cls.out, "realisations"))
         names = sorted(os.listdir(cls.runs))
         cls.conditions = {n: Condition.load(n, cls.store, cls.runs) for n in names}
@@ -141,6 +197,48 @@ class Pipeline(unittest.TestCase):
         self.assertIn("too small", row["verdict"])
         self.assertTrue(row["verdict"].startswith("not resolved"))
 
+    def test_sensitivity_paired_differences(self):
+        rows = {(r["variant"].split(" (")[0], r["selection"]): r for r in sensitivity.evaluate(self.conditions)}
+        every, ended = sensitivity.SELECTIONS
+        cadence = rows["paper's cadence", every]
+        self.assertEqual(cadence["M"], M)
+        for q, shift in (("G", CADENCE_SHIFT), ("sigma0", -SIGMA_SHIFT), ("gain", CADENCE_SHIFT)):
+            d = cadence["difference"][q]
+            for v in [d["estimate"]] + d["ci"]:  # every resample keeps the pairs: the shift itself
+                self.assertAlmostEqual(v, shift, places=12)
+        self.assertTrue(cadence["verdict"].startswith("changes the fluid-like phenomenology (G − G_pass and σ(0) moved)"), cadence["verdict"])
+        solid_gain = C_PRE * 4e-3**ALPHA
+        self.assertAlmostEqual(cadence["fluid_over_solid"]["estimate"], np.exp(-LAMBDA_F * 0.1) + CADENCE_SHIFT / solid_gain, places=9)
+        self.assertEqual(rows["paper's cadence", ended]["M"], M - len(CAPPED))  # the capped realisations are left out
+        self.assertAlmostEqual(rows["paper's cadence", ended]["difference"]["gain"]["estimate"], CADENCE_SHIFT, places=12)
+        fire = rows["literal FIRE 2.0", every]
+        self.assertAlmostEqual(fire["difference"]["gain"]["estimate"], 0.0, places=12)
+        lo, hi = fire["difference"]["gain"]["ci"]
+        self.assertTrue(lo < 0 < hi)
+        self.assertTrue(fire["verdict"].startswith("does not resolvably change"), fire["verdict"])
+        self.assertTrue(rows["ours", every]["verdict"].startswith("the reference; its G − G_pass is 0.135 [0.135, 0.135] of the solid-like one (below 1)"))
+
+    def test_finite_size_trends(self):
+        study = finite_size.evaluate(self.conditions)
+        x_sigma, x_gain = small_r_largest()
+        for state, fall in (("solid", 0.5), ("fluid", 1.0)):
+            ref, big = study[state]["rows"]
+            self.assertEqual((ref["box"], big["box"], big["height"], big["v_norm"]), (BOX, BIG, BIG - 2, (BIG - 2) ** 3))
+            self.assertAlmostEqual(ref["values"]["sigma"]["literal"] / (AMPLIFIED * x_sigma), 1.0, places=9)
+            self.assertAlmostEqual(ref["values"]["gain"]["rescaled"] / (AMPLIFIED * x_gain), 1.0, places=9)
+            for q in finite_size.QUANTITIES:
+                self.assertAlmostEqual(big["values"][q]["rescaled"] / ref["values"][q]["rescaled"], fall, places=9)
+                t = big["trend"][q]
+                for v in [t["ratio"]] + t["ci"]:
+                    self.assertAlmostEqual(v, fall, places=9)
+                expected = "falls back towards them" if fall < 1 else "does not resolvably move towards them"
+                self.assertTrue(t["verdict"].endswith(expected), t["verdict"])
+            self.assertAlmostEqual(study[state]["small_r"]["sigma"][1], x_sigma, places=9)
+        # the literal |sigma|/phi^(2/3) falls with the box alone: L^2 / V_norm
+        fluid = study["fluid"]["rows"]
+        self.assertAlmostEqual(fluid[1]["values"]["sigma"]["literal"] / fluid[0]["values"]["sigma"]["literal"],
+                               (BIG / BOX) ** 2 * ((BOX - 2) / (BIG - 2)) ** 3, places=9)
+
     def test_summary_of_other_options_is_refused(self):
         path = os.path.join(self.dir, "other", "solid-active-1xR3", "run-r0000.h5")
         write_run(path, 0, 0.1, 1e-3, 0.0, options="-network_p 0.80")
@@ -150,8 +248,11 @@ class Pipeline(unittest.TestCase):
     def test_the_report_and_figures_are_the_same_without_the_run_files(self):
         def redraw(runs):
             out = {}
-            for job in ("fig3-single-spheroid", "fig5-multiple"):
-                names = [n for n in self.conditions if ("R4.77" in n) == (job.startswith("fig3"))]
+            jobs = {"fig3-single-spheroid": lambda n: "R4.77" in n and not n.endswith(("-reconnect1000", "-fire2")),
+                    "fig5-multiple": lambda n: "xR3" in n, "sensitivity-fluid-protocol": lambda n: n in sensitivity.CONDITIONS,
+                    "finite-size-R6": lambda n: "xR6" in n}
+            for job, wanted in jobs.items():
+                names = [n for n in self.conditions if wanted(n)]
                 cmd = [sys.executable, os.path.join(top, "analysis", "figures.py"), job, "--store", self.store.root,
                        "--out", self.out, "--conditions", *names] + (["--runs", runs] if runs else [])
                 subprocess.run(cmd, check=True, capture_output=True)
@@ -171,6 +272,9 @@ class Pipeline(unittest.TestCase):
             os.rename(moved, self.runs)
         self.assertEqual(with_runs, without)
         self.assertIn("| α, prestress (Fig. 3) | 1.4 [1.4, 1.4] |", without[1])
+        self.assertIn(f"| solid | 48 | 46 | 97336 | {M} |", without[1])
+        self.assertIn("- paper's cadence (reconnections every 1000 FIRE iterations), every realisation: changes", without[1])
+        self.assertEqual(len(without[0]["finite-size-R6"]["study"]["solid"]["rows"]), 2)
         self.assertEqual(without[0]["fig5-multiple"]["scan"]["solid"]["N_s"], [1, 2, 4, 8])
 
 

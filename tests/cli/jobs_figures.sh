@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Every figure and table job in quick mode (through the reproduction-report job, two ranks):
-# each writes its PNG, PDF and JSON summary and the report gets its tables. Then: a removed
+# Every figure and table job and issue 22's two studies in quick mode (through the
+# reproduction-report job, two ranks): each writes its PNG, PDF and JSON summary and the report
+# gets its tables; the studies' variants share the pretreatment they should. Then: a removed
 # realisation is redone and nothing else is (resume), and a job run on one rank gives the
 # files and numbers it gave on two.
 . "$(dirname "$0")/common.sh"
@@ -10,12 +11,26 @@ jobs=$(cd "$top/jobs" && ls table1-*.sh fig*.sh | sed 's/\.sh$//')
 [ "$(echo "$jobs" | wc -l)" = 20 ] || fail "expected 20 figure and table jobs, found: $jobs"
 
 bash "$top/jobs/reproduction-report.sh" --quick -n 2 --runs "$WORK/q" >"$WORK/all.log" 2>&1 || { fail "quick reproduction report"; grep -i "fail\|error\|incomplete" "$WORK/all.log" | head; }
-for job in $jobs; do
+studies="sensitivity-fluid-protocol finite-size-R6"
+for job in $jobs $studies; do
   for ext in png pdf json; do [ -s "$WORK/q/figures/$job.$ext" ] || fail "$job did not write $job.$ext"; done
 done
 [ -s "$WORK/q/figures/fig1-deformation-step_0000.xdmf" ] || fail "fig1 wrote no ParaView snapshot"
 grep -q "^| prestress scan, solid, passive | -\?[0-9]" "$WORK/q/reproduction.md" || { fail "report lacks a measured Table I row"; head -20 "$WORK/q/reproduction.md"; }
-echo "ok: $(echo "$jobs" | wc -l) jobs drew their figures in quick mode"
+# The studies' rows are measured: both variants' paired differences from ours (no interval at
+# M = 2), R = 6 in the quick box (28) and in the quick stand-in of L = 48 (32).
+for row in "| paper's cadence (reconnections every 1000 FIRE iterations) | every realisation | 2 (2) |" \
+           "| literal FIRE 2.0 (global power test) | every realisation | 2 (2) |" "| solid | 28 | 26 | 17576 | 2 |" "| fluid | 32 | 30 | 27000 | 2 |"; do
+  grep -F "$row" "$WORK/q/reproduction.md" | grep -q "(no interval)" \
+    || { fail "report lacks a measured row '$row'"; sed -n '/## Sensitivity/,/## Every condition/p' "$WORK/q/reproduction.md"; }
+done
+# The pretreatment is shared where it is the same run: the literal-FIRE passive control starts
+# from ours, the larger box's active run from that box's passive one, which pretreats itself.
+pretreated() { /usr/bin/python3 -c "import h5py, sys; o = h5py.File(sys.argv[1], 'r').attrs['options']; print(o.decode().split('-pretreated_from ')[1].split()[0] if b'-pretreated_from' in o else '-')" "$1"; }
+[ "$(pretreated "$WORK/q/fluid-passive-1xR4.77-fire2/run-r0000.h5")" = "$WORK/q/fluid-passive-1xR4.77/run.h5" ] || fail "the literal-FIRE passive control did not start from our passive pretreatment"
+[ "$(pretreated "$WORK/q/solid-active-1xR6-L32/run-r0000.h5")" = "$WORK/q/solid-passive-1xR6-L32/run.h5" ] || fail "the L32 active run did not start from its own box's passive control"
+[ "$(pretreated "$WORK/q/solid-passive-1xR6-L32/run-r0000.h5")" = - ] || fail "the L32 passive control did not pretreat itself"
+echo "ok: $(echo "$jobs $studies" | wc -w) jobs drew their figures in quick mode"
 
 # Resume: remove one finished realisation; the rerun redoes it (bit-identically) and nothing else.
 cond=$WORK/q/voided-8xR3

@@ -51,6 +51,19 @@ done
   -options_file options/linkers-passive.opts -options_file options/spheroid-from-bulk.opts -spheroid_bulk_relax_time 1 -pretreat_time 0 \
   -shear_gamma_max 0 -progress 0 -output "$WORK/bulk.h5" >"$WORK/bulk.log" 2>&1 || { fail "spheroid-from-bulk rejected:"; tail -3 "$WORK/bulk.log"; }
 check_complete "$WORK/bulk.h5"
+# The box files of the finite-size study with its R = 6 voided control (gamma = 0): the box has
+# the file's side, H = L - 2 and V_norm = H^3, and the cavity sits at the centre.
+for box in options/box-L*.opts; do
+  name=$(basename "$box" .opts)
+  "$RUN" -options_file options/intact.opts -options_file options/cavities-1xR6.opts -options_file "$box" -shear_gamma_max 0 -progress 0 \
+    -output "$WORK/$name.h5" >"$WORK/$name.log" 2>&1 || { fail "$name rejected:"; tail -3 "$WORK/$name.log"; continue; }
+  /usr/bin/python3 - "$WORK/$name.h5" "${name#box-L}" <<'PY' || fail "$name: not a complete L = ${name#box-L} scene with H = L - 2, V_norm = H^3"
+import sys, h5py, numpy as np
+f = h5py.File(sys.argv[1]); a = f["network"].attrs; side = float(sys.argv[2])
+assert f.attrs["complete"] == 1 and a["L"] == side and a["H"] == side - 2 and a["V_norm"] == (side - 2) ** 3, (a["L"], a["H"], a["V_norm"])
+assert np.array_equal(f["network/cavities"][()].ravel(), [0, 0, 0, 6])
+PY
+done
 for reading in options/network-*.opts; do
   name=$(basename "$reading" .opts)
   "$RUN" -options_file options/intact.opts -options_file "$reading" -shear_gamma_max 0 -progress 0 -output "$WORK/$name.h5" \

@@ -1,0 +1,147 @@
+"""Issue 22's finite-size study (jobs/finite-size-R6.sh): one R = 6 spheroid in the paper's box
+(the untagged conditions of Fig. 4) and in larger ones (tag L<n>), solid- and fluid-like.
+
+Per box: |sigma|/phi^(2/3) (phi = 4 pi N_s R^3 / (3 L^3)) and G - G_pass, paired per realisation
+with the passive control of the same network, with bootstrap 95 % intervals (laws.Paired). Both are
+also given rescaled to the reference box (the untagged one, L_ref and V_norm,ref from its
+summaries): sigma and G are normalised by V_norm = H^3, so for an inclusion that does not feel
+its periodic images (the fiber virial sum T l and the excess shear energy independent of the box)
+|sigma|/phi^(2/3) falls as L^2 / V_norm and G - G_pass as 1 / V_norm with the box alone;
+
+    rescaled |sigma|/phi^(2/3) = |sigma|/phi^(2/3) (V_norm / V_norm,ref) (L_ref / L)^2
+    rescaled G - G_pass        = (G - G_pass) (V_norm / V_norm,ref)
+
+stay constant for such an inclusion, and only the interaction with the images changes them. The
+boxes have different networks, so a box is compared with the reference by the ratio of the two
+ensembles' means, each resampled on its own (laws.independent_ratio). The small-R values are
+Fig. 4's R = 3, 3.78 and 4.77 conditions, rescaled to the reference box the same way.
+"""
+import re
+
+import fits
+import laws
+
+GEOMETRY = "1xR6"
+SMALL = [g for g in laws.RADII if g != GEOMETRY]
+STATES = ("solid", "fluid")
+TARGET_M = 8  # issue 22: M >= 8 per condition
+QUANTITIES = {"sigma": "|σ|/φ^(2/3)", "gain": "G − G_pass"}
+
+
+def names(state, geometry=GEOMETRY, tag=""):
+    suffix = f"-{tag}" if tag else ""
+    return f"{state}-active-{geometry}{suffix}", f"{state}-passive-{geometry}{suffix}"
+
+
+def box_tags(conditions):
+    """The larger boxes' tags present among the conditions ('L48', ...), by box side."""
+    tags = {m.group(1) for n in conditions for m in [re.fullmatch(rf"(?:voided|solid-\w+|fluid-\w+)-{re.escape(GEOMETRY)}-(L\d+)", n)] if m}
+    return sorted(tags, key=lambda t: int(t[1:]))
+
+
+def is_study_condition(name):
+    """Whether a condition belongs to the larger boxes of this study (its target M is TARGET_M)."""
+    return re.fullmatch(rf"(?:voided|solid-\w+|fluid-\w+)-{re.escape(GEOMETRY)}-L\d+", name) is not None
+
+
+class Box:
+    """One state's R = 6 (or small-R) active and passive conditions in one box, paired."""
+
+    def __init__(self, conditions, state, geometry=GEOMETRY, tag=""):
+        self.active, self.passive = names(state, geometry, tag)
+        self.paired = laws.Paired(conditions, [self.active, self.passive])
+        self.ok = not self.paired.missing and self.paired.m >= 2
+        if self.ok:
+            first = conditions[self.active].first
+            self.box, self.v_norm, self.height = first.box, first.v_norm, first.height
+            self.phi = conditions[self.active].volume_fraction()
+
+    def scale(self, ref):
+        """{quantity: factor} to the reference box (1 for the reference itself)."""
+        v = self.v_norm / ref.v_norm
+        return {"sigma": v * (ref.box / self.box) ** 2, "gain": v}
+
+    def statistic(self, quantity, factor=1.0):
+        if quantity == "sigma":
+            return lambda mean: factor * mean(self.active, "sigma") / self.phi ** (2 / 3)
+        return lambda mean: factor * (mean(self.active, "G") - mean(self.passive, "G"))
+
+    def measure(self, ref):
+        """Literal and rescaled values with their 95 % intervals."""
+        out = {}
+        for q in QUANTITIES:
+            estimate, ci, _ = self.paired.bootstrap(self.statistic(q))
+            f = self.scale(ref)[q]
+            out[q] = {"literal": float(estimate[0]), "literal_ci": [float(ci[0][0]), float(ci[1][0])],
+                      "rescaled": f * float(estimate[0]), "rescaled_ci": [f * float(ci[0][0]), f * float(ci[1][0])]}
+        return out
+
+
+def small_r(conditions, state, ref):
+    """{quantity: (lowest, highest)} of the rescaled small-R means, and the radii they come from."""
+    boxes = [b for b in (Box(conditions, state, g) for g in SMALL) if b.ok]
+    if not boxes:
+        return None
+    values = {q: [b.scale(ref)[q] * b.paired.evaluate(b.statistic(q))[0] for b in boxes] for q in QUANTITIES}
+    return {"radii": [b.active.split("xR")[1] for b in boxes], "M": min(b.paired.m for b in boxes),
+            **{q: [float(min(v)), float(max(v))] for q, v in values.items()}}
+
+
+def trend(box, ref, quantity, reference):
+    """The ratio of the box's rescaled mean to the reference box's, and the sentence saying whether
+    it falls back towards the small-R values."""
+    ratio, ci, _ = laws.independent_ratio((box.paired, box.statistic(quantity, box.scale(ref)[quantity])),
+                                          (ref.paired, ref.statistic(quantity)))
+    out = {"ratio": ratio, "ci": ci}
+    m = min(box.paired.m, ref.paired.m)
+    head = f"{QUANTITIES[quantity]} (rescaled) at L = {box.box:g} is {ratio:.3g}"
+    if m < laws.MIN_M:
+        out["verdict"] = f"{head} of its L = {ref.box:g} value (no interval); not read: **M = {m} is too small** (issue: M ≥ {TARGET_M})"
+        return out
+    head += f" [{ci[0]:.3g}, {ci[1]:.3g}] of its L = {ref.box:g} value"
+    falls, rises = ci[1] < 1, ci[0] > 1
+    if reference is None:
+        word = "falls" if falls else "rises" if rises else "does not resolvably change"
+        out["verdict"] = f"{head}: it {word} (no small-R values of Fig. 4 are summarised to compare with)"
+        return out
+    base = ref.paired.evaluate(ref.statistic(quantity))[0]
+    lo, hi = (v / base for v in reference[quantity])
+    where = f"the small-R values (R = {', '.join(reference['radii'])}) being {lo:.3g}–{hi:.3g} of it"
+    if lo <= 1 <= hi:
+        word = "R = 6 is already within the small-R values at the reference box"
+    else:
+        towards = falls if hi < 1 else rises
+        away = rises if hi < 1 else falls
+        word = "falls back towards them" if towards else "moves away from them" if away else "does not resolvably move towards them"
+        if towards and (ci[0] <= hi and lo <= ci[1]):
+            word += " and reaches their range"
+    out["verdict"] = f"{head}, {where}: {word}"
+    return out
+
+
+def evaluate(conditions):
+    """Per state: the reference box and each larger one (values, M, box, H, V_norm, phi), the
+    trends against the reference and the small-R values; None where a box is not summarised."""
+    tags = box_tags(conditions)
+    out = {}
+    for state in STATES:
+        ref = Box(conditions, state)
+        rows = []
+        reference = small_r(conditions, state, ref) if ref.ok else None
+        for tag in [""] + tags:
+            box = ref if not tag else Box(conditions, state, tag=tag)
+            row = {"tag": tag or "reference", "active": box.active, "passive": box.passive, "M": box.paired.m}
+            voided = f"voided-{GEOMETRY}" + (f"-{tag}" if tag else "")
+            if voided in conditions and len(conditions[voided]):
+                row["G_void"] = [float(v) for v in fits.mean_se(conditions[voided].at("G", laws.GAMMA_M))]
+            if not box.ok or not ref.ok:
+                missing = box.paired.missing or ref.paired.missing
+                row["status"] = f"not measured: no summary of {', '.join(missing)}" if missing else "not measured (fewer than two paired realisations)"
+                rows.append(row)
+                continue
+            row.update(status="measured", box=box.box, height=box.height, v_norm=box.v_norm, phi=box.phi, values=box.measure(ref))
+            if tag:
+                row["trend"] = {q: trend(box, ref, q, reference) for q in QUANTITIES}
+            rows.append(row)
+        out[state] = {"rows": rows, "small_r": reference}
+    return out
