@@ -41,6 +41,7 @@ PAPER = {  # Wang, Schwarz & Zhang, Table I and Methods
 }
 PAPER_Z, PAPER_P, PAPER_INTACT_G = 3.6, 0.91, 0.05
 BOOTSTRAP = 4000
+BOOTSTRAP_SEED = 20261221
 
 
 def value_at(gamma, values, target):
@@ -93,10 +94,11 @@ def summarise(runs, summary):
     return summary
 
 
-def bootstrap_ratio(num, den, rng):
-    """Ratio of means and its bootstrap 95 % interval, realisations resampled in pairs."""
+def bootstrap_ratio(num, den):
+    """Ratio of means and its bootstrap 95 % interval, realisations resampled in pairs (each ratio
+    with its own generator, so that a row's interval does not depend on the rows before it)."""
     num, den = np.asarray(num), np.asarray(den)
-    picks = rng.integers(0, len(num), size=(BOOTSTRAP, len(num)))
+    picks = np.random.default_rng(BOOTSTRAP_SEED).integers(0, len(num), size=(BOOTSTRAP, len(num)))
     ratios = num[picks].mean(axis=1) / den[picks].mean(axis=1)
     return num.mean() / den.mean(), np.percentile(ratios, [2.5, 97.5])
 
@@ -133,7 +135,7 @@ def intact_table(summary):
     return out
 
 
-def composite_table(summary, geometry, rng):
+def composite_table(summary, geometry):
     out = ["| reading | state | M | σ_pass(0) | σ_act(0) | σ_act/σ_pass [95 % CI] | σ_pass, σ_act / paper's | G_void(0.01) | "
            "G_pass(0.01) | G_act(0.01) | G_pass − G_void | G_act − G_pass |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for state in ("solid", "fluid"):
@@ -143,7 +145,7 @@ def composite_table(summary, geometry, rng):
             if not idx:
                 continue
             get = lambda c, k: [runs[c][i][k] for i in idx]
-            ratio = bootstrap_ratio(get("active", "sigma0"), get("passive", "sigma0"), rng)
+            ratio = bootstrap_ratio(get("active", "sigma0"), get("passive", "sigma0"))
             diff = lambda a, b: [x - y for x, y in zip(get(a, "G01"), get(b, "G01"))]
             paper = PAPER.get((geometry, state), {})
             factors = " , ".join(f"{np.mean(get(c, 'sigma0')) / paper[c]:.2g}" for c in ("passive", "active") if c in paper)
@@ -186,7 +188,7 @@ def paired_sigma(summary, reading, base, other):
     return [a[i]["sigma0"] for i in idx], [b[i]["sigma0"] for i in idx]
 
 
-def ratio_table(summary, rng, header, base, other, paper=None, scale=1.0):
+def ratio_table(summary, header, base, other, paper=None, scale=1.0):
     """One row per state and reading: sigma(0) of `base` and `other` (keys formatted with the
     state), paired, and scale x their ratio other / base with its bootstrap interval."""
     out = [header, "|" + "---|" * (header.count("|") - 1)]
@@ -195,20 +197,20 @@ def ratio_table(summary, rng, header, base, other, paper=None, scale=1.0):
             a, b = paired_sigma(summary, reading, base.format(state=state), other.format(state=state))
             if not a:
                 continue
-            r, ci = bootstrap_ratio(b, a, rng)
+            r, ci = bootstrap_ratio(b, a)
             row = f"| {label} | {state} | {len(a)} | {fmt(a)} | {fmt(b)} | {fmt_ratio(scale * r, scale * ci)} |"
             out.append(row + (f" {paper(state):.2f} |" if paper else ""))
     return out
 
 
-def additivity_table(summary, rng):
-    return ratio_table(summary, rng, "| reading | state | M | σ_act(0) 1 × R3 | σ_act(0) 8 × R3 | E_σ(8) [95 % CI] | paper E_σ(8) |",
+def additivity_table(summary):
+    return ratio_table(summary, "| reading | state | M | σ_act(0) 1 × R3 | σ_act(0) 8 × R3 | E_σ(8) [95 % CI] | paper E_σ(8) |",
                        "1xR3-{state}/active", "8xR3-{state}/active", scale=1 / 8,
                        paper=lambda state: PAPER[("8xR3", state)]["active"] / (8 * PAPER[("1xR3", state)]["active"]))
 
 
-def criterion_table(summary, geometry, rng):
-    return ratio_table(summary, rng, "| reading | state | M | σ_act(0), paper's criterion | σ_act(0), tight criterion | tight / paper [95 % CI] |",
+def criterion_table(summary, geometry):
+    return ratio_table(summary, "| reading | state | M | σ_act(0), paper's criterion | σ_act(0), tight criterion | tight / paper [95 % CI] |",
                        f"{geometry}-{{state}}/active", f"tight-{geometry}-{{state}}/active")
 
 
@@ -271,21 +273,20 @@ def scorecard(summary):
 
 
 def report(summary):
-    rng = np.random.default_rng(20261221)
     sections = [
         ("Which of the paper's numbers each reading reproduces (p and z as stated; the others within a factor 1.5, "
          "shown as ours / paper's)", scorecard(summary)),
         ("Intact network, L = 32 (G(0.01) by the paper's centred rule; N₊ the unbroken (0, 1, 1) plate-to-plate lines)",
          intact_table(summary)),
         ("1 × R4.77, paired realisations (the voided, passive and active runs of one index share the network); "
-         "σ at γ = 0, G at γ = 0.01", composite_table(summary, "1xR4.77", rng)),
+         "σ at γ = 0, G at γ = 0.01", composite_table(summary, "1xR4.77")),
         ("Prestress budget of the γ = 0 state, 1 × R4.77 (analysis/prestress_budget.py; the parts add up to σ; D_L the trace of "
          "the linkers' force dipole on the fiber nodes, so σ V_norm / D_L = −1 for a network without walls or periodic bonds)",
          budget_table(summary, "1xR4.77")),
         ("Additivity: eight R = 3 spheroids against one (E_σ(8) = σ(8) / (8 σ(1)), paired by realisation)",
-         additivity_table(summary, rng)),
+         additivity_table(summary)),
         ("The γ = 0 stage criterion: the paper's against a tight one, 1 × R4.77 active (paired by realisation)",
-         criterion_table(summary, "1xR4.77", rng)),
+         criterion_table(summary, "1xR4.77")),
         ("Loop cut: the order against the cavity, voided 1 × R4.77 (paired by realisation; jobs/loop-cut-order.sh)",
          order_table(summary)),
     ]
@@ -363,7 +364,7 @@ def main():
         print(text)
     for doc in args.insert:
         insert_tables(doc, {"scorecard": scorecard(summary), "intact": intact_table(summary),
-                            "composite": composite_table(summary, "1xR4.77", np.random.default_rng(20261221))})
+                            "composite": composite_table(summary, "1xR4.77")})
 
 
 if __name__ == "__main__":

@@ -8,8 +8,6 @@ import sys
 import tempfile
 import unittest
 
-import numpy as np
-
 here = os.path.dirname(__file__)
 sys.path.insert(0, os.path.join(here, "..", "..", "analysis"))
 import network_readings as nr  # noqa: E402
@@ -36,18 +34,26 @@ def summary():
 
 class Report(unittest.TestCase):
     def test_bootstrap_ratio_of_exactly_proportional_pairs_is_exact(self):
-        r, ci = nr.bootstrap_ratio([-1e-3, -2e-3, -3e-3], [-1e-5, -2e-5, -3e-5], np.random.default_rng(1))
+        r, ci = nr.bootstrap_ratio([-1e-3, -2e-3, -3e-3], [-1e-5, -2e-5, -3e-5])
         self.assertAlmostEqual(r, 100.0)
         self.assertAlmostEqual(ci[0], 100.0)
         self.assertAlmostEqual(ci[1], 100.0)
 
     def test_bootstrap_interval_covers_the_spread_of_the_ratios(self):
-        r, ci = nr.bootstrap_ratio([2.0, 4.0, 6.0, 8.0], [1.0, 1.0, 1.0, 1.0], np.random.default_rng(2))
+        r, ci = nr.bootstrap_ratio([2.0, 4.0, 6.0, 8.0], [1.0, 1.0, 1.0, 1.0])
         self.assertAlmostEqual(r, 5.0)
         self.assertTrue(2.0 <= ci[0] < 5.0 < ci[1] <= 8.0)
 
+    def test_an_interval_does_not_depend_on_the_rows_before_it(self):
+        spread = summary()
+        spread["loop_cut"]["1xR4.77-solid/active"]["1"]["sigma0"] *= 1.5  # a ratio with a non-trivial interval
+        alone = nr.composite_table(spread, "1xR4.77")
+        with_literal = nr.composite_table({"literal": spread["loop_cut"], **spread}, "1xR4.77")
+        row = next(r for r in alone if r.startswith("| loop cut"))
+        self.assertIn(row, with_literal)
+
     def test_composite_row_is_paired_and_differences_are_per_realisation(self):
-        table = nr.composite_table(summary(), "1xR4.77", np.random.default_rng(0))
+        table = nr.composite_table(summary(), "1xR4.77")
         row = next(r for r in table if r.startswith("| loop cut"))
         cells = [c.strip() for c in row.strip("|").split("|")]
         self.assertEqual(cells[2], "3")                       # the unpaired fourth active run is left out
@@ -67,7 +73,7 @@ class Report(unittest.TestCase):
     def test_additivity_is_the_ratio_of_paired_means_over_eight(self):
         s = {"loop_cut": {"1xR3-solid/active": {"0": {"sigma0": -1e-3}, "1": {"sigma0": -2e-3}, "2": {"sigma0": -9.0}},
                           "8xR3-solid/active": {"0": {"sigma0": -8e-3}, "1": {"sigma0": -12e-3}}}}
-        row = nr.additivity_table(s, np.random.default_rng(0))[2]
+        row = nr.additivity_table(s)[2]
         self.assertIn("| 2 |", row)          # realisation 2 has no 8 x R3 partner
         self.assertIn("| 0.833 [", row)      # -0.01 / (8 x -0.0015)
         self.assertTrue(row.endswith("| 0.88 |"), row)  # the paper's 7.14e-3 / (8 x 1.01e-3)
