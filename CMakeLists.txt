@@ -32,8 +32,8 @@ list(REMOVE_ITEM SPHEROFIBER_SOURCES ${CGAL_SOURCES})
 add_library(spherofiber_cgal OBJECT ${CGAL_SOURCES})
 add_library(spherofiber STATIC ${SPHEROFIBER_SOURCES})
 # The vectorised element kernels: without trapping math the minimum-image selects if-convert
-# (values are unchanged; see lib/energy/fiber_kernels.cpp).
-set_source_files_properties(${CMAKE_SOURCE_DIR}/lib/energy/fiber_kernels.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fopenmp-simd")
+# (values are unchanged; see lib/energy/fiber_kernels.cpp and fiber_pass.cpp).
+set_source_files_properties(${CMAKE_SOURCE_DIR}/lib/energy/fiber_kernels.cpp ${CMAKE_SOURCE_DIR}/lib/energy/fiber_pass.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fopenmp-simd")
 foreach(target spherofiber spherofiber_cgal)
   target_include_directories(${target} PUBLIC ${CMAKE_SOURCE_DIR}/lib ${METIS_INCLUDE_DIR}
                                               ${MPI_CXX_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})

@@ -56,14 +56,15 @@ PetscErrorCode time_kernels(const sf::SceneSpec &spec, PetscInt evaluations)
   double t0 = now();
   for (PetscInt i = 0; i < evaluations; ++i) PetscCall(energy.objective_gradient(x, &f, g));
   const double eval = (now() - t0) / evaluations;
-  // The two terms alone (node-indexed kernels, no PETSc vectors): what limits an evaluation.
+  // The fiber term alone and its two parts' own kernels (node-indexed, no PETSc vectors): what
+  // limits an evaluation, and what fusing the parts saves.
   std::vector<double> grad(energy.positions().size());
   auto time_term = [&](const sf::Term &term) {
     const double start = now();
     for (PetscInt i = 0; i < evaluations; ++i) term.energy_gradient(scene.network.box, energy.positions().data(), grad.data());
     return (now() - start) / evaluations;
   };
-  const double stretch = time_term(*scene.stretch), bend = time_term(*scene.bend);
+  const double fused = time_term(*scene.fiber), stretch = time_term(*scene.stretch), bend = time_term(*scene.bend);
 
   Mat H;
   t0 = now();
@@ -91,12 +92,12 @@ PetscErrorCode time_kernels(const sf::SceneSpec &spec, PetscInt evaluations)
 
   PetscCall(PetscPrintf(PETSC_COMM_SELF,
                         "ordering %-8s  nodes %d  bonds %d  triplets %zu  dofs %d\n"
-                        "  energy+gradient        %8.4f ms  (%.0f evaluations/s; stretch term %.4f ms, bend term %.4f ms)\n"
+                        "  energy+gradient        %8.4f ms  (%.0f evaluations/s; fiber term %.4f ms, its parts alone: stretch %.4f ms, bend %.4f ms)\n"
                         "  Hessian pattern+prealloc %6.2f ms, values re-assembled in place %6.2f ms, nnz %.0f\n"
                         "  ICC(0) factorisation   %8.2f ms\n",
                         sf::node_ordering_name(sf::parse_node_ordering(spec.network.ordering)), scene.network.num_nodes(),
                         scene.network.num_bonds(), scene.network.triplets.size(), energy.layout().num_dofs(), 1e3 * eval,
-                        1.0 / eval, 1e3 * stretch, 1e3 * bend, 1e3 * pattern, 1e3 * assembly, info.nz_used, 1e3 * icc));
+                        1.0 / eval, 1e3 * fused, 1e3 * stretch, 1e3 * bend, 1e3 * pattern, 1e3 * assembly, info.nz_used, 1e3 * icc));
   PetscCall(MatDestroy(&H));
   PetscCall(VecDestroy(&x));
   PetscCall(VecDestroy(&g));

@@ -142,7 +142,7 @@ std::set<std::string> term_names(const Energy &e)
 TEST(Composite, ScenesCarryOnlyWhatTheyNeed)
 {
   const FiberScene intact = build_fiber_scene(small_spec(false), 4);
-  EXPECT_EQ(term_names(*intact.energy), (std::set<std::string>{"FiberStretch", "FiberBend"}));
+  EXPECT_EQ(term_names(*intact.energy), (std::set<std::string>{"Fiber"}));
   EXPECT_EQ(intact.num_nodes(), intact.network.num_nodes()) << "no inclusion or vertex nodes";
   int free_used = 0;
   std::vector<std::uint8_t> used(intact.network.num_nodes(), 0);
@@ -153,7 +153,7 @@ TEST(Composite, ScenesCarryOnlyWhatTheyNeed)
 
   const SpheroidScene composite = build_spheroid_scene(small_spec(true), 4);
   EXPECT_EQ(term_names(composite.energy()),
-            (std::set<std::string>{"FiberStretch", "FiberBend", "VertexModel", "Linker"}));
+            (std::set<std::string>{"Fiber", "VertexModel", "Linker"}));
   EXPECT_EQ(composite.energy().positions().size(), 3u * (composite.vertex_offset() + composite.mesh.num_vertices));
   int free_fiber = 0;
   for (int node : composite.energy().layout().node_of_dof) free_fiber += node < composite.vertex_offset();

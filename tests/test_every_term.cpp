@@ -14,8 +14,7 @@
 #include <vector>
 
 #include "core/rng.hpp"
-#include "energy/bend_term.hpp"
-#include "energy/spring_term.hpp"
+#include "energy/fiber_term.hpp"
 #include "interface/polygon_linker_term.hpp"
 #include "network/fcc_builder.hpp"
 #include "term_checks.hpp"
@@ -42,15 +41,17 @@ void perturb(std::vector<double> &x, double amplitude, std::uint64_t seed)
 }
 
 // The L = 8 network (sites at -3 ... 3: its x and y bonds wrap around the periodic box).
-Configuration fiber_case(bool bend)
+enum class FiberPart { Stretch, Bend, Fused };
+Configuration fiber_case(FiberPart part)
 {
   const FiberNetwork net = build_fcc_network({8.0, 0.8, 2});
   Configuration c;
   c.box = net.box;
   c.x = net.flat_positions();
   perturb(c.x, 0.2, 5);
-  if (bend) c.term = std::make_unique<BendTerm>(net.triplets, 0.3);
-  else c.term = std::make_unique<SpringTerm>("FiberStretch", TermGroup::Fiber, net.bonds, 10.0, std::vector<double>(net.bonds.size(), net.rest_length));
+  if (part == FiberPart::Bend) c.term = std::make_unique<BendTerm>(net.triplets, 0.3);
+  if (part == FiberPart::Stretch) c.term = std::make_unique<SpringTerm>("FiberStretch", TermGroup::Fiber, net.bonds, 10.0, std::vector<double>(net.bonds.size(), net.rest_length));
+  if (part == FiberPart::Fused) c.term = std::make_unique<FiberTerm>(net.bonds, net.triplets, 10.0, net.rest_length, 0.3);
   return c;
 }
 
@@ -107,7 +108,8 @@ struct TermCase {
   std::function<Configuration()> make;
 };
 const TermCase kCases[] = {
-  {"FiberStretch", [] { return fiber_case(false); }}, {"FiberBend", [] { return fiber_case(true); }},
+  {"FiberStretch", [] { return fiber_case(FiberPart::Stretch); }}, {"FiberBend", [] { return fiber_case(FiberPart::Bend); }},
+  {"Fiber", [] { return fiber_case(FiberPart::Fused); }},
   {"CellVolume", [] { return vertex_case(0); }},      {"CellArea", [] { return vertex_case(1); }},
   {"BoundaryTension", [] { return vertex_case(2); }}, {"PolygonLinker", [] { return linker_case(); }},
 };

@@ -3,7 +3,8 @@
 // additions in the same order at every node) and the energy equal to a few ulps (summed in
 // vector-lane order), across the periodic boundaries in x and y (and z for a periodic cube),
 // on the instruction set this process runs (ctest runs the suite again with
-// SPHEROFIBER_KERNELS=portable).
+// SPHEROFIBER_KERNELS=portable). Then the fused fiber pass (energy/fiber_pass.hpp) against those
+// kernels: the same energy and gradient to rounding (it adds in another order).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,8 +14,8 @@
 
 #include "core/kernel_isa.hpp"
 #include "core/rng.hpp"
-#include "energy/bend_term.hpp"
-#include "energy/spring_term.hpp"
+#include "core/error.hpp"
+#include "energy/fiber_term.hpp"
 
 namespace {
 
@@ -125,6 +126,86 @@ TEST(FiberKernels, GradientIsBitIdenticalToTheScalarLoopInAPeriodicCube)
   box.L = 8.0;
   box.periodic_z = true;
   for (std::uint64_t seed : {4, 5}) expect_same(box, seed);
+}
+
+// Random fibers: chains of nearby nodes (many bonds cross a periodic boundary), each bond
+// pointing either way along its chain, a triplet at every inner node of a chain.
+Elements random_fibers(const Box &box, int chains, int length, std::uint64_t seed)
+{
+  Rng rng(seed, 7);
+  Elements el;
+  for (int c = 0; c < chains; ++c) {
+    Vec3 r{rng.uniform(-0.5 * box.L, 0.5 * box.L), rng.uniform(-0.5 * box.L, 0.5 * box.L), rng.uniform(-0.4 * box.L, 0.4 * box.L)};
+    for (int k = 0; k < length; ++k) {
+      const int node = static_cast<int>(el.x.size() / 3);
+      auto wrapped = [&](double v) { return v - box.L * std::round(v / box.L); };
+      el.x.insert(el.x.end(), {wrapped(r.x), wrapped(r.y), box.periodic_z ? wrapped(r.z) : r.z});
+      if (k > 0) {
+        el.springs.push_back(rng.uniform() < 0.5 ? std::array<int, 2>{node - 1, node} : std::array<int, 2>{node, node - 1});
+        el.rest.push_back(rng.uniform(0.8, 1.2));
+      }
+      if (k > 1) el.triplets.push_back({node - 2, node - 1, node});
+      r = r + Vec3{rng.uniform(0.5, 1.0), rng.uniform(-0.4, 0.4), rng.uniform(-0.4, 0.4)};
+    }
+  }
+  return el;
+}
+
+void expect_fused_matches_parts(const Box &box, std::uint64_t seed)
+{
+  Elements el = random_fibers(box, 60, 12, seed);
+  const double ks = 10.0, kb = 0.3;
+  // One rest length for the fused term; the parts get the same.
+  el.rest.assign(el.springs.size(), 0.97);
+  const std::size_t n = el.x.size();
+  std::vector<double> start(n);
+  Rng rng(seed, 8);
+  for (double &v : start) v = rng.uniform(-1, 1);
+  std::vector<double> g_parts = start, g_fused = start;
+  const SpringTerm springs("FiberStretch", TermGroup::Fiber, el.springs, ks, el.rest);
+  const BendTerm bends(el.triplets, kb);
+  const double e_parts = springs.energy_gradient(box, el.x.data(), g_parts.data()) + bends.energy_gradient(box, el.x.data(), g_parts.data());
+  const FiberTerm fiber(el.springs, el.triplets, ks, 0.97, kb);
+  const double e_fused = fiber.energy_gradient(box, el.x.data(), g_fused.data());
+  double scale = 0, worst = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    scale = std::max(scale, std::fabs(g_parts[i] - start[i]));
+    worst = std::max(worst, std::fabs(g_fused[i] - g_parts[i]));
+  }
+  ASSERT_GT(scale, 1.0) << "the configuration must be strained";
+  EXPECT_LT(worst, 1e-14 * scale);
+  EXPECT_NEAR(e_fused, e_parts, 1e-14 * e_parts);
+  EXPECT_NEAR(fiber.energy(box, el.x.data()), e_parts, 1e-14 * e_parts);
+  std::vector<PartEnergy> parts;
+  fiber.part_energies(box, el.x.data(), parts);
+  ASSERT_EQ(parts.size(), 2u);
+  EXPECT_EQ(parts[0].name, "FiberStretch");
+  EXPECT_EQ(parts[0].energy, springs.energy(box, el.x.data()));
+  EXPECT_EQ(parts[1].name, "FiberBend");
+  EXPECT_EQ(parts[1].energy, bends.energy(box, el.x.data()));
+}
+
+TEST(FiberKernels, FusedPassMatchesTheSeparateTermsInASlab)
+{
+  Box box;
+  box.L = 8.0;
+  for (std::uint64_t seed : {1, 2}) expect_fused_matches_parts(box, seed);
+}
+
+TEST(FiberKernels, FusedPassMatchesTheSeparateTermsInAPeriodicCube)
+{
+  Box box;
+  box.L = 8.0;
+  box.periodic_z = true;
+  for (std::uint64_t seed : {3, 4}) expect_fused_matches_parts(box, seed);
+}
+
+TEST(FiberKernels, FusedTermRefusesTripletsThatAreNotBondPairs)
+{
+  const std::vector<std::array<int, 2>> bonds{{0, 1}, {1, 2}, {2, 3}};
+  EXPECT_NO_THROW(FiberTerm(bonds, {{0, 1, 2}, {3, 2, 1}}, 1.0, 1.0, 1.0));
+  EXPECT_THROW(FiberTerm(bonds, {{0, 1, 3}}, 1.0, 1.0, 1.0), InputError) << "no bond 1-3";
+  EXPECT_THROW(FiberTerm(bonds, {{0, 1, 2}, {0, 1, 2}}, 1.0, 1.0, 1.0), InputError) << "bond 0-1 an arm of two triplets at node 1";
 }
 
 TEST(FiberKernels, RunsOnTheRequestedInstructionSet)

@@ -129,7 +129,7 @@ TEST(ToyControl, IntactAndVoidedScenesBuildNoAttachments)
   EXPECT_EQ(intact.inclusion.num_nodes(), 0);
   EXPECT_EQ(intact.linkers, nullptr);
   EXPECT_EQ(intact.inclusion_springs, nullptr);
-  EXPECT_EQ(intact.energy->terms().size(), 2u);
+  EXPECT_EQ(intact.energy->terms().size(), 1u) << "the fiber term only";
 }
 
 // Linkers given as arrays: fixed current lengths, rest lengths the contraction writes.

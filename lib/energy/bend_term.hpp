@@ -16,6 +16,7 @@ public:
   void coupled_nodes(std::vector<std::array<int, 2>> &pairs) const override;
   void add_hessian(const Box &box, const double *x, HessianSink &sink) const override;
   const std::vector<std::array<int, 3>> &triplets() const { return triplets_; }
+  double stiffness() const { return k_; }
 
 private:
   std::vector<std::array<int, 3>> triplets_;

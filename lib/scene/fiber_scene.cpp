@@ -37,14 +37,12 @@ FiberScene make_fiber_scene(FiberNetwork network, double ks, double kb, Attachme
     for (const auto &p : pairs) used[p[0]] = used[p[1]] = 1;
   };
   std::vector<std::unique_ptr<Term>> terms;
-  auto stretch = std::make_unique<SpringTerm>("FiberStretch", TermGroup::Fiber, net.bonds, ks,
-                                              std::vector<double>(net.bonds.size(), net.rest_length));
+  auto fiber = std::make_unique<FiberTerm>(net.bonds, net.triplets, ks, net.rest_length, kb);
   mark_used(net.bonds);
-  scene.stretch = stretch.get();
-  terms.push_back(std::move(stretch));
-  auto bend = std::make_unique<BendTerm>(net.triplets, kb);
-  scene.bend = bend.get();
-  terms.push_back(std::move(bend));
+  scene.fiber = fiber.get();
+  scene.stretch = &fiber->stretch();
+  scene.bend = &fiber->bend();
+  terms.push_back(std::move(fiber));
   if (scene.inclusion.num_nodes() > 0) {
     auto bonds = offset_pairs(scene.inclusion.bonds, offset, offset);
     mark_used(bonds);

@@ -5,9 +5,8 @@
 // Nothing a scene does not use is built.
 #include <memory>
 
-#include "energy/bend_term.hpp"
 #include "energy/energy.hpp"
-#include "energy/spring_term.hpp"
+#include "energy/fiber_term.hpp"
 #include "inclusion/spring_inclusion.hpp"
 #include "network/cavities.hpp"
 #include "scene/scene_spec.hpp"
@@ -28,7 +27,8 @@ struct FiberScene {
   std::vector<Cavity> cavities;
   SpringInclusion inclusion;           // node i of the inclusion is scene node first_inclusion_node() + i
   std::unique_ptr<Energy> energy;
-  const SpringTerm *stretch = nullptr; // owned by energy
+  const FiberTerm *fiber = nullptr;    // owned by energy
+  const SpringTerm *stretch = nullptr; // fiber's parts
   const BendTerm *bend = nullptr;
   const SpringTerm *inclusion_springs = nullptr; // toy control only
   SpringTerm *linkers = nullptr;                 // toy control only; rest lengths change
