@@ -7,6 +7,7 @@
 
 #include "core/image_wrap.hpp"
 #include "core/kernel_isa.hpp"
+#include "energy/lane_sum.hpp"
 
 namespace sf {
 
@@ -75,20 +76,9 @@ double chunked(const Box &box, const double *x, const ElementTable<R> &t, Elemen
   return e;
 }
 
-// sum_m element(m) over the elements; `omp simd` vectorises the loop (elements are independent:
-// each writes only its own contribution slots).
-template <class Element>
-[[gnu::always_inline]] inline double element_loop(std::size_t n, Element element)
-{
-  double e = 0;
-#pragma omp simd reduction(+ : e)
-  for (std::size_t m = 0; m < n; ++m) e += element(m);
-  return e;
-}
-
 [[gnu::always_inline]] inline double spring_body(const PassArgs a, const double *rest, double k)
 {
-  return element_loop(a.n, [=](std::size_t b) {
+  return lane_sum(a.n, [=](std::size_t b) {
     const auto [dx, dy, dz] = arm(a.w, a.x, a.node[0][b], a.node[1][b]);
     const double l = std::sqrt(dx * dx + dy * dy + dz * dz);
     const double s = l - rest[b];
@@ -106,7 +96,7 @@ template <class Element>
 
 [[gnu::always_inline]] inline double bend_body(const PassArgs a, double k)
 {
-  return element_loop(a.n, [=](std::size_t m) {
+  return lane_sum(a.n, [=](std::size_t m) {
     // Arms a = x_i - x_j and b = x_k - x_j.
     const auto [ax, ay, az] = arm(a.w, a.x, a.node[1][m], a.node[0][m]);
     const auto [bx, by, bz] = arm(a.w, a.x, a.node[1][m], a.node[2][m]);

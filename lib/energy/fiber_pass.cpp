@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "core/image_wrap.hpp"
 #include "core/kernel_isa.hpp"
+#include "energy/lane_sum.hpp"
 
 namespace sf {
 
@@ -99,10 +100,7 @@ struct PassArgs {
   double *fx_ = a.s->force[0].data(), *fy_ = a.s->force[1].data(), *fz_ = a.s->force[2].data();
   const ImageWrap w = a.w;
   const double ks = a.ks;
-  const std::size_t n = a.t->num_bonds();
-  double e = 0;
-#pragma omp simd reduction(+ : e)
-  for (std::size_t b = 0; b < n; ++b) {
+  return lane_sum(a.t->num_bonds(), [=](std::size_t b) {
     const int i = from[b], j = to[b];
     const double dx = w.x(x[3 * j] - x[3 * i]), dy = w.y(x[3 * j + 1] - x[3 * i + 1]), dz = w.z(x[3 * j + 2] - x[3 * i + 2]);
     const double l = std::sqrt(dx * dx + dy * dy + dz * dz), il = 1.0 / l;
@@ -114,9 +112,8 @@ struct PassArgs {
     fx_[b] = c * dx;
     fy_[b] = c * dy;
     fz_[b] = c * dz;
-    e += s * s;
-  }
-  return e;
+    return s * s;
+  });
 }
 
 [[gnu::always_inline]] inline double triplet_body(const PassArgs a)
@@ -127,9 +124,7 @@ struct PassArgs {
   double *gx = a.s->arm_gradient[0].data(), *gy = a.s->arm_gradient[1].data(), *gz = a.s->arm_gradient[2].data();
   const double kb = a.kb;
   const std::size_t n = a.t->num_triplets();
-  double e = 0;
-#pragma omp simd reduction(+ : e)
-  for (std::size_t m = 0; m < n; ++m) {
+  return lane_sum(n, [=](std::size_t m) {
     const int p = ba[m], q = bb[m];
     const double sg = sigma[m], ia = il[p], ib = il[q];
     const double ax = dx[p], ay = dy[p], az = dz[p], bx = dx[q], by = dy[q], bz = dz[q];
@@ -144,9 +139,8 @@ struct PassArgs {
     gx[n + m] = f * (sg * ax - cb * bx);
     gy[n + m] = f * (sg * ay - cb * by);
     gz[n + m] = f * (sg * az - cb * bz);
-    e += s * s;
-  }
-  return e;
+    return s * s;
+  });
 }
 
 [[gnu::always_inline]] inline void bond_total_body(const PassArgs a)
