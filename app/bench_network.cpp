@@ -56,15 +56,20 @@ PetscErrorCode time_kernels(const sf::SceneSpec &spec, PetscInt evaluations)
   double t0 = now();
   for (PetscInt i = 0; i < evaluations; ++i) PetscCall(energy.objective_gradient(x, &f, g));
   const double eval = (now() - t0) / evaluations;
-  // The fiber term alone and its two parts' own kernels (node-indexed, no PETSc vectors): what
-  // limits an evaluation, and what fusing the parts saves.
+  // The fiber group's terms alone and the stretching and bending kernels on their own (node-
+  // indexed, no PETSc vectors): what limits an evaluation, and what fusing the parts saves.
+  // (Through the group, so that the program also builds against older trees; bench-kernels.)
   std::vector<double> grad(energy.positions().size());
-  auto time_term = [&](const sf::Term &term) {
+  auto time_terms = [&](const std::vector<const sf::Term *> &terms) {
     const double start = now();
-    for (PetscInt i = 0; i < evaluations; ++i) term.energy_gradient(scene.network.box, energy.positions().data(), grad.data());
+    for (PetscInt i = 0; i < evaluations; ++i)
+      for (const sf::Term *term : terms) term->energy_gradient(scene.network.box, energy.positions().data(), grad.data());
     return (now() - start) / evaluations;
   };
-  const double fused = time_term(*scene.fiber), stretch = time_term(*scene.stretch), bend = time_term(*scene.bend);
+  std::vector<const sf::Term *> fiber_group;
+  for (const auto &term : energy.terms())
+    if (term->group() == sf::TermGroup::Fiber) fiber_group.push_back(term.get());
+  const double fused = time_terms(fiber_group), stretch = time_terms({scene.stretch}), bend = time_terms({scene.bend});
 
   Mat H;
   t0 = now();
@@ -92,7 +97,7 @@ PetscErrorCode time_kernels(const sf::SceneSpec &spec, PetscInt evaluations)
 
   PetscCall(PetscPrintf(PETSC_COMM_SELF,
                         "ordering %-8s  nodes %d  bonds %d  triplets %zu  dofs %d\n"
-                        "  energy+gradient        %8.4f ms  (%.0f evaluations/s; fiber term %.4f ms, its parts alone: stretch %.4f ms, bend %.4f ms)\n"
+                        "  energy+gradient        %8.4f ms  (%.0f evaluations/s; fiber terms %.4f ms, alone: stretch %.4f ms, bend %.4f ms)\n"
                         "  Hessian pattern+prealloc %6.2f ms, values re-assembled in place %6.2f ms, nnz %.0f\n"
                         "  ICC(0) factorisation   %8.2f ms\n",
                         sf::node_ordering_name(sf::parse_node_ordering(spec.network.ordering)), scene.network.num_nodes(),
