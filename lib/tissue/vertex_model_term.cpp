@@ -29,7 +29,7 @@ std::string term_name(VertexModelParts p)
 
 VertexModelTerm::VertexModelTerm(const VertexMesh &mesh, int node_offset, const CellMechanics &m, VertexModelParts parts)
   : name_(term_name(parts)), parts_(parts), polygons_(cell_polygon_groups(mesh, node_offset)),
-    batch_(polygons_.loop_offsets, polygons_.loop_nodes)
+    batch_(polygons_.loop_offsets, polygons_.loop_nodes), mesh_(mesh), node_offset_(node_offset)
 {
   // Every parameter is checked, so that a bad one is refused whichever parts a run uses.
   const double k_v = checked("CellVolume", "K_V", m.k_v), v0 = checked("CellVolume", "V0", m.v0, true);
@@ -38,11 +38,6 @@ VertexModelTerm::VertexModelTerm(const VertexMesh &mesh, int node_offset, const 
   volume_penalty_ = {parts.volume ? k_v : 0.0, v0, true};
   area_penalty_ = {parts.area ? k_a : 0.0, s0 * std::cbrt(v0 * v0), true};
   tension_penalty_ = {parts.tension ? gamma : 0.0, 0.0, false};
-  // The volume and area parts share the cells' loops: built once (a reconnection rebuilds the term).
-  const CellLoops cells = parts.volume || parts.area ? cell_loops(mesh, node_offset) : CellLoops{};
-  if (parts.volume) hessians_.emplace_back("CellVolume", cells, FanQuantity::Volume, volume_penalty_);
-  if (parts.area) hessians_.emplace_back("CellArea", cells, FanQuantity::Area, area_penalty_);
-  if (parts.tension) hessians_.emplace_back("BoundaryTension", exterior_loops(mesh, node_offset), FanQuantity::Area, tension_penalty_);
   for (int p = 0; p < mesh.num_polygons(); ++p)
     if (mesh.exterior[p]) exterior_.push_back(p);
   const PolygonGroups &P = polygons_;
@@ -54,14 +49,28 @@ VertexModelTerm::VertexModelTerm(const VertexMesh &mesh, int node_offset, const 
   offsets_.resize(P.faces.size());
 }
 
+// Built on first use: a FIRE or overdamped run never asks for the Hessian, and a reconnection
+// rebuilds the term, so most terms never need it.
+const std::vector<GroupHessian> &VertexModelTerm::hessians() const
+{
+  if (hessians_built_) return hessians_;
+  // The volume and area parts share the cells' loops.
+  const CellLoops cells = parts_.volume || parts_.area ? cell_loops(mesh_, node_offset_) : CellLoops{};
+  if (parts_.volume) hessians_.emplace_back("CellVolume", cells, FanQuantity::Volume, volume_penalty_);
+  if (parts_.area) hessians_.emplace_back("CellArea", cells, FanQuantity::Area, area_penalty_);
+  if (parts_.tension) hessians_.emplace_back("BoundaryTension", exterior_loops(mesh_, node_offset_), FanQuantity::Area, tension_penalty_);
+  hessians_built_ = true;
+  return hessians_;
+}
+
 void VertexModelTerm::coupled_nodes(std::vector<std::array<int, 2>> &pairs) const
 {
-  for (const GroupHessian &h : hessians_) h.coupled_nodes(pairs);
+  for (const GroupHessian &h : hessians()) h.coupled_nodes(pairs);
 }
 
 void VertexModelTerm::add_hessian(const Box &box, const double *x, HessianSink &sink) const
 {
-  for (const GroupHessian &h : hessians_) h.add_hessian(box, x, sink);
+  for (const GroupHessian &h : hessians()) h.add_hessian(box, x, sink);
 }
 
 void VertexModelTerm::part_energies(const Box &box, const double *x, std::vector<PartEnergy> &parts) const

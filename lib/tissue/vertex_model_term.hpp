@@ -64,7 +64,11 @@ private:
   std::vector<int> reference_; // per cell: its reference node
   std::vector<double> volume_share_; // per polygon: 1 / (3 n), n its vertex count
   FanAreaBatch batch_;
-  std::vector<GroupHessian> hessians_; // one per part
+  const std::vector<GroupHessian> &hessians() const; // one per part, built on first use
+  VertexMesh mesh_;                                  // the topology the Hessians are built from
+  int node_offset_;
+  mutable std::vector<GroupHessian> hessians_;
+  mutable bool hessians_built_ = false;
   // Per polygon: area, vertex mean, vector area, and the gradient coefficients: sigma_area =
   // the summed f'(A), sigma_volume = sum s f'(V), weight = sum s f'(V) (c_p - r_j) (then / 6),
   // share = sigma_volume S_p / (3 n).
