@@ -78,7 +78,7 @@ FiberScratch::FiberScratch(const FiberTopology &t)
   for (auto &c : d) c.resize(t.num_bonds());
   for (auto &c : force) c.resize(t.num_bonds());
   for (auto &c : arm_gradient) c.assign(2 * t.num_triplets() + 1, 0.0); // the last slot stays 0
-  inverse_length.resize(t.num_bonds());
+  length_squared.resize(t.num_bonds());
 }
 
 namespace {
@@ -92,23 +92,26 @@ struct PassArgs {
   FiberScratch *s;
 };
 
+// Each bond's and each triplet's arithmetic is the separate kernels' (energy/fiber_kernels.cpp),
+// operation for operation: only the order in which the nodes sum the contributions differs. So
+// a straight lattice fiber bends exactly zero, as there.
 [[gnu::always_inline]] inline double bond_body(const PassArgs a)
 {
   const int *from = a.t->from.data(), *to = a.t->to.data();
   const double *x = a.x, *rest = a.rest;
-  double *dx_ = a.s->d[0].data(), *dy_ = a.s->d[1].data(), *dz_ = a.s->d[2].data(), *il_ = a.s->inverse_length.data();
+  double *dx_ = a.s->d[0].data(), *dy_ = a.s->d[1].data(), *dz_ = a.s->d[2].data(), *l2_ = a.s->length_squared.data();
   double *fx_ = a.s->force[0].data(), *fy_ = a.s->force[1].data(), *fz_ = a.s->force[2].data();
   const ImageWrap w = a.w;
   const double ks = a.ks;
   return lane_sum(a.t->num_bonds(), [=](std::size_t b) {
     const int i = from[b], j = to[b];
     const double dx = w.x(x[3 * j] - x[3 * i]), dy = w.y(x[3 * j + 1] - x[3 * i + 1]), dz = w.z(x[3 * j + 2] - x[3 * i + 2]);
-    const double l = std::sqrt(dx * dx + dy * dy + dz * dz), il = 1.0 / l;
-    const double s = l - rest[b], c = ks * s * il;
+    const double l2 = dx * dx + dy * dy + dz * dz, l = std::sqrt(l2);
+    const double s = l - rest[b], c = ks * s / l;
     dx_[b] = dx;
     dy_[b] = dy;
     dz_[b] = dz;
-    il_[b] = il;
+    l2_[b] = l2;
     fx_[b] = c * dx;
     fy_[b] = c * dy;
     fz_[b] = c * dz;
@@ -120,19 +123,22 @@ struct PassArgs {
 {
   const int *ba = a.t->arm_a.data(), *bb = a.t->arm_b.data();
   const double *sigma = a.t->orientation.data();
-  const double *dx = a.s->d[0].data(), *dy = a.s->d[1].data(), *dz = a.s->d[2].data(), *il = a.s->inverse_length.data();
+  const double *dx = a.s->d[0].data(), *dy = a.s->d[1].data(), *dz = a.s->d[2].data(), *l2 = a.s->length_squared.data();
   double *gx = a.s->arm_gradient[0].data(), *gy = a.s->arm_gradient[1].data(), *gz = a.s->arm_gradient[2].data();
   const double kb = a.kb;
   const std::size_t n = a.t->num_triplets();
   return lane_sum(n, [=](std::size_t m) {
     const int p = ba[m], q = bb[m];
-    const double sg = sigma[m], ia = il[p], ib = il[q];
+    const double sg = sigma[m], aa = l2[p], bb2 = l2[q];
     const double ax = dx[p], ay = dy[p], az = dz[p], bx = dx[q], by = dy[q], bz = dz[q];
-    // cos theta = sigma d_a.d_b / (|d_a||d_b|); with c_a = (a.b)/|a|^2 and c_b = (a.b)/|b|^2 the
-    // gradients are q (sigma d_b - c_a d_a) and q (sigma d_a - c_b d_b), q = kb s / (|d_a||d_b|).
-    const double ab = sg * (ax * bx + ay * by + az * bz), inv = ia * ib;
-    const double s = 1.0 + ab * inv, f = kb * s * inv;
-    const double ca = ab * ia * ia, cb = ab * ib * ib;
+    // The arms are +-d_a and +-d_b; with sigma the product of their signs, a.b = sigma d_a.d_b and
+    // the arm gradients q (b - c_a a), q (a - c_b b) are, in the bonds' own directions,
+    // q (sigma d_b - c_a d_a) and q (sigma d_a - c_b d_b) (sign flips are exact).
+    const double ab = sg * (ax * bx + ay * by + az * bz);
+    const double inv = 1.0 / std::sqrt(aa * bb2);
+    const double s = 1.0 + ab * inv;
+    const double f = kb * s * inv, inv2 = inv * inv;
+    const double ca = ab * bb2 * inv2, cb = ab * aa * inv2;
     gx[m] = f * (sg * bx - ca * ax);
     gy[m] = f * (sg * by - ca * ay);
     gz[m] = f * (sg * bz - ca * az);

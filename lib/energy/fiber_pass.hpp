@@ -1,14 +1,15 @@
 #pragma once
 // The fiber network's stretching and bending in one evaluation. A bending triplet's arms are two
-// bonds of its fiber, so each bond's minimum-image vector d_b = x_to - x_from and inverse length
-// are computed once (one square root and one division per bond) and the triplets read them (none
-// per triplet). Four passes, each vectorised over independent elements (structure of arrays, no
-// writes shared between lanes):
-//  1. bonds: d_b, 1/|d_b|, the stretching energy and its force dE/dd_b;
+// bonds of its fiber, so each bond's minimum-image vector d_b = x_to - x_from and squared length
+// are computed once and the triplets read them instead of gathering and wrapping their nodes.
+// Four passes, each vectorised over independent elements (structure of arrays, no writes shared
+// between lanes):
+//  1. bonds: d_b, |d_b|^2, the stretching energy and its force dE/dd_b;
 //  2. triplets: the bending energy and its gradients with respect to the two arm bonds' vectors;
 //  3. bonds: each bond's force plus the bending gradients of the (at most two) triplets on it;
 //  4. nodes: g_n += sum over the node's bonds of +-dE/dd_b (its own order, fixed at set-up).
-// The gradient agrees with the separate spring and bend passes to rounding, not bit for bit.
+// Every element's arithmetic is the separate spring and bend kernels'; the gradient agrees with
+// theirs to rounding (the nodes sum in another order), not bit for bit.
 #include <array>
 #include <vector>
 
@@ -42,7 +43,7 @@ struct FiberTopology {
 struct FiberScratch {
   explicit FiberScratch(const FiberTopology &t);
   std::array<std::vector<double>, 3> d, force, arm_gradient;
-  std::vector<double> inverse_length;
+  std::vector<double> length_squared;
 };
 
 struct FiberSums {
