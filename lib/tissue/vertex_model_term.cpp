@@ -53,13 +53,12 @@ VertexModelTerm::VertexModelTerm(const VertexMesh &mesh, int node_offset, const 
 // rebuilds the term, so most terms never need it.
 const std::vector<GroupHessian> &VertexModelTerm::hessians() const
 {
-  if (hessians_built_) return hessians_;
+  if (!hessians_.empty()) return hessians_; // a term has at least one part
   // The volume and area parts share the cells' loops.
   const CellLoops cells = parts_.volume || parts_.area ? cell_loops(mesh_, node_offset_) : CellLoops{};
   if (parts_.volume) hessians_.emplace_back("CellVolume", cells, FanQuantity::Volume, volume_penalty_);
   if (parts_.area) hessians_.emplace_back("CellArea", cells, FanQuantity::Area, area_penalty_);
   if (parts_.tension) hessians_.emplace_back("BoundaryTension", exterior_loops(mesh_, node_offset_), FanQuantity::Area, tension_penalty_);
-  hessians_built_ = true;
   return hessians_;
 }
 

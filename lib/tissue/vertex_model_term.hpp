@@ -68,7 +68,6 @@ private:
   VertexMesh mesh_;                                  // the topology the Hessians are built from
   int node_offset_;
   mutable std::vector<GroupHessian> hessians_;
-  mutable bool hessians_built_ = false;
   // Per polygon: area, vertex mean, vector area, and the gradient coefficients: sigma_area =
   // the summed f'(A), sigma_volume = sum s f'(V), weight = sum s f'(V) (c_p - r_j) (then / 6),
   // share = sigma_volume S_p / (3 n).
