@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <set>
 #include <vector>
 
 #include "core/error.hpp"
@@ -242,6 +243,30 @@ TEST(TissueMesh, ValidateAcceptsGeneratedMeshes)
   const VertexMesh m = small_spheroid();
   ASSERT_GT(m.num_cells(), 30);
   EXPECT_EQ(m.validate(), "");
+}
+
+// The derived edge arrays against an independent derivation: every side's sorted vertex pair
+// collected in a std::set (sorted, without repeats) and each side looked up in it.
+TEST(TissueMesh, EdgeListIsTheSortedSetOfSides)
+{
+  Box box;
+  box.L = 6;
+  box.periodic_z = true;
+  for (const VertexMesh &m : {small_spheroid(), build_periodic_bulk_tissue(box, 3).mesh}) {
+    std::set<std::array<int, 2>> sides;
+    auto side = [&](int p, int k) {
+      const int *loop = m.polygon_loop(p), n = m.polygon_size(p);
+      const int a = loop[k], b = loop[(k + 1) % n];
+      return std::array<int, 2>{std::min(a, b), std::max(a, b)};
+    };
+    for (int p = 0; p < m.num_polygons(); ++p)
+      for (int k = 0; k < m.polygon_size(p); ++k) sides.insert(side(p, k));
+    const std::vector<std::array<int, 2>> expected(sides.begin(), sides.end());
+    ASSERT_EQ(m.edges, expected);
+    for (int p = 0; p < m.num_polygons(); ++p)
+      for (int k = 0; k < m.polygon_size(p); ++k)
+        ASSERT_EQ(m.polygon_edges[m.polygon_offsets[p] + k], std::lower_bound(expected.begin(), expected.end(), side(p, k)) - expected.begin());
+  }
 }
 
 TEST(TissueMesh, ValidateCatchesBrokenMeshes)
