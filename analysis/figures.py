@@ -398,11 +398,14 @@ def main():
         return 1
     if empty:
         print(f"{a.job}: no complete realisation yet in {', '.join(empty)}; drawing the others", file=sys.stderr)
-    fig, numbers = FIGURES[a.job]([c for c in conditions if len(c)], a.out)
-    fig.suptitle(f"{a.job}: M = {min(len(c) for c in conditions)} realisation(s) per condition (mean ± SE; paper's values red)", fontsize=8)
+    drawn = [c for c in conditions if len(c)]
+    fig, numbers = FIGURES[a.job](drawn, a.out)
+    sizes = sorted({len(c) for c in drawn})
+    m = f"{sizes[0]}" if len(sizes) == 1 else f"{sizes[0]}–{sizes[-1]}"
+    fig.suptitle(f"{a.job}: M = {m} realisation(s) per condition drawn (mean ± SE; paper's values red)", fontsize=8)
     fig.tight_layout()
-    for ext in ("png", "pdf"):
-        fig.savefig(os.path.join(a.out, f"{a.job}.{ext}"), dpi=150)
+    for ext in ("png", "pdf"):  # no creation date: a redraw of the same summaries gives the same bytes
+        fig.savefig(os.path.join(a.out, f"{a.job}.{ext}"), dpi=150, metadata={"CreationDate": None} if ext == "pdf" else None)
     with open(os.path.join(a.out, f"{a.job}.json"), "w") as f:
         json.dump(finite({"job": a.job, "store": os.path.relpath(a.store, a.out), "numbers": numbers}), f, indent=1, allow_nan=False)
     print(f"{a.job}: wrote {a.out}/{a.job}.png, .pdf, .json")
