@@ -140,7 +140,8 @@ class Condition:
         return {r.index: r.get(name) for r in self.realisations if r.get(name) is not None}
 
     def wall_seconds(self):
-        """Summed wall time of the realisations: the shear protocol and the pretreatment."""
+        """Summed wall time of the realisations: the shear protocol and each run's own set-up and
+        pretreatment (a shared pretreatment is counted by the run that did it)."""
         return float(sum(np.sum(r.steps.get("wall_seconds", 0.0)) + r.get("pretreatment_seconds", 0.0) for r in self.realisations))
 
     def summary(self, gamma_m=0.01):

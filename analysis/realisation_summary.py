@@ -26,7 +26,7 @@ import numpy as np
 import fits
 from fiber_fields import FiberState, tension_profile, translation
 
-SCHEMA = 1
+SCHEMA = 2  # 2: a pretreatment started from another run's file is not counted again
 RUN_SPECIFIC = ("-output", "-realizations", "-pretreated_from", "-snapshot_strains")
 # The step columns the figures use (G is derived from E_FB, so it is not stored).
 COLUMNS = ("gamma", "E_FB", "sigma", "F_L", "A_L", "N_new", "chi_L", "N_LS", "T_FB", "U_NA",
@@ -120,6 +120,18 @@ def cell_layers(realisation):
     return out
 
 
+def own_pretreatment_seconds(run):
+    """The set-up and pretreatment seconds this run spent itself: a run started from another run's
+    pretreated state (-pretreated_from) carries that run's pretreatment timers, which the other
+    run's summary already counts, so only its own set-up is counted."""
+    if "pretreatment" not in run:
+        return 0.0
+    timers = run["pretreatment"].attrs
+    options = run.attrs.get("options", "")
+    shared = "-pretreated_from" in (options.decode() if isinstance(options, bytes) else str(options)).split()
+    return float(timers.get("setup_seconds", 0.0)) if shared else sum(float(v) for k, v in timers.items() if k.endswith("_seconds"))
+
+
 def summarise(path):
     """The summary of one complete run file (None for an unfinished one)."""
     from ensemble import RunFile  # the run-file reader lives with the ensemble statistics
@@ -130,7 +142,7 @@ def summarise(path):
     with h5py.File(path, "r") as f:
         options = options_of(f)
         seed = int(f.attrs.get("seed", 0))
-        pretreatment = sum(float(v) for k, v in f["pretreatment"].attrs.items() if k.endswith("_seconds")) if "pretreatment" in f else 0.0
+        pretreatment = own_pretreatment_seconds(f)
     summary = {
         "schema": SCHEMA, "condition": os.path.basename(os.path.dirname(os.path.abspath(path))),
         "realisation": r.index, "seed": seed, "options_hash": options_hash(options), "options": options,
@@ -212,7 +224,7 @@ class SummaryStore:
 def unchanged(path, stored):
     """Whether a stored summary is already that of this run file (same options, same energies):
     the fiber fields need not be recomputed."""
-    if stored is None:
+    if stored is None or stored.get("schema") != SCHEMA:
         return False
     with h5py.File(path, "r") as f:
         if not f.attrs.get("complete", 0):

@@ -77,7 +77,8 @@ def runs_section(conditions, large, store_dirs):
     lines = ["## What was run", "",
              f"{sum(len(c) for c in everything.values())} realisations of {len(everything)} conditions are summarised "
              f"({', '.join(f'`{d}`' for d in store_dirs) or 'no summary store yet'}) in the network reading(s) {'; '.join(readings) or '–'}; wall time {total / 3600:.2f} core-hours "
-             "(shear protocol and pretreatment, as the summaries record them).", "",
+             "(each run's own set-up, pretreatment and shear protocol, as the summaries record them; a pretreatment that several "
+             "conditions start from is counted once).", "",
              "Commands that made the summaries:", ""]
     lines += [f"    {c}" for d in store_dirs for c in commands(d)] or ["    (none recorded)"]
     lines += ["", "| condition | M | issue's M | reading | options hash | core-hours |", "|---|---|---|---|---|---|"]

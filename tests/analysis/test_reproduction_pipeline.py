@@ -239,6 +239,17 @@ class Pipeline(unittest.TestCase):
         self.assertAlmostEqual(fluid[1]["values"]["sigma"]["literal"] / fluid[0]["values"]["sigma"]["literal"],
                                (BIG / BOX) ** 2 * ((BOX - 2) / (BIG - 2)) ** 3, places=9)
 
+    def test_a_shared_pretreatment_is_counted_once(self):
+        timers = {"setup_seconds": 2.0, "step_seconds": 40.0, "sweep_seconds": 1.5}
+        own = {}
+        for name, options in (("passive", ""), ("active", "-pretreated_from elsewhere/run.h5")):
+            path = os.path.join(self.dir, "timers", name, "run-r0000.h5")
+            write_run(path, 0, 0.1, 1e-3, 0.0, options=options)
+            with h5py.File(path, "a") as f:
+                f.create_group("pretreatment").attrs.update(timers | ({"setup_seconds": 0.25} if options else {}))
+            own[name] = summarise(path)["pretreatment_seconds"]
+        self.assertEqual(own, {"passive": 43.5, "active": 0.25})
+
     def test_summary_of_other_options_is_refused(self):
         path = os.path.join(self.dir, "other", "solid-active-1xR3", "run-r0000.h5")
         write_run(path, 0, 0.1, 1e-3, 0.0, options="-network_p 0.80")
