@@ -120,8 +120,8 @@ PetscErrorCode time_composite(int count, double radius, PetscInt steps, PetscInt
 }
 
 // The mesh upkeep of one reconnection on the bulk tissue that spheroids are cut from (side 14,
-// as for R = 4.77): rebuilding the derived arrays, the local check and the rollback copy, each
-// the best of 10 batches.
+// as for R = 4.77): rebuilding the derived arrays (whole, or refreshed around one vertex as a
+// reconnection does), the local check and the rollback copy, each the best of 10 batches.
 PetscErrorCode time_mesh_upkeep(std::uint64_t seed)
 {
   PetscFunctionBeginUser;
@@ -140,10 +140,17 @@ PetscErrorCode time_mesh_upkeep(std::uint64_t seed)
   };
   volatile std::size_t sink = 0; // keeps the work from being optimised away
   const double rebuild = best_ms([&] { t.mesh.build_incidence(); });
+  // What a reconnection does instead: the vertices of the polygons through one vertex touched.
+  std::vector<int> touched;
+  for (int p = 0; p < t.mesh.num_polygons(); ++p)
+    if (std::find(t.mesh.polygon_loop(p), t.mesh.polygon_loop(p) + t.mesh.polygon_size(p), 0) != t.mesh.polygon_loop(p) + t.mesh.polygon_size(p))
+      touched.insert(touched.end(), t.mesh.polygon_loop(p), t.mesh.polygon_loop(p) + t.mesh.polygon_size(p));
+  const double refresh = best_ms([&] { t.mesh.refresh_incidence(touched); });
   const double check = best_ms([&] { sink = sink + t.mesh.validate_near({0, 1, 2}).size(); });
   const double copy = best_ms([&] { sink = sink + sf::VertexMesh(t.mesh).edges.size(); });
   PetscCall(PetscPrintf(PETSC_COMM_SELF, "bulk tissue side 14: %d cells, %d polygons\n", t.mesh.num_cells(), t.mesh.num_polygons()));
-  PetscCall(PetscPrintf(PETSC_COMM_SELF, "  build_incidence %8.4f ms, validate_near %8.4f ms, mesh copy %8.4f ms\n", rebuild, check, copy));
+  PetscCall(PetscPrintf(PETSC_COMM_SELF, "  build_incidence %8.4f ms, validate_near %8.4f ms, mesh copy %8.4f ms, refresh_incidence %8.4f ms (%zu vertices touched)\n",
+                        rebuild, check, copy, refresh, touched.size()));
   PetscFunctionReturn(0);
 }
 

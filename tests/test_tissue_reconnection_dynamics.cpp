@@ -91,4 +91,35 @@ TEST(TissueDynamics, StressTenThousandReconnections)
   EXPECT_LE(run.stats.max_energy_increase, 0.0);
 }
 
+// Each reconnection refreshes the derived arrays locally (VertexMesh::refresh_incidence); after
+// every change of the stress test's dynamics they must be those a whole rebuild gives.
+TEST(TissueDynamics, RefreshedIncidenceIsTheRebuiltOne)
+{
+  TissueDynamicsSpec spec;
+  spec.mechanics.s0 = 5.8;
+  spec.total_time = 0.2;
+  spec.record_interval = 0.2;
+  spec.reconnect_interval = 1;
+  spec.reconnection.threshold = 0.25;
+  spec.reconnection.new_length_factor = 1.1;
+  Reconnector reconnector(spec.reconnection);
+  long compared = 0;
+  reconnector.set_check([&](const VertexMesh &mesh) {
+    ++compared;
+    VertexMesh rebuilt = mesh;
+    rebuilt.build_incidence();
+    if (rebuilt.edges != mesh.edges) return std::string("edge list differs from a rebuild");
+    if (rebuilt.polygon_edges != mesh.polygon_edges) return std::string("side edges differ from a rebuild");
+    if (rebuilt.polygon_cells != mesh.polygon_cells || rebuilt.exterior != mesh.exterior) return std::string("polygon cells differ from a rebuild");
+    return std::string();
+  });
+  const SpheroidRun run = run_spheroid(3.0, 5, spec, reconnector);
+  const ReconnectionCounts &n = reconnector.counts();
+  EXPECT_GE(n.i_to_h, 1000);
+  EXPECT_GE(n.h_to_i, 1000);
+  EXPECT_EQ(compared, n.i_to_h + n.h_to_i + n.dissolved); // every change was compared
+  EXPECT_EQ(rolled_back(reconnector), 0) << (reconnector.rejections().empty() ? "" : reconnector.rejections().front().example);
+  EXPECT_EQ(run.tissue.mesh.validate(), "");
+}
+
 } // namespace

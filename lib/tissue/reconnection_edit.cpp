@@ -39,6 +39,12 @@ void replace_cells(VertexMesh &mesh, const std::vector<std::pair<int, std::vecto
 
 void replace_loops(VertexMesh &mesh, const std::vector<std::pair<int, std::vector<int>>> &loops)
 {
+  // The sides' edges travel with their loops (VertexMesh::refresh_incidence); a new loop's are unknown.
+  if (mesh.polygon_edges.size() == mesh.polygon_vertices.size()) {
+    std::vector<std::pair<int, std::vector<int>>> unknown;
+    for (const auto &[p, loop] : loops) unknown.emplace_back(p, std::vector<int>(loop.size(), -1));
+    rewrite_rows(mesh.polygon_offsets, mesh.polygon_edges, unknown);
+  }
   mesh.polygon_offsets = rewrite_rows(mesh.polygon_offsets, mesh.polygon_vertices, loops);
 }
 
@@ -78,6 +84,7 @@ void remove_polygon(VertexMesh &mesh, int polygon)
     mesh.polygon_ids[polygon] = mesh.polygon_ids[moved];
   }
   mesh.polygon_ids.pop_back();
+  if (mesh.polygon_edges.size() == mesh.polygon_vertices.size()) mesh.polygon_edges.resize(mesh.polygon_offsets[moved]);
   mesh.polygon_vertices.resize(mesh.polygon_offsets[moved]);
   mesh.polygon_offsets.pop_back();
 }

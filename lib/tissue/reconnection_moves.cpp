@@ -56,6 +56,18 @@ void store(std::vector<double> &x, int v, Vec3 r)
   x[3 * v + 2] = r.z;
 }
 
+// Every vertex of the listed polygons' loops, before and after their rewrite: a superset of
+// the vertices whose edges the rewrite changes (VertexMesh::refresh_incidence).
+std::vector<int> loop_vertices(const VertexMesh &mesh, const std::vector<std::pair<int, std::vector<int>>> &loops)
+{
+  std::vector<int> out;
+  for (const auto &[p, loop] : loops) {
+    out.insert(out.end(), mesh.polygon_loop(p), mesh.polygon_loop(p) + mesh.polygon_size(p));
+    out.insert(out.end(), loop.begin(), loop.end());
+  }
+  return out;
+}
+
 // Unit vector perpendicular to n.
 Vec3 perpendicular(Vec3 n)
 {
@@ -125,12 +137,13 @@ int apply_i_to_h(const Box &box, const EdgePattern &pat, double new_length, Vert
       loops.emplace_back(p, split_vertex(loop_copy(mesh, p), v, tid[index_of(end_next, nb[0])], tid[index_of(end_next, nb[1])]));
     }
   }
+  const std::vector<int> touched = loop_vertices(mesh, loops); // the triangle's vertices are in the new loops
   replace_loops(mesh, loops);
   const int triangle = mesh.add_polygon({tid[order[0]], tid[order[1]], tid[order[2]]});
   add_polygon_to_cell(mesh, side_cell, triangle, 1);
   const int other_cell = from_a ? pat.cell_b : pat.cell_a;
   if (other_cell >= 0) add_polygon_to_cell(mesh, other_cell, triangle, -1);
-  mesh.build_incidence();
+  mesh.refresh_incidence(touched);
   return triangle;
 }
 
@@ -157,10 +170,11 @@ int apply_h_to_i(const Box &box, const TrianglePattern &pat, double new_length, 
     loops.emplace_back(pat.x_caps[m], merge_edge(loop_copy(mesh, pat.x_caps[m]), u, w, a));
     loops.emplace_back(pat.y_caps[m], merge_edge(loop_copy(mesh, pat.y_caps[m]), u, w, b));
   }
+  const std::vector<int> touched = loop_vertices(mesh, loops); // with t_2, which the moved vertex takes over
   replace_loops(mesh, loops);
   remove_polygon(mesh, pat.triangle);
   const int moved = remove_vertex(mesh, x, pat.t[2]);
-  mesh.build_incidence();
+  mesh.refresh_incidence(touched);
   return moved;
 }
 
@@ -186,9 +200,10 @@ int dissolve_vertex(const VertexPolygons &vp, int v, VertexMesh &mesh, std::vect
     std::erase(loop, v);
     loops.emplace_back(vp.of(v)[i], std::move(loop));
   }
+  const std::vector<int> touched = loop_vertices(mesh, loops); // with v, which the moved vertex takes over
   replace_loops(mesh, loops);
   const int moved = remove_vertex(mesh, x, v);
-  mesh.build_incidence();
+  mesh.refresh_incidence(touched);
   return moved;
 }
 

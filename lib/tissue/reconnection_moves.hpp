@@ -1,6 +1,6 @@
 #pragma once
 // The two reversible reconnections on a found pattern (reconnection_pattern.hpp). Both edit
-// the mesh and the positions (3 per vertex, vertex v at x[3v]) and rebuild the incidence; they
+// the mesh and the positions (3 per vertex, vertex v at x[3v]) and refresh the incidence; they
 // do not validate. New elements get length `new_length`: the triangle of an I->H is equilateral
 // with that side, centred on the old edge's midpoint and perpendicular to it; the edge of an
 // H->I passes through the triangle's centroid along its normal.

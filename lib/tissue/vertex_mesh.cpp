@@ -1,6 +1,7 @@
 #include "tissue/vertex_mesh.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <utility>
 
 namespace sf {
@@ -151,6 +152,8 @@ std::vector<int> VertexMesh::cell_vertices(int c) const
 
 int VertexMesh::add_polygon(const std::vector<int> &loop)
 {
+  // Sides whose edge is not known yet, if the sides' edges are kept (refresh_incidence).
+  if (polygon_edges.size() == polygon_vertices.size()) polygon_edges.insert(polygon_edges.end(), loop.size(), -1);
   polygon_vertices.insert(polygon_vertices.end(), loop.begin(), loop.end());
   polygon_offsets.push_back(static_cast<int>(polygon_vertices.size()));
   polygon_ids.push_back(next_polygon_id++);
@@ -165,7 +168,7 @@ int VertexMesh::add_cell(const std::vector<int> &polygons, const std::vector<std
   return num_cells() - 1;
 }
 
-void VertexMesh::build_incidence()
+void VertexMesh::build_polygon_cells()
 {
   const int np = num_polygons();
   polygon_cells.assign(np, {-1, -1});
@@ -178,6 +181,12 @@ void VertexMesh::build_incidence()
     }
   exterior.assign(np, 0);
   for (int p = 0; p < np; ++p) exterior[p] = count[p] == 1;
+}
+
+void VertexMesh::build_incidence()
+{
+  build_polygon_cells();
+  const int np = num_polygons();
 
   // Edges sorted by (a, b) without a global sort: bucket each side under its smaller end, then
   // sort the (few) entries of each bucket. A side with a vertex out of range gets no edge (-1).
@@ -207,6 +216,73 @@ void VertexMesh::build_incidence()
       if (it == begin || (*it)[0] != it[-1][0]) edges.push_back({a, (*it)[0]});
       polygon_edges[(*it)[1]] = static_cast<int>(edges.size()) - 1;
     }
+  }
+}
+
+void VertexMesh::refresh_incidence(const std::vector<int> &touched)
+{
+  if (polygon_edges.size() != polygon_vertices.size()) { // the sides' edges were not carried along
+    build_incidence();
+    return;
+  }
+  build_polygon_cells();
+  const int nv = num_vertices, np = num_polygons();
+  std::vector<std::uint8_t> mark(nv, 0);
+  for (int v : touched)
+    if (v >= 0 && v < nv) mark[v] = 1;
+  // Plain pointers: the side-edge stores cannot alias the loops, so they are not re-read.
+  const int *__restrict offsets = polygon_offsets.data(), *__restrict loops = polygon_vertices.data();
+  int *__restrict side_edge = polygon_edges.data();
+  const std::uint8_t *__restrict marked = mark.data();
+  // An edge between untouched vertices is unchanged (its ends' edge sets are) and keeps its
+  // sides; the edges at a touched vertex are read from the sides, whose edges are then looked up.
+  std::vector<std::array<int, 2>> fresh;
+  std::vector<int> lookup;
+  for (int p = 0; p < np; ++p) {
+    const int begin = offsets[p], end = offsets[p + 1];
+    for (int i = begin; i < end; ++i) {
+      const int u = loops[i], v = loops[i + 1 < end ? i + 1 : begin];
+      if (u < 0 || v < 0 || u >= nv || v >= nv) side_edge[i] = -1;
+      else if (marked[u] | marked[v]) {
+        fresh.push_back(sorted_pair(u, v));
+        lookup.push_back(i);
+      } else if (side_edge[i] < 0) {
+        lookup.push_back(i);
+      }
+    }
+  }
+  auto less = [](const std::array<int, 2> &e, const std::array<int, 2> &f) { return e[0] < f[0] || (e[0] == f[0] && e[1] < f[1]); };
+  std::sort(fresh.begin(), fresh.end(), less);
+  fresh.erase(std::unique(fresh.begin(), fresh.end()), fresh.end());
+  // Merged in order into a kept scratch list (no allocation per reconnection); an old edge kept
+  // gets its new number in `renumbered`.
+  static thread_local std::vector<std::array<int, 2>> merged;
+  merged.clear();
+  std::vector<int> renumbered(edges.size(), -1);
+  auto next_fresh = fresh.begin();
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    const auto [a, b] = edges[e];
+    if (b >= nv || mark[a] || mark[b]) continue;
+    for (; next_fresh != fresh.end() && less(*next_fresh, edges[e]); ++next_fresh) merged.push_back(*next_fresh);
+    renumbered[e] = static_cast<int>(merged.size());
+    merged.push_back(edges[e]);
+  }
+  merged.insert(merged.end(), next_fresh, fresh.end());
+  edges.swap(merged);
+
+  const int *__restrict renumber = renumbered.data();
+  const std::size_t ns = polygon_edges.size();
+  for (std::size_t i = 0; i < ns; ++i) side_edge[i] = side_edge[i] >= 0 ? renumber[side_edge[i]] : -1;
+  for (int i : lookup) {
+    const int p = static_cast<int>(std::upper_bound(offsets, offsets + np + 1, i) - offsets) - 1;
+    const int next = i + 1 < offsets[p + 1] ? i + 1 : offsets[p];
+    const auto side = sorted_pair(loops[i], loops[next]);
+    const auto found = std::lower_bound(edges.begin(), edges.end(), side, less);
+    if (found == edges.end() || *found != side) { // `touched` missed a changed vertex: rebuild instead
+      build_incidence();
+      return;
+    }
+    side_edge[i] = static_cast<int>(found - edges.begin());
   }
 }
 

@@ -47,6 +47,13 @@ struct VertexMesh {
   int add_cell(const std::vector<int> &polygons, const std::vector<std::int8_t> &signs);
   // Recomputes the derived arrays from polygons and cells.
   void build_incidence();
+  // The same result after an edit, cheaper: when the derived arrays were current before it,
+  // `touched` lists every vertex whose set of edges the edit changed (a superset will do;
+  // vertices removed from the end need not be listed) and polygon_edges was carried along with
+  // polygon_vertices (each side between untouched vertices keeps its old edge number; the loop
+  // edits of reconnection_edit.hpp and add_polygon do this). The edges between untouched
+  // vertices are kept and renumbered instead of re-sorted.
+  void refresh_incidence(const std::vector<int> &touched);
   // Empty when the mesh is a valid set of closed, consistently oriented cells (see the .cpp);
   // otherwise a description of the first problem found.
   std::string validate() const;
@@ -57,6 +64,7 @@ struct VertexMesh {
   std::string validate_near(const std::vector<int> &vertices) const;
 
 private:
+  void build_polygon_cells();
   std::string validate_subset(const std::vector<int> &cells, const std::vector<int> &polygons) const;
 };
 
