@@ -66,17 +66,23 @@ TEST(TissueDynamics, EnergyNeverRisesBetweenReconnections)
 }
 
 // A raised threshold (0.25, 12.5x the paper's), new elements only 10% above it and a sweep
-// after every step make reconnections frequent: elements flip back and forth (measured for
-// 1.25 t0: 11 548 I->H, 11 499 H->I, 10 808 reversals, no rollback).
-TEST(TissueDynamics, StressTenThousandReconnections)
+// after every step make reconnections frequent on a fluid-like spheroid: elements flip back and
+// forth (measured for 1.25 t0: 11 548 I->H, 11 499 H->I, 10 808 reversals, no rollback).
+TissueDynamicsSpec stress_spec(double total_time, double record_interval)
 {
   TissueDynamicsSpec spec;
   spec.mechanics.s0 = 5.8;
-  spec.total_time = 0.75;
-  spec.record_interval = 0.25;
+  spec.total_time = total_time;
+  spec.record_interval = record_interval;
   spec.reconnect_interval = 1;
   spec.reconnection.threshold = 0.25;
   spec.reconnection.new_length_factor = 1.1;
+  return spec;
+}
+
+TEST(TissueDynamics, StressTenThousandReconnections)
+{
+  const TissueDynamicsSpec spec = stress_spec(0.75, 0.25);
   Reconnector reconnector(spec.reconnection);
   const SpheroidRun run = run_spheroid(3.0, 5, spec, reconnector);
   const ReconnectionCounts &n = reconnector.counts();
@@ -95,13 +101,7 @@ TEST(TissueDynamics, StressTenThousandReconnections)
 // every change of the stress test's dynamics they must be those a whole rebuild gives.
 TEST(TissueDynamics, RefreshedIncidenceIsTheRebuiltOne)
 {
-  TissueDynamicsSpec spec;
-  spec.mechanics.s0 = 5.8;
-  spec.total_time = 0.2;
-  spec.record_interval = 0.2;
-  spec.reconnect_interval = 1;
-  spec.reconnection.threshold = 0.25;
-  spec.reconnection.new_length_factor = 1.1;
+  const TissueDynamicsSpec spec = stress_spec(0.2, 0.2);
   Reconnector reconnector(spec.reconnection);
   long compared = 0;
   reconnector.set_check([&](const VertexMesh &mesh) {
