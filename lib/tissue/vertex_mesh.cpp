@@ -237,7 +237,7 @@ void VertexMesh::refresh_incidence(const std::vector<int> &touched)
   // An edge between untouched vertices is unchanged (its ends' edge sets are) and keeps its
   // sides; the edges at a touched vertex are read from the sides, whose edges are then looked up.
   std::vector<std::array<int, 2>> fresh;
-  std::vector<int> lookup;
+  std::vector<std::pair<int, std::array<int, 2>>> lookup; // side, its edge
   for (int p = 0; p < np; ++p) {
     const int begin = offsets[p], end = offsets[p + 1];
     for (int i = begin; i < end; ++i) {
@@ -245,9 +245,9 @@ void VertexMesh::refresh_incidence(const std::vector<int> &touched)
       if (u < 0 || v < 0 || u >= nv || v >= nv) side_edge[i] = -1;
       else if (marked[u] | marked[v]) {
         fresh.push_back(sorted_pair(u, v));
-        lookup.push_back(i);
+        lookup.emplace_back(i, fresh.back());
       } else if (side_edge[i] < 0) {
-        lookup.push_back(i);
+        lookup.emplace_back(i, sorted_pair(u, v));
       }
     }
   }
@@ -262,7 +262,7 @@ void VertexMesh::refresh_incidence(const std::vector<int> &touched)
   auto next_fresh = fresh.begin();
   for (std::size_t e = 0; e < edges.size(); ++e) {
     const auto [a, b] = edges[e];
-    if (b >= nv || mark[a] || mark[b]) continue;
+    if (b >= nv || marked[a] || marked[b]) continue;
     for (; next_fresh != fresh.end() && less(*next_fresh, edges[e]); ++next_fresh) merged.push_back(*next_fresh);
     renumbered[e] = static_cast<int>(merged.size());
     merged.push_back(edges[e]);
@@ -273,10 +273,7 @@ void VertexMesh::refresh_incidence(const std::vector<int> &touched)
   const int *__restrict renumber = renumbered.data();
   const std::size_t ns = polygon_edges.size();
   for (std::size_t i = 0; i < ns; ++i) side_edge[i] = side_edge[i] >= 0 ? renumber[side_edge[i]] : -1;
-  for (int i : lookup) {
-    const int p = static_cast<int>(std::upper_bound(offsets, offsets + np + 1, i) - offsets) - 1;
-    const int next = i + 1 < offsets[p + 1] ? i + 1 : offsets[p];
-    const auto side = sorted_pair(loops[i], loops[next]);
+  for (const auto &[i, side] : lookup) {
     const auto found = std::lower_bound(edges.begin(), edges.end(), side, less);
     if (found == edges.end() || *found != side) { // `touched` missed a changed vertex: rebuild instead
       build_incidence();
