@@ -53,10 +53,15 @@ def run_options(options):
     return dict(sorted(out.items()))
 
 
+def options_string(run):
+    """The options an open run file was run with, as one string (run-specific ones included)."""
+    options = run.attrs.get("options", "")
+    return options.decode() if isinstance(options, bytes) else str(options)
+
+
 def options_of(run):
     """The run options of an open run file."""
-    options = run.attrs.get("options", "")
-    return run_options(options.decode() if isinstance(options, bytes) else options)
+    return run_options(options_string(run))
 
 
 def options_hash(options):
@@ -127,8 +132,7 @@ def own_pretreatment_seconds(run):
     if "pretreatment" not in run:
         return 0.0
     timers = run["pretreatment"].attrs
-    options = run.attrs.get("options", "")
-    shared = "-pretreated_from" in (options.decode() if isinstance(options, bytes) else str(options)).split()
+    shared = "-pretreated_from" in options_string(run).split()
     return float(timers.get("setup_seconds", 0.0)) if shared else sum(float(v) for k, v in timers.items() if k.endswith("_seconds"))
 
 

@@ -1,7 +1,6 @@
 #include "tissue/vertex_mesh.hpp"
 
 #include <algorithm>
-#include <iterator>
 #include <utility>
 
 namespace sf {
