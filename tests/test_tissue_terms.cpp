@@ -14,6 +14,8 @@
 #include "core/rng.hpp"
 #include "term_checks.hpp"
 #include "energy/energy.hpp"
+#include "tissue/cell_loops.hpp"
+#include "tissue/cell_volume_pass.hpp"
 #include "tissue/fan_area_batch.hpp"
 #include "tissue/fan_kernels.hpp"
 #include "tissue/mesh_geometry.hpp"
@@ -261,7 +263,7 @@ TEST(FanKernels, CoincidentVerticesGiveFiniteAreaDerivatives)
 }
 
 // One batch of 490 non-planar polygons of 3 to 9 vertices, 70 of each size (so each size fills
-// one block of lanes and part of a second): each polygon's area is exactly fan_area's of its
+// one block of lanes and part of a second; the batch takes them by vertex count): each polygon's area is exactly fan_area's of its
 // vertices relative to the first one (same operations in the same order), its gradient is the
 // Hessian kernel's (independent per-triangle derivation), and polygons in one block, or in
 // different blocks, do not see each other.
@@ -271,7 +273,7 @@ TEST(FanKernels, BatchOfPolygonsMatchesThePerPolygonKernels)
   std::vector<int> offsets{0};
   std::vector<Vec3> u;
   for (int m = 0; m < 490; ++m) {
-    const int n = 3 + m % 7;
+    const int n = 3 + m / 70;
     for (int k = 0; k < n; ++k) {
       const double phi = 2 * M_PI * k / n;
       u.push_back({std::cos(phi) + 0.2 * rng.uniform(), std::sin(phi) + 0.2 * rng.uniform(), 0.3 * rng.uniform()});
@@ -301,6 +303,62 @@ TEST(FanKernels, BatchOfPolygonsMatchesThePerPolygonKernels)
     for (int k = 0; k < n; ++k)
       for (int c = 0; c < 3; ++c) EXPECT_NEAR(grad[offsets[p] + k][c], hgrad[k][c], 1e-14) << "polygon " << p;
   }
+}
+
+// The batch takes polygons by vertex count: by_vertex_count renumbers them stably, each face
+// naming its polygon's new number with the loop unchanged, and the batch refuses any other order.
+TEST(FanKernels, PolygonsComeToTheBatchByVertexCount)
+{
+  PolygonGroups g;
+  g.loop_offsets = {0, 4, 7, 12, 15};
+  g.loop_nodes = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14}; // sizes 4, 3, 5, 3
+  g.group_offsets = {0, 3, 4};
+  g.faces = {0, 2, 3, 1};
+  g.signs = {1, -1, 1, 1};
+  EXPECT_THROW(FanAreaBatch(g.loop_offsets, g.loop_nodes), std::logic_error);
+  std::vector<int> original;
+  const PolygonGroups sorted = by_vertex_count(g, original);
+  EXPECT_EQ(original, (std::vector<int>{1, 3, 0, 2}));
+  EXPECT_EQ(sorted.loop_offsets, (std::vector<int>{0, 3, 6, 10, 15}));
+  EXPECT_EQ(sorted.loop_nodes, (std::vector<int>{4, 5, 6, 12, 13, 14, 0, 1, 2, 3, 7, 8, 9, 10, 11}));
+  EXPECT_EQ(sorted.faces, (std::vector<int>{2, 3, 1, 0}));
+  EXPECT_EQ(sorted.signs, g.signs);
+  EXPECT_EQ(sorted.group_offsets, g.group_offsets);
+  EXPECT_NO_THROW(FanAreaBatch(sorted.loop_offsets, sorted.loop_nodes));
+}
+
+// The vectorised cell-volume entries are the scalar loop's (c_p - r_j with Box::delta, then
+// s (o . S_p)) bit for bit, across the periodic boundaries, on this process's instruction set.
+TEST(FanKernels, CellVolumeTermsAreTheScalarLoop)
+{
+  Rng rng(11, 0);
+  const int nodes = 40, faces = 25, entries = 300;
+  std::vector<double> x(3 * nodes);
+  for (double &c : x) c = kBox.L * (rng.uniform() - 0.5);
+  std::vector<Vec3> mean(faces), vector_area(faces);
+  for (int p = 0; p < faces; ++p) {
+    mean[p] = {rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5};
+    vector_area[p] = {rng.uniform(), rng.uniform() - 0.5, 2 * rng.uniform()};
+  }
+  CellFaceEntries e;
+  for (int i = 0; i < entries; ++i) {
+    e.first_node.push_back(static_cast<int>(rng.uniform() * nodes));
+    e.reference_node.push_back(static_cast<int>(rng.uniform() * nodes));
+    e.face.push_back(static_cast<int>(rng.uniform() * faces));
+    e.sign.push_back(i % 3 ? 1.0 : -1.0);
+  }
+  std::vector<Vec3> offset(entries);
+  std::vector<double> term(entries);
+  cell_volume_terms(kBox, x.data(), e, mean.data(), vector_area.data(), offset.data(), term.data());
+  int wrapped = 0;
+  for (int i = 0; i < entries; ++i) {
+    const Vec3 r = load(x.data(), e.reference_node[i]), f = load(x.data(), e.first_node[i]);
+    const Vec3 o = kBox.delta(r, f) + mean[e.face[i]];
+    wrapped += kBox.delta(r, f).x != (f - r).x;
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(offset[i][c], o[c]) << "entry " << i;
+    EXPECT_EQ(term[i], e.sign[i] * dot(o, vector_area[e.face[i]])) << "entry " << i;
+  }
+  EXPECT_GT(wrapped, entries / 10) << "the entries must cross the periodic boundary";
 }
 
 } // namespace

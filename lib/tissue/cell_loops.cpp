@@ -1,6 +1,7 @@
 #include "tissue/cell_loops.hpp"
 
 #include <algorithm>
+#include <numeric>
 
 namespace sf {
 
@@ -64,17 +65,24 @@ PolygonGroups cell_polygon_groups(const VertexMesh &mesh, int node_offset)
   return g;
 }
 
-PolygonGroups exterior_polygon_groups(const VertexMesh &mesh, int node_offset)
+PolygonGroups by_vertex_count(const PolygonGroups &groups, std::vector<int> &original)
 {
-  PolygonGroups g;
-  for (int p = 0; p < mesh.num_polygons(); ++p)
-    if (mesh.exterior[p]) {
-      g.faces.push_back(g.num_polygons());
-      g.signs.push_back(1.0);
-      append_polygon(g, mesh, node_offset, p);
-      g.group_offsets.push_back(g.num_polygons());
-    }
-  return g;
+  const auto size = [&](int p) { return groups.loop_offsets[p + 1] - groups.loop_offsets[p]; };
+  original.resize(groups.num_polygons());
+  std::iota(original.begin(), original.end(), 0);
+  std::stable_sort(original.begin(), original.end(), [&](int p, int q) { return size(p) < size(q); });
+  PolygonGroups sorted = groups;
+  std::vector<int> renumbered(original.size());
+  sorted.loop_nodes.clear();
+  for (int i = 0; i < groups.num_polygons(); ++i) {
+    const int p = original[i];
+    renumbered[p] = i;
+    sorted.loop_nodes.insert(sorted.loop_nodes.end(), groups.loop_nodes.begin() + groups.loop_offsets[p],
+                             groups.loop_nodes.begin() + groups.loop_offsets[p + 1]);
+    sorted.loop_offsets[i + 1] = static_cast<int>(sorted.loop_nodes.size());
+  }
+  for (int &f : sorted.faces) f = renumbered[f];
+  return sorted;
 }
 
 std::vector<std::array<int, 2>> group_node_pairs(const CellLoops &loops)

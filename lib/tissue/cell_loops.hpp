@@ -29,7 +29,9 @@ struct PolygonGroups {
 };
 
 PolygonGroups cell_polygon_groups(const VertexMesh &mesh, int node_offset);     // every polygon; one group per cell
-PolygonGroups exterior_polygon_groups(const VertexMesh &mesh, int node_offset); // exterior polygons, one group each
+// The same groups with the polygons renumbered by vertex count (stable; the faces follow), the
+// order FanAreaBatch takes them in; original[i] is the polygon renumbered i.
+PolygonGroups by_vertex_count(const PolygonGroups &groups, std::vector<int> &original);
 CellLoops cell_loops(const VertexMesh &mesh, int node_offset);     // one group per cell
 CellLoops exterior_loops(const VertexMesh &mesh, int node_offset); // one group per exterior polygon
 // Every unordered pair of distinct nodes that share a group, each once.

@@ -5,7 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
+#include <stdexcept>
 
 #include "core/image_wrap.hpp"
 #include "core/kernel_isa.hpp"
@@ -23,21 +23,62 @@ struct BlockArgs {
   const int *node;
   int size, count;
   double *ux, *uy, *uz, *gx, *gy, *gz;        // unwrapped vertices, area gradients
-  double *g1x, *g1y, *g1z, *g2x, *g2y, *g2z;  // per triangle: first- and second-vertex gradients
   double *area, *cx, *cy, *cz, *sx, *sy, *sz; // per lane: area, vertex mean, vector area
   double *hx, *hy, *hz;                       // per lane: d area / d (vertex mean)
+  double *rx, *ry, *rz;                       // per lane: the first vertex, read once
+  double *fx, *fy, *fz, *px, *py, *pz;        // per lane: triangle 0's first-vertex gradient, the last second-vertex one
 };
 
-// fan_area (and its gradient) for every lane. Triangle j is (vertex j - 1, vertex j) with arms
-// e1, e2 from the vertex mean: normal n = e1 x e2, h = n / (2 |n|) (0 for a degenerate triangle:
-// a kink of the area, where 0 is a valid subgradient), gradients e2 x h (first vertex) and
-// h x e1 (second); vertex j is the second vertex of triangle j and the first of triangle j + 1.
+// One fan triangle of every lane: (vertex i, vertex e) with arms e1, e2 from the vertex mean:
+// normal n = e1 x e2, h = n / (2 |n|) (0 for a degenerate triangle: a kink of the area, where 0
+// is a valid subgradient), gradients g1 = e2 x h (first vertex) and g2 = h x e1 (second). Adds to
+// the lane sums and keeps g2 for the next triangle; g1 completes vertex i's gradient (at entry
+// i: the kept g2 + g1), or, for the first triangle, is kept for the last vertex.
+template <bool kFirstTriangle> [[gnu::always_inline]] inline void fan_triangle(const BlockArgs &a, int i, int e)
+{
+#pragma omp simd
+  for (int b = 0; b < a.count; ++b) {
+    const double e1x = a.ux[i + b] - a.cx[b], e1y = a.uy[i + b] - a.cy[b], e1z = a.uz[i + b] - a.cz[b];
+    const double e2x = a.ux[e + b] - a.cx[b], e2y = a.uy[e + b] - a.cy[b], e2z = a.uz[e + b] - a.cz[b];
+    const double nx = e1y * e2z - e1z * e2y;
+    const double ny = e1z * e2x - e1x * e2z;
+    const double nz = e1x * e2y - e1y * e2x;
+    const double len = std::sqrt(nx * nx + ny * ny + nz * nz);
+    const bool flat = !(len > 0);
+    const double q = 0.5 / (flat ? 1.0 : len); // always executed: a select, not a branch
+    const double s = flat ? 0.0 : q;
+    const double hx = s * nx, hy = s * ny, hz = s * nz;
+    const double g1x = e2y * hz - e2z * hy, g1y = e2z * hx - e2x * hz, g1z = e2x * hy - e2y * hx;
+    const double g2x = hy * e1z - hz * e1y, g2y = hz * e1x - hx * e1z, g2z = hx * e1y - hy * e1x;
+    if constexpr (kFirstTriangle) {
+      a.fx[b] = g1x, a.fy[b] = g1y, a.fz[b] = g1z;
+    } else {
+      a.gx[i + b] = a.px[b] + g1x;
+      a.gy[i + b] = a.py[b] + g1y;
+      a.gz[i + b] = a.pz[b] + g1z;
+    }
+    a.px[b] = g2x, a.py[b] = g2y, a.pz[b] = g2z;
+    a.area[b] += len;
+    a.hx[b] -= g1x + g2x;
+    a.hy[b] -= g1y + g2y;
+    a.hz[b] -= g1z + g2z;
+    a.sx[b] += nx;
+    a.sy[b] += ny;
+    a.sz[b] += nz;
+  }
+}
+
+// fan_area (and its gradient) for every lane. Triangle j is (vertex j - 1, vertex j); vertex j
+// is the second vertex of triangle j and the first of triangle j + 1, so its gradient is
+// (g2_j + g1_j+1) + the mean's share, written as soon as triangle j + 1 is done.
 [[gnu::always_inline]] inline void fan_block_body(const BlockArgs a)
 {
   const int n = a.size, B = a.count;
   const double inverse_size = 1.0 / n;
 #pragma omp simd
   for (int b = 0; b < B; ++b) {
+    const int r = 3 * a.node[b];
+    a.rx[b] = a.x[r], a.ry[b] = a.x[r + 1], a.rz[b] = a.x[r + 2];
     a.ux[b] = a.uy[b] = a.uz[b] = 0.0;
     a.cx[b] = a.cy[b] = a.cz[b] = 0.0;
   }
@@ -45,10 +86,10 @@ struct BlockArgs {
     const int e = j * B;
 #pragma omp simd
     for (int b = 0; b < B; ++b) {
-      const int r = 3 * a.node[b], q = 3 * a.node[e + b];
-      a.ux[e + b] = a.w.x(a.x[q] - a.x[r]);
-      a.uy[e + b] = a.w.y(a.x[q + 1] - a.x[r + 1]);
-      a.uz[e + b] = a.w.z(a.x[q + 2] - a.x[r + 2]);
+      const int q = 3 * a.node[e + b];
+      a.ux[e + b] = a.w.x(a.x[q] - a.rx[b]);
+      a.uy[e + b] = a.w.y(a.x[q + 1] - a.ry[b]);
+      a.uz[e + b] = a.w.z(a.x[q + 2] - a.rz[b]);
     }
   }
   for (int j = 0; j < n; ++j) {
@@ -67,39 +108,14 @@ struct BlockArgs {
     a.cz[b] = inverse_size * a.cz[b];
     a.area[b] = a.hx[b] = a.hy[b] = a.hz[b] = a.sx[b] = a.sy[b] = a.sz[b] = 0.0;
   }
-  for (int j = 0; j < n; ++j) {
-    const int e = j * B, i = (j > 0 ? j - 1 : n - 1) * B;
-#pragma omp simd
-    for (int b = 0; b < B; ++b) {
-      const double e1x = a.ux[i + b] - a.cx[b], e1y = a.uy[i + b] - a.cy[b], e1z = a.uz[i + b] - a.cz[b];
-      const double e2x = a.ux[e + b] - a.cx[b], e2y = a.uy[e + b] - a.cy[b], e2z = a.uz[e + b] - a.cz[b];
-      const double nx = e1y * e2z - e1z * e2y;
-      const double ny = e1z * e2x - e1x * e2z;
-      const double nz = e1x * e2y - e1y * e2x;
-      const double len = std::sqrt(nx * nx + ny * ny + nz * nz);
-      const bool flat = !(len > 0);
-      const double q = 0.5 / (flat ? 1.0 : len); // always executed: a select, not a branch
-      const double s = flat ? 0.0 : q;
-      const double hx = s * nx, hy = s * ny, hz = s * nz;
-      const double g1x = e2y * hz - e2z * hy, g1y = e2z * hx - e2x * hz, g1z = e2x * hy - e2y * hx;
-      const double g2x = hy * e1z - hz * e1y, g2y = hz * e1x - hx * e1z, g2z = hx * e1y - hy * e1x;
-      a.g1x[e + b] = g1x;
-      a.g1y[e + b] = g1y;
-      a.g1z[e + b] = g1z;
-      a.g2x[e + b] = g2x;
-      a.g2y[e + b] = g2y;
-      a.g2z[e + b] = g2z;
-      a.area[b] += len;
-      a.hx[b] -= g1x + g2x;
-      a.hy[b] -= g1y + g2y;
-      a.hz[b] -= g1z + g2z;
-      a.sx[b] += nx;
-      a.sy[b] += ny;
-      a.sz[b] += nz;
-    }
-  }
+  fan_triangle<true>(a, (n - 1) * B, 0);
+  for (int j = 1; j < n; ++j) fan_triangle<false>(a, (j - 1) * B, j * B);
+  const int last = (n - 1) * B;
 #pragma omp simd
   for (int b = 0; b < B; ++b) {
+    a.gx[last + b] = a.px[b] + a.fx[b];
+    a.gy[last + b] = a.py[b] + a.fy[b];
+    a.gz[last + b] = a.pz[b] + a.fz[b];
     a.hx[b] = inverse_size * a.hx[b]; // the mean's share of each vertex
     a.hy[b] = inverse_size * a.hy[b];
     a.hz[b] = inverse_size * a.hz[b];
@@ -109,12 +125,12 @@ struct BlockArgs {
     a.sz[b] = 0.5 * a.sz[b];
   }
   for (int j = 0; j < n; ++j) {
-    const int e = j * B, k = (j + 1 < n ? j + 1 : 0) * B;
+    const int e = j * B;
 #pragma omp simd
     for (int b = 0; b < B; ++b) {
-      a.gx[e + b] = (a.g2x[e + b] + a.g1x[k + b]) + a.hx[b];
-      a.gy[e + b] = (a.g2y[e + b] + a.g1y[k + b]) + a.hy[b];
-      a.gz[e + b] = (a.g2z[e + b] + a.g1z[k + b]) + a.hz[b];
+      a.gx[e + b] += a.hx[b];
+      a.gy[e + b] += a.hy[b];
+      a.gz[e + b] += a.hz[b];
     }
   }
 }
@@ -151,8 +167,11 @@ void fan_block_portable(const BlockArgs a) { fan_block_body(a); }
 void contribution_block_portable(const ContributionArgs a) { contribution_block_body(a); }
 
 // Per-lane scratch slots: evaluate's sums, or add_gradient's coefficients.
-enum Lane { kArea, kMeanX, kMeanY, kMeanZ, kSumX, kSumY, kSumZ, kMeanShareX, kMeanShareY, kMeanShareZ, kLaneSlots };
-enum CoefficientLane { kSigma = 0, kShareX, kShareY, kShareZ, kWX, kWY, kWZ };
+enum Lane {
+  kArea, kMeanX, kMeanY, kMeanZ, kSumX, kSumY, kSumZ, kMeanShareX, kMeanShareY, kMeanShareZ,
+  kFirstX, kFirstY, kFirstZ, kGradient0X, kGradient0Y, kGradient0Z, kLastX, kLastY, kLastZ, kLaneSlots
+};
+enum CoefficientLane { kShareX = 0, kShareY, kShareZ, kWX, kWY, kWZ };
 
 std::array<double *, kLaneSlots> lane_slots(std::vector<double> &lanes)
 {
@@ -165,26 +184,26 @@ std::array<double *, kLaneSlots> lane_slots(std::vector<double> &lanes)
 
 FanAreaBatch::FanAreaBatch(const std::vector<int> &loop_offsets, const std::vector<int> &loop_nodes)
 {
-  std::map<int, std::vector<int>> by_size; // vertex count -> its polygons, in order
-  for (int p = 0; p + 1 < static_cast<int>(loop_offsets.size()); ++p) by_size[loop_offsets[p + 1] - loop_offsets[p]].push_back(p);
+  const int polygons = static_cast<int>(loop_offsets.size()) - 1;
+  const auto size = [&](int p) { return loop_offsets[p + 1] - loop_offsets[p]; };
   int largest = 0;
-  for (const auto &[size, polygons] : by_size)
-    for (std::size_t first = 0; first < polygons.size(); first += kLanes) {
-      const int count = static_cast<int>(std::min<std::size_t>(kLanes, polygons.size() - first));
-      blocks_.push_back({size, count, static_cast<int>(block_polygon_.size()), static_cast<int>(block_node_.size())});
-      block_polygon_.insert(block_polygon_.end(), polygons.begin() + first, polygons.begin() + first + count);
-      for (int j = 0; j < size; ++j)
-        for (int b = 0; b < count; ++b) {
-          const int entry = loop_offsets[polygons[first + b]] + j;
-          block_node_.push_back(loop_nodes[entry]);
-          loop_entry_.push_back(entry);
-        }
-      largest = std::max(largest, size * count);
-    }
+  for (int first = 0, count; first < polygons; first += count) {
+    count = 1;
+    while (count < kLanes && first + count < polygons && size(first + count) == size(first)) ++count;
+    if (first + count < polygons && size(first + count) < size(first))
+      throw std::logic_error("FanAreaBatch: polygons must come in non-decreasing vertex count (by_vertex_count)");
+    blocks_.push_back({size(first), count, first, static_cast<int>(block_node_.size())});
+    for (int j = 0; j < size(first); ++j)
+      for (int b = 0; b < count; ++b) {
+        const int entry = loop_offsets[first + b] + j;
+        block_node_.push_back(loop_nodes[entry]);
+        loop_entry_.push_back(entry);
+      }
+    largest = std::max(largest, size(first) * count);
+  }
   for (auto *v : {&u_, &grad_})
     for (auto &c : *v) c.resize(block_node_.size());
-  for (auto *v : {&first_, &second_})
-    for (auto &c : *v) c.resize(largest);
+  for (auto &c : contribution_) c.resize(largest);
   lanes_.resize(kLaneSlots * kLanes);
 }
 
@@ -196,12 +215,12 @@ void FanAreaBatch::evaluate(const Box &box, const double *x, double *area, Vec3 
     const int e = k.entry;
     const BlockArgs a{ImageWrap(box), x, block_node_.data() + e, k.size, k.count,
                       u_[0].data() + e, u_[1].data() + e, u_[2].data() + e, grad_[0].data() + e, grad_[1].data() + e, grad_[2].data() + e,
-                      first_[0].data(), first_[1].data(), first_[2].data(), second_[0].data(), second_[1].data(), second_[2].data(),
                       lane[kArea], lane[kMeanX], lane[kMeanY], lane[kMeanZ], lane[kSumX], lane[kSumY], lane[kSumZ],
-                      lane[kMeanShareX], lane[kMeanShareY], lane[kMeanShareZ]};
+                      lane[kMeanShareX], lane[kMeanShareY], lane[kMeanShareZ], lane[kFirstX], lane[kFirstY], lane[kFirstZ],
+                      lane[kGradient0X], lane[kGradient0Y], lane[kGradient0Z], lane[kLastX], lane[kLastY], lane[kLastZ]};
     avx2 ? fan_block_avx2(a) : fan_block_portable(a);
     for (int b = 0; b < k.count; ++b) {
-      const int p = block_polygon_[k.first + b];
+      const int p = k.first + b;
       area[p] = a.area[b];
       if (mean) mean[p] = {a.cx[b], a.cy[b], a.cz[b]};
       if (vector_area) vector_area[p] = {a.sx[b], a.sy[b], a.sz[b]};
@@ -220,16 +239,15 @@ void FanAreaBatch::add_gradient(const double *sigma, const Vec3 *share, const Ve
   const std::array<double *, kLaneSlots> lane = lane_slots(lanes_);
   for (const Block &k : blocks_) {
     for (int b = 0; b < k.count; ++b) {
-      const int p = block_polygon_[k.first + b];
-      lane[kSigma][b] = sigma[p];
+      const int p = k.first + b;
       lane[kShareX][b] = share[p].x, lane[kShareY][b] = share[p].y, lane[kShareZ][b] = share[p].z;
       lane[kWX][b] = w[p].x, lane[kWY][b] = w[p].y, lane[kWZ][b] = w[p].z;
     }
     const int e = k.entry;
     const ContributionArgs a{k.size, k.count, u_[0].data() + e, u_[1].data() + e, u_[2].data() + e,
                              grad_[0].data() + e, grad_[1].data() + e, grad_[2].data() + e,
-                             lane[kSigma], lane[kShareX], lane[kShareY], lane[kShareZ], lane[kWX], lane[kWY], lane[kWZ],
-                             first_[0].data(), first_[1].data(), first_[2].data()};
+                             sigma + k.first, lane[kShareX], lane[kShareY], lane[kShareZ], lane[kWX], lane[kWY], lane[kWZ],
+                             contribution_[0].data(), contribution_[1].data(), contribution_[2].data()};
     avx2 ? contribution_block_avx2(a) : contribution_block_portable(a);
     for (int i = 0; i < k.size * k.count; ++i) add_to(g, block_node_[e + i], {a.out_x[i], a.out_y[i], a.out_z[i]});
   }

@@ -14,7 +14,9 @@ namespace sf {
 
 class FanAreaBatch {
 public:
-  // Polygon p is the loop of nodes loop_nodes[loop_offsets[p] .. loop_offsets[p + 1]).
+  // Polygon p is the loop of nodes loop_nodes[loop_offsets[p] .. loop_offsets[p + 1]); the
+  // polygons come in non-decreasing vertex count (by_vertex_count, cell_loops.hpp), so that a
+  // block is a range of them. Throws std::logic_error otherwise.
   FanAreaBatch(const std::vector<int> &loop_offsets, const std::vector<int> &loop_nodes);
   // Positions x (flat, 3 per node; each polygon unwrapped around its first vertex). Writes
   // area[p] and, where given, the vertex mean c_p and the vector area S_p = (1/2) sum of the fan
@@ -27,7 +29,7 @@ public:
   void add_gradient(const double *sigma, const Vec3 *share, const Vec3 *w, double *g) const;
 
 private:
-  // `count` polygons of `size` vertices, block_polygon_[first .. first + count); their entries are
+  // `count` polygons of `size` vertices, [first .. first + count); their entries are
   // [entry, entry + size * count) of the block arrays, vertex-major: vertex j of lane b at
   // entry + j * count + b.
   struct Block {
@@ -35,14 +37,13 @@ private:
   };
 
   std::vector<Block> blocks_;
-  std::vector<int> block_polygon_; // block order -> polygon
   std::vector<int> block_node_;    // per block entry: its node
   std::vector<int> loop_entry_;    // per block entry: its loop entry
   // Per block entry, from the last evaluate: the unwrapped vertex and the area gradient.
   mutable std::array<std::vector<double>, 3> u_, grad_;
-  // One block's scratch: per entry the fan triangles' first- and second-vertex gradients (and
-  // add_gradient's contributions), per lane the polygon's sums and coefficients.
-  mutable std::array<std::vector<double>, 3> first_, second_;
+  // One block's scratch: per entry add_gradient's contributions, per lane the polygon's sums and
+  // coefficients.
+  mutable std::array<std::vector<double>, 3> contribution_;
   mutable std::vector<double> lanes_;
 };
 

@@ -25,10 +25,23 @@ std::string term_name(VertexModelParts p)
   return p.volume ? "CellVolume" : (p.area ? "CellArea" : "BoundaryTension");
 }
 
+// Every polygon of the mesh, renumbered by vertex count for the batch; `exterior` gets the
+// exterior ones in mesh order under their new numbers.
+PolygonGroups batch_polygons(const VertexMesh &mesh, int node_offset, std::vector<int> &exterior)
+{
+  std::vector<int> original;
+  PolygonGroups sorted = by_vertex_count(cell_polygon_groups(mesh, node_offset), original);
+  std::vector<int> renumbered(original.size());
+  for (std::size_t i = 0; i < original.size(); ++i) renumbered[original[i]] = static_cast<int>(i);
+  for (int p = 0; p < mesh.num_polygons(); ++p)
+    if (mesh.exterior[p]) exterior.push_back(renumbered[p]);
+  return sorted;
+}
+
 } // namespace
 
 VertexModelTerm::VertexModelTerm(const VertexMesh &mesh, int node_offset, const CellMechanics &m, VertexModelParts parts)
-  : name_(term_name(parts)), parts_(parts), polygons_(cell_polygon_groups(mesh, node_offset)),
+  : name_(term_name(parts)), parts_(parts), polygons_(batch_polygons(mesh, node_offset, exterior_)),
     batch_(polygons_.loop_offsets, polygons_.loop_nodes), mesh_(mesh), node_offset_(node_offset)
 {
   // Every parameter is checked, so that a bad one is refused whichever parts a run uses.
@@ -38,15 +51,22 @@ VertexModelTerm::VertexModelTerm(const VertexMesh &mesh, int node_offset, const 
   volume_penalty_ = {parts.volume ? k_v : 0.0, v0, true};
   area_penalty_ = {parts.area ? k_a : 0.0, s0 * std::cbrt(v0 * v0), true};
   tension_penalty_ = {parts.tension ? gamma : 0.0, 0.0, false};
-  for (int p = 0; p < mesh.num_polygons(); ++p)
-    if (mesh.exterior[p]) exterior_.push_back(p);
   const PolygonGroups &P = polygons_;
-  for (int j = 0; j < P.num_groups(); ++j) reference_.push_back(P.loop_nodes[P.loop_offsets[P.faces[P.group_offsets[j]]]]);
+  for (int j = 0; j < P.num_groups(); ++j) {
+    const int reference = P.loop_nodes[P.loop_offsets[P.faces[P.group_offsets[j]]]];
+    for (int i = P.group_offsets[j]; i < P.group_offsets[j + 1]; ++i) {
+      entries_.first_node.push_back(P.loop_nodes[P.loop_offsets[P.faces[i]]]);
+      entries_.reference_node.push_back(reference);
+    }
+  }
+  entries_.face = P.faces;
+  entries_.sign = P.signs;
   const std::size_t polygons = P.num_polygons();
   for (auto *v : {&area_, &sigma_area_, &sigma_volume_}) v->resize(polygons);
   for (auto *v : {&mean_, &vector_area_, &weight_, &share_}) v->resize(polygons);
   for (int p = 0; p < P.num_polygons(); ++p) volume_share_.push_back(1.0 / (3.0 * (P.loop_offsets[p + 1] - P.loop_offsets[p])));
   offsets_.resize(P.faces.size());
+  volume_terms_.resize(P.faces.size());
 }
 
 // Built on first use: a FIRE or overdamped run never asks for the Hessian, and a reconnection
@@ -94,6 +114,7 @@ VertexModelEnergies VertexModelTerm::sweep(const Box &box, const double *__restr
     std::fill(sigma_volume_.begin(), sigma_volume_.end(), 0.0);
     std::fill(weight_.begin(), weight_.end(), Vec3{});
   }
+  if (parts_.volume) cell_volume_terms(box, x, entries_, mean_.data(), vector_area_.data(), offsets_.data(), volume_terms_.data());
   VertexModelEnergies e;
   for (int j = 0; j < P.num_groups(); ++j) {
     const int first = P.group_offsets[j], last = P.group_offsets[j + 1];
@@ -107,12 +128,8 @@ VertexModelEnergies VertexModelTerm::sweep(const Box &box, const double *__restr
       }
     }
     if (parts_.volume) {
-      const Vec3 r = load(x, reference_[j]);
       double v = 0;
-      for (int i = first; i < last; ++i) {
-        offsets_[i] = offset(box, x, r, P.faces[i]);
-        v += P.signs[i] * dot(offsets_[i], vector_area_[P.faces[i]]);
-      }
+      for (int i = first; i < last; ++i) v += volume_terms_[i];
       v /= 3.0;
       e.volume += volume_penalty_.value(v);
       if (gradient) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "energy/term.hpp"
+#include "tissue/cell_volume_pass.hpp"
 #include "tissue/fan_area_batch.hpp"
 #include "tissue/group_hessian.hpp"
 
@@ -50,18 +51,13 @@ public:
 private:
   // The parts' energies; adds the gradient to g unless it is null.
   VertexModelEnergies sweep(const Box &box, const double *x, double *g) const;
-  // c_p - r for polygon p and a reference position r (minimum image), once mean_ holds c_p.
-  Vec3 offset(const Box &box, const double *x, Vec3 r, int p) const
-  {
-    return box.delta(r, load(x, polygons_.loop_nodes[polygons_.loop_offsets[p]])) + mean_[p];
-  }
 
   std::string name_;
   VertexModelParts parts_;
   GroupPenalty volume_penalty_, area_penalty_, tension_penalty_;
-  PolygonGroups polygons_;     // every polygon of the mesh; one group per cell
-  std::vector<int> exterior_;  // the exterior polygons
-  std::vector<int> reference_; // per cell: its reference node
+  std::vector<int> exterior_;  // the exterior polygons (before polygons_, which fills it)
+  PolygonGroups polygons_;     // every polygon of the mesh, by vertex count; one group per cell
+  CellFaceEntries entries_;    // per cell entry: the nodes of c_p - r_j (cell_volume_pass.hpp)
   std::vector<double> volume_share_; // per polygon: 1 / (3 n), n its vertex count
   FanAreaBatch batch_;
   const std::vector<GroupHessian> &hessians() const; // one per part, built on first use
@@ -73,7 +69,8 @@ private:
   // share = sigma_volume S_p / (3 n).
   mutable std::vector<double> area_, sigma_area_, sigma_volume_;
   mutable std::vector<Vec3> mean_, vector_area_, weight_, share_;
-  mutable std::vector<Vec3> offsets_; // per cell entry: c_p - r_j
+  mutable std::vector<Vec3> offsets_;    // per cell entry: c_p - r_j
+  mutable std::vector<double> volume_terms_; // per cell entry: s (c_p - r_j) . S_p
 };
 
 } // namespace sf
