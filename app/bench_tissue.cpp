@@ -145,12 +145,17 @@ PetscErrorCode time_mesh_upkeep(std::uint64_t seed)
   for (int p = 0; p < t.mesh.num_polygons(); ++p)
     if (std::find(t.mesh.polygon_loop(p), t.mesh.polygon_loop(p) + t.mesh.polygon_size(p), 0) != t.mesh.polygon_loop(p) + t.mesh.polygon_size(p))
       touched.insert(touched.end(), t.mesh.polygon_loop(p), t.mesh.polygon_loop(p) + t.mesh.polygon_size(p));
-  const double refresh = best_ms([&] { t.mesh.refresh_incidence(touched); });
+  // A baseline tree of jobs/bench-kernels may predate the refresh: its row is then left out.
+  const double refresh = [&](auto &mesh) {
+    if constexpr (requires { mesh.refresh_incidence(touched); }) return best_ms([&] { mesh.refresh_incidence(touched); });
+    else return -1.0;
+  }(t.mesh);
   const double check = best_ms([&] { sink = sink + t.mesh.validate_near({0, 1, 2}).size(); });
   const double copy = best_ms([&] { sink = sink + sf::VertexMesh(t.mesh).edges.size(); });
   PetscCall(PetscPrintf(PETSC_COMM_SELF, "bulk tissue side 14: %d cells, %d polygons\n", t.mesh.num_cells(), t.mesh.num_polygons()));
-  PetscCall(PetscPrintf(PETSC_COMM_SELF, "  build_incidence %8.4f ms, validate_near %8.4f ms, mesh copy %8.4f ms, refresh_incidence %8.4f ms (%zu vertices touched)\n",
-                        rebuild, check, copy, refresh, touched.size()));
+  PetscCall(PetscPrintf(PETSC_COMM_SELF, "  build_incidence %8.4f ms, validate_near %8.4f ms, mesh copy %8.4f ms", rebuild, check, copy));
+  if (refresh >= 0) PetscCall(PetscPrintf(PETSC_COMM_SELF, ", refresh_incidence %8.4f ms (%zu vertices touched)", refresh, touched.size()));
+  PetscCall(PetscPrintf(PETSC_COMM_SELF, "\n"));
   PetscFunctionReturn(0);
 }
 
