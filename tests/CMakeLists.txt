@@ -9,6 +9,9 @@ gtest_discover_tests(spherofiber-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 6
 # The element and polygon kernels and every term again on the portable (non-AVX2) path.
 add_test(NAME unit.portable_kernels COMMAND spherofiber-tests --gtest_filter=FiberKernels.*:FiberTerms.*:FanKernels.*:TissueTermsPeriodic.*:Terms/EveryTerm.*)
 set_tests_properties(unit.portable_kernels PROPERTIES ENVIRONMENT SPHEROFIBER_KERNELS=portable LABELS unit)
+# And on the AVX2 path where the CPU has more (AVX-512 has its own fan-area kernel).
+add_test(NAME unit.avx2_kernels COMMAND spherofiber-tests --gtest_filter=FiberKernels.RunsOnTheRequestedInstructionSet:FanKernels.*:TissueTermsPeriodic.*:Terms/EveryTerm.*)
+set_tests_properties(unit.avx2_kernels PROPERTIES ENVIRONMENT SPHEROFIBER_KERNELS=avx2 LABELS unit)
 
 # The realisation queue on two ranks (the other tests run on one).
 add_test(NAME unit.realization_queue_2ranks COMMAND mpiexec -n 2 --oversubscribe $<TARGET_FILE:spherofiber-tests> --gtest_filter=RealizationQueue.*)

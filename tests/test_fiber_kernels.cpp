@@ -210,11 +210,15 @@ TEST(FiberKernels, FusedTermRefusesTripletsThatAreNotBondPairs)
 
 TEST(FiberKernels, RunsOnTheRequestedInstructionSet)
 {
+  const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
+  const KernelIsa cpu = avx512 ? KernelIsa::Avx512 : __builtin_cpu_supports("avx2") ? KernelIsa::Avx2 : KernelIsa::Portable;
   const char *forced = std::getenv("SPHEROFIBER_KERNELS");
   if (forced && std::strcmp(forced, "portable") == 0)
     EXPECT_EQ(kernel_isa(), KernelIsa::Portable);
+  else if (forced && std::strcmp(forced, "avx2") == 0)
+    EXPECT_EQ(kernel_isa(), cpu == KernelIsa::Portable ? cpu : KernelIsa::Avx2);
   else
-    EXPECT_EQ(kernel_isa(), __builtin_cpu_supports("avx2") ? KernelIsa::Avx2 : KernelIsa::Portable);
+    EXPECT_EQ(kernel_isa(), cpu);
   std::printf("kernels: %s\n", kernel_isa_name(kernel_isa()));
 }
 

@@ -1,11 +1,13 @@
 #pragma once
 // The main() of the executables: PETSc initialised around `run`, and any exception (bad
-// input, unreadable file) reported as "<program>: error: ..." with exit status 1.
+// input, unreadable file) reported as "<program>: error: ..." with exit status 1. The options
+// files and the kernel choice (SPHEROFIBER_KERNELS) are checked before anything starts.
 #include <petscsys.h>
 
 #include <cstdio>
 #include <exception>
 
+#include "core/kernel_isa.hpp"
 #include "core/yaml_check.hpp"
 
 namespace sf {
@@ -14,6 +16,7 @@ template <class Run> int run_petsc_program(int argc, char **argv, const char *pr
 {
   try {
     check_yaml_options_files(argc, argv);
+    kernel_isa();
   } catch (const std::exception &e) {
     std::fprintf(stderr, "%s: error: %s\n", program, e.what());
     return 1;

@@ -128,7 +128,7 @@ double bend_portable(const PassArgs a, double k) { return bend_body(a, k); }
 double spring_pass(const Box &box, const double *x, const ElementTable<2> &springs, const double *rest, double k,
                    ElementScratch<2> &scratch, double *g)
 {
-  const bool avx2 = kernel_isa() == KernelIsa::Avx2;
+  const bool avx2 = avx2_kernels();
   return chunked(box, x, springs, scratch, g, [&](const PassArgs &a, std::size_t first) {
     return avx2 ? spring_avx2(a, rest + first, k) : spring_portable(a, rest + first, k);
   });
@@ -136,7 +136,7 @@ double spring_pass(const Box &box, const double *x, const ElementTable<2> &sprin
 
 double bend_pass(const Box &box, const double *x, const ElementTable<3> &triplets, double k, ElementScratch<3> &scratch, double *g)
 {
-  const bool avx2 = kernel_isa() == KernelIsa::Avx2;
+  const bool avx2 = avx2_kernels();
   return chunked(box, x, triplets, scratch, g, [&](const PassArgs &a, std::size_t) { return avx2 ? bend_avx2(a, k) : bend_portable(a, k); });
 }
 

@@ -199,7 +199,7 @@ FiberSums fiber_pass(const Box &box, const double *x, const FiberTopology &t, co
                      FiberScratch &s, double *g)
 {
   const PassArgs a{ImageWrap(box), x, &t, rest, ks, kb, &s};
-  return kernel_isa() == KernelIsa::Avx2 ? fiber_avx2(a, g) : fiber_portable(a, g);
+  return avx2_kernels() ? fiber_avx2(a, g) : fiber_portable(a, g);
 }
 
 } // namespace sf

@@ -41,7 +41,7 @@ void cell_volume_terms(const Box &box, const double *x, const CellFaceEntries &e
 {
   const EntryArgs a{ImageWrap(box), x, &mean[0].x, &vector_area[0].x, entries.sign.data(), entries.first_node.data(),
                     entries.reference_node.data(), entries.face.data(), static_cast<int>(entries.face.size()), &offset[0].x, term};
-  kernel_isa() == KernelIsa::Avx2 ? entry_avx2(a) : entry_portable(a);
+  avx2_kernels() ? entry_avx2(a) : entry_portable(a);
 }
 
 } // namespace sf

@@ -1,7 +1,11 @@
 // Compiled with -fno-trapping-math and -fopenmp-simd (CMakeLists.txt): the minimum-image
 // selects if-convert and the lane loops vectorise; values are unchanged by either flag. No FMA
-// on either path, so every lane rounds exactly as the per-polygon kernels.
+// on any path, so every lane rounds exactly as the per-polygon kernels.
 #include "tissue/fan_area_batch.hpp"
+
+// GCC warns that a vector argument's ABI depends on the instruction set; every function here that
+// takes or returns one is inlined, so none crosses a call.
+#pragma GCC diagnostic ignored "-Wpsabi"
 
 #include <algorithm>
 #include <cmath>
@@ -26,52 +30,90 @@ struct BlockArgs {
   double *area, *cx, *cy, *cz, *sx, *sy, *sz; // per lane: area, vertex mean, vector area
   double *hx, *hy, *hz;                       // per lane: d area / d (vertex mean)
   double *rx, *ry, *rz;                       // per lane: the first vertex, read once
-  double *fx, *fy, *fz, *px, *py, *pz;        // per lane: triangle 0's first-vertex gradient, the last second-vertex one
 };
 
-// One fan triangle of every lane: (vertex i, vertex e) with arms e1, e2 from the vertex mean:
-// normal n = e1 x e2, h = n / (2 |n|) (0 for a degenerate triangle: a kink of the area, where 0
-// is a valid subgradient), gradients g1 = e2 x h (first vertex) and g2 = h x e1 (second). Adds to
-// the lane sums and keeps g2 for the next triangle; g1 completes vertex i's gradient (at entry
-// i: the kept g2 + g1), or, for the first triangle, is kept for the last vertex.
-template <bool kFirstTriangle> [[gnu::always_inline]] inline void fan_triangle(const BlockArgs &a, int i, int e)
+// Lanes side by side: GCC's generic vectors, whose operators are IEEE operations lane by lane.
+// Four in AVX2 registers (pairs of SSE2 registers in the portable build), eight in AVX-512 ones.
+typedef double Four __attribute__((vector_size(32)));
+typedef double Eight __attribute__((vector_size(64)));
+
+template <class T> [[gnu::always_inline]] inline T load_lanes(const double *p)
 {
-#pragma omp simd
-  for (int b = 0; b < a.count; ++b) {
-    const double e1x = a.ux[i + b] - a.cx[b], e1y = a.uy[i + b] - a.cy[b], e1z = a.uz[i + b] - a.cz[b];
-    const double e2x = a.ux[e + b] - a.cx[b], e2y = a.uy[e + b] - a.cy[b], e2z = a.uz[e + b] - a.cz[b];
-    const double nx = e1y * e2z - e1z * e2y;
-    const double ny = e1z * e2x - e1x * e2z;
-    const double nz = e1x * e2y - e1y * e2x;
-    const double len = std::sqrt(nx * nx + ny * ny + nz * nz);
-    const bool flat = !(len > 0);
-    const double q = 0.5 / (flat ? 1.0 : len); // always executed: a select, not a branch
-    const double s = flat ? 0.0 : q;
-    const double hx = s * nx, hy = s * ny, hz = s * nz;
-    const double g1x = e2y * hz - e2z * hy, g1y = e2z * hx - e2x * hz, g1z = e2x * hy - e2y * hx;
-    const double g2x = hy * e1z - hz * e1y, g2y = hz * e1x - hx * e1z, g2z = hx * e1y - hy * e1x;
-    if constexpr (kFirstTriangle) {
-      a.fx[b] = g1x, a.fy[b] = g1y, a.fz[b] = g1z;
+  T v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
+template <class T> [[gnu::always_inline]] inline void store_lanes(double *p, T v) { __builtin_memcpy(p, &v, sizeof v); }
+
+// Correctly rounded square roots lane by lane (one vector instruction where the target has it).
+[[gnu::always_inline]] inline double lane_sqrt(double v) { return std::sqrt(v); }
+[[gnu::always_inline]] inline Four lane_sqrt(Four v) { return Four{std::sqrt(v[0]), std::sqrt(v[1]), std::sqrt(v[2]), std::sqrt(v[3])}; }
+[[gnu::always_inline]] inline Eight lane_sqrt(Eight v) { return Eight{std::sqrt(v[0]), std::sqrt(v[1]), std::sqrt(v[2]), std::sqrt(v[3]), std::sqrt(v[4]), std::sqrt(v[5]), std::sqrt(v[6]), std::sqrt(v[7])}; }
+
+// Triangles of T lanes (a double: one lane; Four, Eight: four, eight) from lane b on, a lane's
+// whole fan at a time with its sums in registers. Triangle j is (vertex j - 1, vertex j) with arms e1, e2
+// from the vertex mean: normal n = e1 x e2, h = n / (2 |n|) (0 for a degenerate triangle: a kink
+// of the area, where 0 is a valid subgradient), gradients g1 = e2 x h (first vertex) and
+// g2 = h x e1 (second). Vertex j is the second vertex of triangle j and the first of triangle
+// j + 1, so its gradient g2_j + g1_j+1 is written as soon as triangle j + 1 is done (the mean's
+// share is added after).
+template <class T> [[gnu::always_inline]] inline void fan_lanes(const BlockArgs &a, int b)
+{
+  const int n = a.size, B = a.count;
+  const T cx = load_lanes<T>(a.cx + b), cy = load_lanes<T>(a.cy + b), cz = load_lanes<T>(a.cz + b);
+  const T zero{}, one = zero + 1.0, half = zero + 0.5;
+  T area = zero, hsx = zero, hsy = zero, hsz = zero, nsx = zero, nsy = zero, nsz = zero;
+  T firstx = zero, firsty = zero, firstz = zero, g2x = zero, g2y = zero, g2z = zero; // set by triangle 0
+  for (int j = 0; j < n; ++j) {
+    const int i = (j > 0 ? j - 1 : n - 1) * B + b, e = j * B + b;
+    const T e1x = load_lanes<T>(a.ux + i) - cx, e1y = load_lanes<T>(a.uy + i) - cy, e1z = load_lanes<T>(a.uz + i) - cz;
+    const T e2x = load_lanes<T>(a.ux + e) - cx, e2y = load_lanes<T>(a.uy + e) - cy, e2z = load_lanes<T>(a.uz + e) - cz;
+    const T nx = e1y * e2z - e1z * e2y;
+    const T ny = e1z * e2x - e1x * e2z;
+    const T nz = e1x * e2y - e1y * e2x;
+    const T len = lane_sqrt(nx * nx + ny * ny + nz * nz);
+    const auto positive = len > zero; // false for 0 and NaN: flat
+    const T q = half / (positive ? len : one);
+    const T s = positive ? q : zero;
+    const T hx = s * nx, hy = s * ny, hz = s * nz;
+    const T g1x = e2y * hz - e2z * hy, g1y = e2z * hx - e2x * hz, g1z = e2x * hy - e2y * hx;
+    if (j == 0) {
+      firstx = g1x, firsty = g1y, firstz = g1z;
     } else {
-      a.gx[i + b] = a.px[b] + g1x;
-      a.gy[i + b] = a.py[b] + g1y;
-      a.gz[i + b] = a.pz[b] + g1z;
+      store_lanes(a.gx + i, g2x + g1x);
+      store_lanes(a.gy + i, g2y + g1y);
+      store_lanes(a.gz + i, g2z + g1z);
     }
-    a.px[b] = g2x, a.py[b] = g2y, a.pz[b] = g2z;
-    a.area[b] += len;
-    a.hx[b] -= g1x + g2x;
-    a.hy[b] -= g1y + g2y;
-    a.hz[b] -= g1z + g2z;
-    a.sx[b] += nx;
-    a.sy[b] += ny;
-    a.sz[b] += nz;
+    g2x = hy * e1z - hz * e1y, g2y = hz * e1x - hx * e1z, g2z = hx * e1y - hy * e1x;
+    area += len;
+    hsx -= g1x + g2x;
+    hsy -= g1y + g2y;
+    hsz -= g1z + g2z;
+    nsx += nx;
+    nsy += ny;
+    nsz += nz;
   }
+  const int last = (n - 1) * B + b;
+  store_lanes(a.gx + last, g2x + firstx);
+  store_lanes(a.gy + last, g2y + firsty);
+  store_lanes(a.gz + last, g2z + firstz);
+  store_lanes(a.area + b, area);
+  store_lanes(a.hx + b, hsx), store_lanes(a.hy + b, hsy), store_lanes(a.hz + b, hsz);
+  store_lanes(a.sx + b, nsx), store_lanes(a.sy + b, nsy), store_lanes(a.sz + b, nsz);
 }
 
-// fan_area (and its gradient) for every lane. Triangle j is (vertex j - 1, vertex j); vertex j
-// is the second vertex of triangle j and the first of triangle j + 1, so its gradient is
-// (g2_j + g1_j+1) + the mean's share, written as soon as triangle j + 1 is done.
-[[gnu::always_inline]] inline void fan_block_body(const BlockArgs a)
+// Whole vectors of lanes, then the block's last lanes one at a time.
+template <class V> [[gnu::always_inline]] inline void fan_triangles(const BlockArgs &a)
+{
+  constexpr int W = sizeof(V) / sizeof(double);
+  int b = 0;
+  for (; b + W <= a.count; b += W) fan_lanes<V>(a, b);
+  for (; b < a.count; ++b) fan_lanes<double>(a, b);
+}
+
+// fan_area (and its gradient) for every lane: the unwrap, the vertex mean, the triangles in
+// vectors V, then each vertex's share of the mean.
+template <class V> [[gnu::always_inline]] inline void fan_block_body(const BlockArgs a)
 {
   const int n = a.size, B = a.count;
   const double inverse_size = 1.0 / n;
@@ -106,16 +148,10 @@ template <bool kFirstTriangle> [[gnu::always_inline]] inline void fan_triangle(c
     a.cx[b] = inverse_size * a.cx[b];
     a.cy[b] = inverse_size * a.cy[b];
     a.cz[b] = inverse_size * a.cz[b];
-    a.area[b] = a.hx[b] = a.hy[b] = a.hz[b] = a.sx[b] = a.sy[b] = a.sz[b] = 0.0;
   }
-  fan_triangle<true>(a, (n - 1) * B, 0);
-  for (int j = 1; j < n; ++j) fan_triangle<false>(a, (j - 1) * B, j * B);
-  const int last = (n - 1) * B;
+  fan_triangles<V>(a);
 #pragma omp simd
   for (int b = 0; b < B; ++b) {
-    a.gx[last + b] = a.px[b] + a.fx[b];
-    a.gy[last + b] = a.py[b] + a.fy[b];
-    a.gz[last + b] = a.pz[b] + a.fz[b];
     a.hx[b] = inverse_size * a.hx[b]; // the mean's share of each vertex
     a.hy[b] = inverse_size * a.hy[b];
     a.hz[b] = inverse_size * a.hz[b];
@@ -161,16 +197,20 @@ struct ContributionArgs {
   }
 }
 
-[[gnu::target("avx2")]] void fan_block_avx2(const BlockArgs a) { fan_block_body(a); }
-void fan_block_portable(const BlockArgs a) { fan_block_body(a); }
+[[gnu::target("avx512f,avx512dq,avx512vl,prefer-vector-width=512")]] void fan_block_avx512(const BlockArgs a) { fan_block_body<Eight>(a); }
+[[gnu::target("avx2")]] void fan_block_avx2(const BlockArgs a) { fan_block_body<Four>(a); }
+void fan_block_portable(const BlockArgs a) { fan_block_body<Four>(a); }
+
+void fan_block(KernelIsa isa, const BlockArgs &a)
+{
+  if (isa == KernelIsa::Avx512) return fan_block_avx512(a);
+  isa == KernelIsa::Avx2 ? fan_block_avx2(a) : fan_block_portable(a);
+}
 [[gnu::target("avx2")]] void contribution_block_avx2(const ContributionArgs a) { contribution_block_body(a); }
 void contribution_block_portable(const ContributionArgs a) { contribution_block_body(a); }
 
 // Per-lane scratch slots: evaluate's sums, or add_gradient's coefficients.
-enum Lane {
-  kArea, kMeanX, kMeanY, kMeanZ, kSumX, kSumY, kSumZ, kMeanShareX, kMeanShareY, kMeanShareZ,
-  kFirstX, kFirstY, kFirstZ, kGradient0X, kGradient0Y, kGradient0Z, kLastX, kLastY, kLastZ, kLaneSlots
-};
+enum Lane { kArea, kMeanX, kMeanY, kMeanZ, kSumX, kSumY, kSumZ, kMeanShareX, kMeanShareY, kMeanShareZ, kFirstX, kFirstY, kFirstZ, kLaneSlots };
 enum CoefficientLane { kShareX = 0, kShareY, kShareZ, kWX, kWY, kWZ };
 
 std::array<double *, kLaneSlots> lane_slots(std::vector<double> &lanes)
@@ -209,16 +249,15 @@ FanAreaBatch::FanAreaBatch(const std::vector<int> &loop_offsets, const std::vect
 
 void FanAreaBatch::evaluate(const Box &box, const double *x, double *area, Vec3 *mean, Vec3 *vector_area) const
 {
-  const bool avx2 = kernel_isa() == KernelIsa::Avx2;
+  const KernelIsa isa = kernel_isa();
   const std::array<double *, kLaneSlots> lane = lane_slots(lanes_);
   for (const Block &k : blocks_) {
     const int e = k.entry;
     const BlockArgs a{ImageWrap(box), x, block_node_.data() + e, k.size, k.count,
                       u_[0].data() + e, u_[1].data() + e, u_[2].data() + e, grad_[0].data() + e, grad_[1].data() + e, grad_[2].data() + e,
                       lane[kArea], lane[kMeanX], lane[kMeanY], lane[kMeanZ], lane[kSumX], lane[kSumY], lane[kSumZ],
-                      lane[kMeanShareX], lane[kMeanShareY], lane[kMeanShareZ], lane[kFirstX], lane[kFirstY], lane[kFirstZ],
-                      lane[kGradient0X], lane[kGradient0Y], lane[kGradient0Z], lane[kLastX], lane[kLastY], lane[kLastZ]};
-    avx2 ? fan_block_avx2(a) : fan_block_portable(a);
+                      lane[kMeanShareX], lane[kMeanShareY], lane[kMeanShareZ], lane[kFirstX], lane[kFirstY], lane[kFirstZ]};
+    fan_block(isa, a);
     for (int b = 0; b < k.count; ++b) {
       const int p = k.first + b;
       area[p] = a.area[b];
@@ -235,7 +274,7 @@ void FanAreaBatch::area_gradient(Vec3 *grad) const
 
 void FanAreaBatch::add_gradient(const double *sigma, const Vec3 *share, const Vec3 *w, double *g) const
 {
-  const bool avx2 = kernel_isa() == KernelIsa::Avx2;
+  const bool avx2 = avx2_kernels();
   const std::array<double *, kLaneSlots> lane = lane_slots(lanes_);
   for (const Block &k : blocks_) {
     for (int b = 0; b < k.count; ++b) {

@@ -46,6 +46,8 @@ expect_rejected bulk_relax_time "-spheroid_bulk_relax_time = -1" -cavity_count 1
 expect_rejected pretreated_from "cannot open" -cavity_count 1 -cavity_radius 2.5 -spheroids -pretreat_time 0 -pretreated_from "$WORK/missing.h5"
 expect_rejected snapshot_strain "-snapshot_strains = 0.0123" -snapshot_strains 0,0.0123
 expect_rejected force_tolerance "-relax_force_sq_atol = -1" -relax_force_sq_atol -1
+# The kernel choice, read before anything starts.
+SPHEROFIBER_KERNELS=avx9 expect_rejected kernels "SPHEROFIBER_KERNELS = 'avx9'"
 # Seeds take the full 64-bit range, or are refused with it; the step count is bounded.
 expect_rejected seed_too_large "-seed = 18446744073709551616: must be an integer in [0, 18446744073709551615]" -seed 18446744073709551616
 expect_rejected seed_negative "-seed = -1: must be an integer" -seed -1
