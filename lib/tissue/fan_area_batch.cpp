@@ -30,6 +30,7 @@ struct BlockArgs {
   double *area, *cx, *cy, *cz, *sx, *sy, *sz; // per lane: area, vertex mean, vector area
   double *hx, *hy, *hz;                       // per lane: d area / d (vertex mean)
   double *rx, *ry, *rz;                       // per lane: the first vertex, read once
+  double *out_area, *out_mean, *out_vector_area; // the block's polygons' (flat Vec3s); the last two may be null
 };
 
 // Lanes side by side: GCC's generic vectors, whose operators are IEEE operations lane by lane.
@@ -155,11 +156,18 @@ template <class V> [[gnu::always_inline]] inline void fan_block_body(const Block
     a.hx[b] = inverse_size * a.hx[b]; // the mean's share of each vertex
     a.hy[b] = inverse_size * a.hy[b];
     a.hz[b] = inverse_size * a.hz[b];
-    a.area[b] = 0.5 * a.area[b];
-    a.sx[b] = 0.5 * a.sx[b];
-    a.sy[b] = 0.5 * a.sy[b];
-    a.sz[b] = 0.5 * a.sz[b];
+    a.out_area[b] = 0.5 * a.area[b];
   }
+  if (a.out_mean)
+#pragma omp simd
+    for (int b = 0; b < B; ++b) a.out_mean[3 * b] = a.cx[b], a.out_mean[3 * b + 1] = a.cy[b], a.out_mean[3 * b + 2] = a.cz[b];
+  if (a.out_vector_area)
+#pragma omp simd
+    for (int b = 0; b < B; ++b) {
+      a.out_vector_area[3 * b] = 0.5 * a.sx[b];
+      a.out_vector_area[3 * b + 1] = 0.5 * a.sy[b];
+      a.out_vector_area[3 * b + 2] = 0.5 * a.sz[b];
+    }
   for (int j = 0; j < n; ++j) {
     const int e = j * B;
 #pragma omp simd
@@ -256,14 +264,9 @@ void FanAreaBatch::evaluate(const Box &box, const double *x, double *area, Vec3 
     const BlockArgs a{ImageWrap(box), x, block_node_.data() + e, k.size, k.count,
                       u_[0].data() + e, u_[1].data() + e, u_[2].data() + e, grad_[0].data() + e, grad_[1].data() + e, grad_[2].data() + e,
                       lane[kArea], lane[kMeanX], lane[kMeanY], lane[kMeanZ], lane[kSumX], lane[kSumY], lane[kSumZ],
-                      lane[kMeanShareX], lane[kMeanShareY], lane[kMeanShareZ], lane[kFirstX], lane[kFirstY], lane[kFirstZ]};
+                      lane[kMeanShareX], lane[kMeanShareY], lane[kMeanShareZ], lane[kFirstX], lane[kFirstY], lane[kFirstZ],
+                      area + k.first, mean ? &mean[k.first].x : nullptr, vector_area ? &vector_area[k.first].x : nullptr};
     fan_block(isa, a);
-    for (int b = 0; b < k.count; ++b) {
-      const int p = k.first + b;
-      area[p] = a.area[b];
-      if (mean) mean[p] = {a.cx[b], a.cy[b], a.cz[b]};
-      if (vector_area) vector_area[p] = {a.sx[b], a.sy[b], a.sz[b]};
-    }
   }
 }
 
