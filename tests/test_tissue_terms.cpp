@@ -316,9 +316,9 @@ TEST(FanKernels, PolygonsComeToTheBatchByVertexCount)
   g.faces = {0, 2, 3, 1};
   g.signs = {1, -1, 1, 1};
   EXPECT_THROW(FanAreaBatch(g.loop_offsets, g.loop_nodes), std::logic_error);
-  std::vector<int> original;
-  const PolygonGroups sorted = by_vertex_count(g, original);
-  EXPECT_EQ(original, (std::vector<int>{1, 3, 0, 2}));
+  std::vector<int> renumbered;
+  const PolygonGroups sorted = by_vertex_count(g, renumbered);
+  EXPECT_EQ(renumbered, (std::vector<int>{2, 0, 3, 1}));
   EXPECT_EQ(sorted.loop_offsets, (std::vector<int>{0, 3, 6, 10, 15}));
   EXPECT_EQ(sorted.loop_nodes, (std::vector<int>{4, 5, 6, 12, 13, 14, 0, 1, 2, 3, 7, 8, 9, 10, 11}));
   EXPECT_EQ(sorted.faces, (std::vector<int>{2, 3, 1, 0}));

@@ -65,14 +65,14 @@ PolygonGroups cell_polygon_groups(const VertexMesh &mesh, int node_offset)
   return g;
 }
 
-PolygonGroups by_vertex_count(const PolygonGroups &groups, std::vector<int> &original)
+PolygonGroups by_vertex_count(const PolygonGroups &groups, std::vector<int> &renumbered)
 {
   const auto size = [&](int p) { return groups.loop_offsets[p + 1] - groups.loop_offsets[p]; };
-  original.resize(groups.num_polygons());
+  std::vector<int> original(groups.num_polygons()); // new number -> polygon
   std::iota(original.begin(), original.end(), 0);
   std::stable_sort(original.begin(), original.end(), [&](int p, int q) { return size(p) < size(q); });
   PolygonGroups sorted = groups;
-  std::vector<int> renumbered(original.size());
+  renumbered.resize(original.size());
   sorted.loop_nodes.clear();
   for (int i = 0; i < groups.num_polygons(); ++i) {
     const int p = original[i];

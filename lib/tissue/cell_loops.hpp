@@ -30,8 +30,8 @@ struct PolygonGroups {
 
 PolygonGroups cell_polygon_groups(const VertexMesh &mesh, int node_offset);     // every polygon; one group per cell
 // The same groups with the polygons renumbered by vertex count (stable; the faces follow), the
-// order FanAreaBatch takes them in; original[i] is the polygon renumbered i.
-PolygonGroups by_vertex_count(const PolygonGroups &groups, std::vector<int> &original);
+// order FanAreaBatch takes them in; polygon p becomes renumbered[p].
+PolygonGroups by_vertex_count(const PolygonGroups &groups, std::vector<int> &renumbered);
 CellLoops cell_loops(const VertexMesh &mesh, int node_offset);     // one group per cell
 CellLoops exterior_loops(const VertexMesh &mesh, int node_offset); // one group per exterior polygon
 // Every unordered pair of distinct nodes that share a group, each once.

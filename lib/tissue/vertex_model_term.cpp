@@ -29,10 +29,8 @@ std::string term_name(VertexModelParts p)
 // exterior ones in mesh order under their new numbers.
 PolygonGroups batch_polygons(const VertexMesh &mesh, int node_offset, std::vector<int> &exterior)
 {
-  std::vector<int> original;
-  PolygonGroups sorted = by_vertex_count(cell_polygon_groups(mesh, node_offset), original);
-  std::vector<int> renumbered(original.size());
-  for (std::size_t i = 0; i < original.size(); ++i) renumbered[original[i]] = static_cast<int>(i);
+  std::vector<int> renumbered;
+  PolygonGroups sorted = by_vertex_count(cell_polygon_groups(mesh, node_offset), renumbered);
   for (int p = 0; p < mesh.num_polygons(); ++p)
     if (mesh.exterior[p]) exterior.push_back(renumbered[p]);
   return sorted;
