@@ -1,7 +1,6 @@
 #include "tissue/cell_loops.hpp"
 
 #include <algorithm>
-#include <numeric>
 
 namespace sf {
 
@@ -67,16 +66,23 @@ PolygonGroups cell_polygon_groups(const VertexMesh &mesh, int node_offset)
 
 PolygonGroups by_vertex_count(const PolygonGroups &groups, std::vector<int> &renumbered)
 {
+  // A counting sort (vertex counts are small): polygons of one count keep their order. The term
+  // is rebuilt after every reconnection, so this runs thousands of times in a set-up.
+  const int np = groups.num_polygons();
   const auto size = [&](int p) { return groups.loop_offsets[p + 1] - groups.loop_offsets[p]; };
-  std::vector<int> original(groups.num_polygons()); // new number -> polygon
-  std::iota(original.begin(), original.end(), 0);
-  std::stable_sort(original.begin(), original.end(), [&](int p, int q) { return size(p) < size(q); });
+  int largest = 0;
+  for (int p = 0; p < np; ++p) largest = std::max(largest, size(p));
+  std::vector<int> first(largest + 2, 0); // count -> its first new number
+  for (int p = 0; p < np; ++p) ++first[size(p) + 1];
+  for (int n = 1; n <= largest + 1; ++n) first[n] += first[n - 1];
+  renumbered.resize(np);
+  for (int p = 0; p < np; ++p) renumbered[p] = first[size(p)]++;
+  std::vector<int> original(np); // new number -> polygon
+  for (int p = 0; p < np; ++p) original[renumbered[p]] = p;
   PolygonGroups sorted = groups;
-  renumbered.resize(original.size());
   sorted.loop_nodes.clear();
-  for (int i = 0; i < groups.num_polygons(); ++i) {
+  for (int i = 0; i < np; ++i) {
     const int p = original[i];
-    renumbered[p] = i;
     sorted.loop_nodes.insert(sorted.loop_nodes.end(), groups.loop_nodes.begin() + groups.loop_offsets[p],
                              groups.loop_nodes.begin() + groups.loop_offsets[p + 1]);
     sorted.loop_offsets[i + 1] = static_cast<int>(sorted.loop_nodes.size());

@@ -35,13 +35,20 @@ std::string check_polygons(const VertexMesh &m, const std::vector<int> &polygons
   return {};
 }
 
-// Each polygon in one or two cells, with opposite signs when in two; the derived arrays agree.
-std::string check_polygon_cells(const VertexMesh &m)
+// The derived arrays are there for the polygons present (what reading them needs).
+std::string check_incidence_sizes(const VertexMesh &m)
 {
   if (static_cast<int>(m.polygon_cells.size()) != m.num_polygons() || static_cast<int>(m.exterior.size()) != m.num_polygons() ||
       m.polygon_edges.size() != m.polygon_vertices.size())
     return "derived incidence arrays are missing or stale (call build_incidence())";
   if (static_cast<int>(m.polygon_ids.size()) != m.num_polygons()) return "polygon ids do not match the polygons";
+  return {};
+}
+
+// Each polygon in one or two cells, with opposite signs when in two; the derived arrays agree.
+std::string check_polygon_cells(const VertexMesh &m)
+{
+  if (std::string error = check_incidence_sizes(m); !error.empty()) return error;
   std::vector<int> count(m.num_polygons(), 0), sign_sum(m.num_polygons(), 0);
   std::vector<std::array<int, 2>> cells(m.num_polygons(), {-1, -1});
   for (int c = 0; c < m.num_cells(); ++c)
@@ -292,7 +299,8 @@ std::string VertexMesh::validate() const
 
 std::string VertexMesh::validate_near(const std::vector<int> &vertices) const
 {
-  if (std::string error = check_polygon_cells(*this); !error.empty()) return error;
+  // Sizes only: validate_subset checks the incidence in full.
+  if (std::string error = check_incidence_sizes(*this); !error.empty()) return error;
   std::vector<std::uint8_t> marked(num_vertices, 0);
   for (int v : vertices)
     if (v >= 0 && v < num_vertices) marked[v] = 1;
