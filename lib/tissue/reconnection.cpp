@@ -15,6 +15,15 @@ double edge_length(const Box &box, const std::vector<double> &x, int a, int b)
   return norm(box.delta(load(x.data(), a), load(x.data(), b)));
 }
 
+// Whether edge (a, b) is certainly not shorter than a threshold whose square (with a margin far
+// above rounding) is `clear_squared`: most edges are, and need no square root; the rest are
+// measured exactly as before.
+bool clearly_long(const Box &box, const std::vector<double> &x, int a, int b, double clear_squared)
+{
+  const Vec3 d = box.delta(load(x.data(), a), load(x.data(), b));
+  return dot(d, d) > clear_squared;
+}
+
 double seconds_since(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -37,6 +46,7 @@ Reconnector::Reconnector(ReconnectionSpec spec) : spec_(spec)
 std::vector<Reconnector::Candidate> Reconnector::candidates(const Box &box, const VertexMesh &mesh, const std::vector<double> &x) const
 {
   std::vector<Candidate> found;
+  const double clear_squared = spec_.threshold * spec_.threshold * (1 + 1e-9);
   for (int p = 0; p < mesh.num_polygons(); ++p) {
     if (mesh.polygon_size(p) != 3) continue;
     const int *t = mesh.polygon_loop(p);
@@ -58,6 +68,7 @@ std::vector<Reconnector::Candidate> Reconnector::candidates(const Box &box, cons
   }
   for (std::size_t e = 0; e < mesh.edges.size(); ++e) {
     const int a = mesh.edges[e][0], b = mesh.edges[e][1];
+    if (clearly_long(box, x, a, b, clear_squared)) continue;
     const double length = edge_length(box, x, a, b);
     if (length >= spec_.threshold) continue;
     if (degree[a] == 2 || degree[b] == 2) found.push_back({length, Kind::Dissolve, {-1, a, b}, degree[a] == 2 ? a : b});
