@@ -43,9 +43,9 @@ foreach(target spherofiber spherofiber_cgal)
 endforeach()
 target_link_libraries(spherofiber_cgal PRIVATE CGAL::CGAL)
 target_link_libraries(spherofiber PRIVATE spherofiber_cgal)
-# The batched fan-area and cell-volume kernels vectorise only when floating-point operations may be
-# executed speculatively; no trap is enabled anywhere, and the values are unchanged.
-set_source_files_properties(${CMAKE_SOURCE_DIR}/lib/tissue/fan_area_batch.cpp ${CMAKE_SOURCE_DIR}/lib/tissue/cell_volume_pass.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fopenmp-simd")
+# The batched fan-area kernel vectorises only when floating-point operations may be executed
+# speculatively; no trap is enabled anywhere, and the values are unchanged.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/lib/tissue/fan_area_batch.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fopenmp-simd")
 
 add_subdirectory(app)
 

@@ -15,7 +15,6 @@
 #include "term_checks.hpp"
 #include "energy/energy.hpp"
 #include "tissue/cell_loops.hpp"
-#include "tissue/cell_volume_pass.hpp"
 #include "tissue/fan_area_batch.hpp"
 #include "tissue/fan_kernels.hpp"
 #include "tissue/mesh_geometry.hpp"
@@ -327,38 +326,49 @@ TEST(FanKernels, PolygonsComeToTheBatchByVertexCount)
   EXPECT_NO_THROW(FanAreaBatch(sorted.loop_offsets, sorted.loop_nodes));
 }
 
-// The vectorised cell-volume entries are the scalar loop's (c_p - r_j with Box::delta, then
-// s (o . S_p)) bit for bit, across the periodic boundaries, on this process's instruction set.
-TEST(FanKernels, CellVolumeTermsAreTheScalarLoop)
+// The batch's cell sides are the scalar loop's (c_p - r with Box::delta from the polygon's first
+// vertex, then s (o . S_p)) bit for bit, across the periodic boundaries, on this process's
+// instruction set; a side's results land in its slot only.
+TEST(FanKernels, CellSidesAreTheScalarLoop)
 {
   Rng rng(11, 0);
-  const int nodes = 40, faces = 25, entries = 300;
-  std::vector<double> x(3 * nodes);
-  for (double &c : x) c = kBox.L * (rng.uniform() - 0.5);
-  std::vector<Vec3> mean(faces), vector_area(faces);
-  for (int p = 0; p < faces; ++p) {
-    mean[p] = {rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5};
-    vector_area[p] = {rng.uniform(), rng.uniform() - 0.5, 2 * rng.uniform()};
+  std::vector<int> offsets{0}, nodes;
+  std::vector<double> x;
+  for (int m = 0; m < 150; ++m) { // 50 each of 4, 5 and 6 vertices, anywhere in the box
+    const int n = 4 + m / 50;
+    const Vec3 centre{kBox.L * (rng.uniform() - 0.5), kBox.L * (rng.uniform() - 0.5), 2 * rng.uniform()};
+    for (int k = 0; k < n; ++k) {
+      const double phi = 2 * M_PI * k / n;
+      Vec3 v = centre + Vec3{0.7 * std::cos(phi), 0.7 * std::sin(phi), 0.2 * rng.uniform()};
+      for (int c = 0; c < 2; ++c) v[c] -= kBox.L * std::floor(v[c] / kBox.L + 0.5); // stored wrapped
+      nodes.push_back(static_cast<int>(x.size() / 3));
+      x.insert(x.end(), {v.x, v.y, v.z});
+    }
+    offsets.push_back(static_cast<int>(nodes.size()));
   }
-  CellFaceEntries e;
-  for (int i = 0; i < entries; ++i) {
-    e.first_node.push_back(static_cast<int>(rng.uniform() * nodes));
-    e.reference_node.push_back(static_cast<int>(rng.uniform() * nodes));
-    e.face.push_back(static_cast<int>(rng.uniform() * faces));
-    e.sign.push_back(i % 3 ? 1.0 : -1.0);
-  }
-  std::vector<Vec3> offset(entries);
-  std::vector<double> term(entries);
-  cell_volume_terms(kBox, x.data(), e, mean.data(), vector_area.data(), offset.data(), term.data());
+  const int polygons = static_cast<int>(offsets.size()) - 1, count = static_cast<int>(x.size() / 3);
+  FanAreaBatch::Sides sides;
+  for (int k = 0; k < 2; ++k)
+    for (int p = 0; p < polygons; ++p) {
+      sides.reference[k].push_back(static_cast<int>(rng.uniform() * count));
+      sides.slot[k].push_back(2 * p + k);
+      sides.sign[k].push_back(k ? -1.0 : 1.0);
+    }
+  std::vector<double> area(polygons), term(2 * polygons);
+  std::vector<Vec3> mean(polygons), vector_area(polygons), offset(2 * polygons);
+  const FanAreaBatch batch(offsets, nodes);
+  batch.evaluate(kBox, x.data(), area.data(), mean.data(), vector_area.data(), &sides, offset.data(), term.data());
   int wrapped = 0;
-  for (int i = 0; i < entries; ++i) {
-    const Vec3 r = load(x.data(), e.reference_node[i]), f = load(x.data(), e.first_node[i]);
-    const Vec3 o = kBox.delta(r, f) + mean[e.face[i]];
-    wrapped += kBox.delta(r, f).x != (f - r).x;
-    for (int c = 0; c < 3; ++c) EXPECT_EQ(offset[i][c], o[c]) << "entry " << i;
-    EXPECT_EQ(term[i], e.sign[i] * dot(o, vector_area[e.face[i]])) << "entry " << i;
-  }
-  EXPECT_GT(wrapped, entries / 10) << "the entries must cross the periodic boundary";
+  for (int p = 0; p < polygons; ++p)
+    for (int k = 0; k < 2; ++k) {
+      const Vec3 r = load(x.data(), sides.reference[k][p]), f = load(x.data(), nodes[offsets[p]]);
+      const Vec3 o = kBox.delta(r, f) + mean[p];
+      wrapped += kBox.delta(r, f).x != (f - r).x;
+      const int slot = 2 * p + k;
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(offset[slot][c], o[c]) << "polygon " << p << " side " << k;
+      EXPECT_EQ(term[slot], sides.sign[k][p] * dot(o, vector_area[p])) << "polygon " << p << " side " << k;
+    }
+  EXPECT_GT(wrapped, polygons / 5) << "the sides must cross the periodic boundary";
 }
 
 } // namespace

@@ -31,6 +31,9 @@ struct BlockArgs {
   double *hx, *hy, *hz;                       // per lane: d area / d (vertex mean)
   double *rx, *ry, *rz;                       // per lane: the first vertex, read once
   double *out_area, *out_mean, *out_vector_area; // the block's polygons' (flat Vec3s); the last two may be null
+  const FanAreaBatch::Sides *sides;              // null: no cell offsets and volume terms
+  int first;                                     // the block's first polygon
+  double *offset, *term;                         // per cell entry slot (offset: flat Vec3s)
 };
 
 // Lanes side by side: GCC's generic vectors, whose operators are IEEE operations lane by lane.
@@ -168,6 +171,19 @@ template <class V> [[gnu::always_inline]] inline void fan_block_body(const Block
       a.out_vector_area[3 * b + 1] = 0.5 * a.sy[b];
       a.out_vector_area[3 * b + 2] = 0.5 * a.sz[b];
     }
+  if (a.sides) // each side's offset Box::delta(r, u_0) + c and term s (o . S), as the scalar loop
+    for (int k = 0; k < 2; ++k) {
+      const int *reference = a.sides->reference[k].data() + a.first, *slot = a.sides->slot[k].data() + a.first;
+      const double *sign = a.sides->sign[k].data() + a.first;
+#pragma omp simd
+      for (int b = 0; b < B; ++b) {
+        const int r = 3 * reference[b], o = slot[b];
+        const double ox = a.w.x(a.rx[b] - a.x[r]) + a.cx[b], oy = a.w.y(a.ry[b] - a.x[r + 1]) + a.cy[b],
+                     oz = a.w.z(a.rz[b] - a.x[r + 2]) + a.cz[b];
+        a.offset[3 * o] = ox, a.offset[3 * o + 1] = oy, a.offset[3 * o + 2] = oz;
+        a.term[o] = sign[b] * (ox * (0.5 * a.sx[b]) + oy * (0.5 * a.sy[b]) + oz * (0.5 * a.sz[b]));
+      }
+    }
   for (int j = 0; j < n; ++j) {
     const int e = j * B;
 #pragma omp simd
@@ -255,7 +271,8 @@ FanAreaBatch::FanAreaBatch(const std::vector<int> &loop_offsets, const std::vect
   lanes_.resize(kLaneSlots * kLanes);
 }
 
-void FanAreaBatch::evaluate(const Box &box, const double *x, double *area, Vec3 *mean, Vec3 *vector_area) const
+void FanAreaBatch::evaluate(const Box &box, const double *x, double *area, Vec3 *mean, Vec3 *vector_area, const Sides *sides,
+                            Vec3 *offset, double *term) const
 {
   const KernelIsa isa = kernel_isa();
   const std::array<double *, kLaneSlots> lane = lane_slots(lanes_);
@@ -265,7 +282,8 @@ void FanAreaBatch::evaluate(const Box &box, const double *x, double *area, Vec3 
                       u_[0].data() + e, u_[1].data() + e, u_[2].data() + e, grad_[0].data() + e, grad_[1].data() + e, grad_[2].data() + e,
                       lane[kArea], lane[kMeanX], lane[kMeanY], lane[kMeanZ], lane[kSumX], lane[kSumY], lane[kSumZ],
                       lane[kMeanShareX], lane[kMeanShareY], lane[kMeanShareZ], lane[kFirstX], lane[kFirstY], lane[kFirstZ],
-                      area + k.first, mean ? &mean[k.first].x : nullptr, vector_area ? &vector_area[k.first].x : nullptr};
+                      area + k.first, mean ? &mean[k.first].x : nullptr, vector_area ? &vector_area[k.first].x : nullptr,
+                      sides, k.first, offset ? &offset[0].x : nullptr, term};
     fan_block(isa, a);
   }
 }

@@ -36,6 +36,30 @@ PolygonGroups batch_polygons(const VertexMesh &mesh, int node_offset, std::vecto
   return sorted;
 }
 
+// Each cell entry as a side of its polygon (FanAreaBatch::Sides); a polygon of one cell has its
+// second side in the spare slot faces + p.
+FanAreaBatch::Sides cell_sides(const PolygonGroups &P)
+{
+  const int np = P.num_polygons(), entries = static_cast<int>(P.faces.size());
+  FanAreaBatch::Sides sides;
+  for (int k = 0; k < 2; ++k) {
+    sides.reference[k].assign(np, -1);
+    sides.slot[k].assign(np, -1);
+    sides.sign[k].assign(np, 0.0);
+  }
+  for (int j = 0; j < P.num_groups(); ++j) {
+    const int reference = P.loop_nodes[P.loop_offsets[P.faces[P.group_offsets[j]]]];
+    for (int i = P.group_offsets[j]; i < P.group_offsets[j + 1]; ++i) {
+      const int p = P.faces[i], k = sides.reference[0][p] < 0 ? 0 : 1;
+      sides.reference[k][p] = reference, sides.slot[k][p] = i, sides.sign[k][p] = P.signs[i];
+    }
+  }
+  for (int p = 0; p < np; ++p)
+    for (int k = 0; k < 2; ++k)
+      if (sides.reference[k][p] < 0) sides.reference[k][p] = P.loop_nodes[P.loop_offsets[p]], sides.slot[k][p] = entries + p;
+  return sides;
+}
+
 } // namespace
 
 VertexModelTerm::VertexModelTerm(const VertexMesh &mesh, int node_offset, const CellMechanics &m, VertexModelParts parts)
@@ -50,21 +74,13 @@ VertexModelTerm::VertexModelTerm(const VertexMesh &mesh, int node_offset, const 
   area_penalty_ = {parts.area ? k_a : 0.0, s0 * std::cbrt(v0 * v0), true};
   tension_penalty_ = {parts.tension ? gamma : 0.0, 0.0, false};
   const PolygonGroups &P = polygons_;
-  for (int j = 0; j < P.num_groups(); ++j) {
-    const int reference = P.loop_nodes[P.loop_offsets[P.faces[P.group_offsets[j]]]];
-    for (int i = P.group_offsets[j]; i < P.group_offsets[j + 1]; ++i) {
-      entries_.first_node.push_back(P.loop_nodes[P.loop_offsets[P.faces[i]]]);
-      entries_.reference_node.push_back(reference);
-    }
-  }
-  entries_.face = P.faces;
-  entries_.sign = P.signs;
+  sides_ = cell_sides(P);
   const std::size_t polygons = P.num_polygons();
   for (auto *v : {&area_, &sigma_area_, &sigma_volume_}) v->resize(polygons);
   for (auto *v : {&mean_, &vector_area_, &weight_, &share_}) v->resize(polygons);
   for (int p = 0; p < P.num_polygons(); ++p) volume_share_.push_back(1.0 / (3.0 * (P.loop_offsets[p + 1] - P.loop_offsets[p])));
-  offsets_.resize(P.faces.size());
-  volume_terms_.resize(P.faces.size());
+  offsets_.resize(P.faces.size() + polygons); // the spare slots after the cell entries
+  volume_terms_.resize(P.faces.size() + polygons);
 }
 
 // Built on first use: a FIRE or overdamped run never asks for the Hessian, and a reconnection
@@ -105,14 +121,14 @@ void VertexModelTerm::part_energies(const Box &box, const double *x, std::vector
 VertexModelEnergies VertexModelTerm::sweep(const Box &box, const double *__restrict x, double *__restrict g) const
 {
   const PolygonGroups &P = polygons_;
-  batch_.evaluate(box, x, area_.data(), mean_.data(), vector_area_.data());
+  batch_.evaluate(box, x, area_.data(), mean_.data(), vector_area_.data(), parts_.volume ? &sides_ : nullptr, offsets_.data(),
+                  volume_terms_.data());
   const bool gradient = g != nullptr;
   if (gradient) {
     std::fill(sigma_area_.begin(), sigma_area_.end(), 0.0);
     std::fill(sigma_volume_.begin(), sigma_volume_.end(), 0.0);
     std::fill(weight_.begin(), weight_.end(), Vec3{});
   }
-  if (parts_.volume) cell_volume_terms(box, x, entries_, mean_.data(), vector_area_.data(), offsets_.data(), volume_terms_.data());
   VertexModelEnergies e;
   for (int j = 0; j < P.num_groups(); ++j) {
     const int first = P.group_offsets[j], last = P.group_offsets[j + 1];

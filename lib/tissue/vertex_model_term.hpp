@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "energy/term.hpp"
-#include "tissue/cell_volume_pass.hpp"
 #include "tissue/fan_area_batch.hpp"
 #include "tissue/group_hessian.hpp"
 
@@ -57,7 +56,7 @@ private:
   GroupPenalty volume_penalty_, area_penalty_, tension_penalty_;
   std::vector<int> exterior_;  // the exterior polygons (before polygons_, which fills it)
   PolygonGroups polygons_;     // every polygon of the mesh, by vertex count; one group per cell
-  CellFaceEntries entries_;    // per cell entry: the nodes of c_p - r_j (cell_volume_pass.hpp)
+  FanAreaBatch::Sides sides_;  // each cell entry as a side of its polygon
   std::vector<double> volume_share_; // per polygon: 1 / (3 n), n its vertex count
   FanAreaBatch batch_;
   const std::vector<GroupHessian> &hessians() const; // one per part, built on first use
@@ -69,8 +68,8 @@ private:
   // share = sigma_volume S_p / (3 n).
   mutable std::vector<double> area_, sigma_area_, sigma_volume_;
   mutable std::vector<Vec3> mean_, vector_area_, weight_, share_;
-  mutable std::vector<Vec3> offsets_;    // per cell entry: c_p - r_j
-  mutable std::vector<double> volume_terms_; // per cell entry: s (c_p - r_j) . S_p
+  mutable std::vector<Vec3> offsets_;    // per cell entry (then the spare slots): c_p - r_j
+  mutable std::vector<double> volume_terms_; // per cell entry (then the spare slots): s (c_p - r_j) . S_p
 };
 
 } // namespace sf
