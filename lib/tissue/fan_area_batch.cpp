@@ -27,7 +27,7 @@ struct BlockArgs {
   const int *node;
   int size, count;
   double *ux, *uy, *uz, *gx, *gy, *gz;        // unwrapped vertices, area gradients
-  double *area, *cx, *cy, *cz, *sx, *sy, *sz; // per lane: area, vertex mean, vector area
+  double *area, *cx, *cy, *cz, *sx, *sy, *sz; // per lane: area, vertex mean, normal sum (then vector area)
   double *hx, *hy, *hz;                       // per lane: d area / d (vertex mean)
   double *rx, *ry, *rz;                       // per lane: the first vertex, read once
   double *out_area, *out_mean, *out_vector_area; // the block's polygons' (flat Vec3s); the last two may be null
@@ -160,17 +160,16 @@ template <class V> [[gnu::always_inline]] inline void fan_block_body(const Block
     a.hy[b] = inverse_size * a.hy[b];
     a.hz[b] = inverse_size * a.hz[b];
     a.out_area[b] = 0.5 * a.area[b];
+    a.sx[b] = 0.5 * a.sx[b]; // the vector area, from here on
+    a.sy[b] = 0.5 * a.sy[b];
+    a.sz[b] = 0.5 * a.sz[b];
   }
   if (a.out_mean)
 #pragma omp simd
     for (int b = 0; b < B; ++b) a.out_mean[3 * b] = a.cx[b], a.out_mean[3 * b + 1] = a.cy[b], a.out_mean[3 * b + 2] = a.cz[b];
   if (a.out_vector_area)
 #pragma omp simd
-    for (int b = 0; b < B; ++b) {
-      a.out_vector_area[3 * b] = 0.5 * a.sx[b];
-      a.out_vector_area[3 * b + 1] = 0.5 * a.sy[b];
-      a.out_vector_area[3 * b + 2] = 0.5 * a.sz[b];
-    }
+    for (int b = 0; b < B; ++b) a.out_vector_area[3 * b] = a.sx[b], a.out_vector_area[3 * b + 1] = a.sy[b], a.out_vector_area[3 * b + 2] = a.sz[b];
   if (a.sides) // each side's offset Box::delta(r, u_0) + c and term s (o . S), as the scalar loop
     for (int k = 0; k < 2; ++k) {
       const int *reference = a.sides->reference[k].data() + a.first, *slot = a.sides->slot[k].data() + a.first;
@@ -181,7 +180,7 @@ template <class V> [[gnu::always_inline]] inline void fan_block_body(const Block
         const double ox = a.w.x(a.rx[b] - a.x[r]) + a.cx[b], oy = a.w.y(a.ry[b] - a.x[r + 1]) + a.cy[b],
                      oz = a.w.z(a.rz[b] - a.x[r + 2]) + a.cz[b];
         a.offset[3 * o] = ox, a.offset[3 * o + 1] = oy, a.offset[3 * o + 2] = oz;
-        a.term[o] = sign[b] * (ox * (0.5 * a.sx[b]) + oy * (0.5 * a.sy[b]) + oz * (0.5 * a.sz[b]));
+        a.term[o] = sign[b] * (ox * a.sx[b] + oy * a.sy[b] + oz * a.sz[b]);
       }
     }
   for (int j = 0; j < n; ++j) {

@@ -3,7 +3,7 @@
 // polygon's vertex mean and vector area: the hot path of the vertex model (VertexModelTerm).
 // Polygons with the same vertex count are taken in blocks, one polygon per SIMD lane, over
 // structure-of-arrays scratch; each lane runs fan_area's operations in its order, so every value
-// is the per-polygon kernel's bit for bit, on either instruction set (core/kernel_isa.hpp).
+// is the per-polygon kernel's bit for bit, on every instruction set (core/kernel_isa.hpp).
 #include <array>
 #include <vector>
 
