@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "core/error.hpp"
 #include "tissue/reconnection_moves.hpp"
@@ -13,15 +14,6 @@ namespace {
 double edge_length(const Box &box, const std::vector<double> &x, int a, int b)
 {
   return norm(box.delta(load(x.data(), a), load(x.data(), b)));
-}
-
-// Whether edge (a, b) is certainly not shorter than a threshold whose square (with a margin far
-// above rounding) is `clear_squared`: most edges are, and need no square root; the rest are
-// measured exactly as before.
-bool clearly_long(const Box &box, const std::vector<double> &x, int a, int b, double clear_squared)
-{
-  const Vec3 d = box.delta(load(x.data(), a), load(x.data(), b));
-  return dot(d, d) > clear_squared;
 }
 
 double seconds_since(std::chrono::steady_clock::time_point start)
@@ -46,6 +38,8 @@ Reconnector::Reconnector(ReconnectionSpec spec) : spec_(spec)
 std::vector<Reconnector::Candidate> Reconnector::candidates(const Box &box, const VertexMesh &mesh, const std::vector<double> &x) const
 {
   std::vector<Candidate> found;
+  // An edge whose squared length is above this (a margin far above rounding) is certainly not
+  // shorter than the threshold: most are, and need no square root.
   const double clear_squared = spec_.threshold * spec_.threshold * (1 + 1e-9);
   for (int p = 0; p < mesh.num_polygons(); ++p) {
     if (mesh.polygon_size(p) != 3) continue;
@@ -68,8 +62,10 @@ std::vector<Reconnector::Candidate> Reconnector::candidates(const Box &box, cons
   }
   for (std::size_t e = 0; e < mesh.edges.size(); ++e) {
     const int a = mesh.edges[e][0], b = mesh.edges[e][1];
-    if (clearly_long(box, x, a, b, clear_squared)) continue;
-    const double length = edge_length(box, x, a, b);
+    const Vec3 d = box.delta(load(x.data(), a), load(x.data(), b));
+    const double squared = dot(d, d);
+    if (squared > clear_squared) continue;
+    const double length = std::sqrt(squared); // norm(d), as edge_length gives
     if (length >= spec_.threshold) continue;
     if (degree[a] == 2 || degree[b] == 2) found.push_back({length, Kind::Dissolve, {-1, a, b}, degree[a] == 2 ? a : b});
     else if (!triangle_side[e]) found.push_back({length, Kind::IToH, {-1, a, b}, -1});
