@@ -261,11 +261,11 @@ TEST(FanKernels, CoincidentVerticesGiveFiniteAreaDerivatives)
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(hgrad[k][c], grad[k][c], 1e-14);
 }
 
-// One batch of 490 non-planar polygons of 3 to 9 vertices, 70 of each size (so each size fills
-// one block of lanes and part of a second; the batch takes them by vertex count): each polygon's area is exactly fan_area's of its
-// vertices relative to the first one (same operations in the same order), its gradient is the
-// Hessian kernel's (independent per-triangle derivation), and polygons in one block, or in
-// different blocks, do not see each other.
+// One batch of 490 non-planar polygons of 3 to 9 vertices, 70 of each size in vertex-count
+// order (so each size fills one block of lanes and part of a second): each polygon's area is
+// exactly fan_area's of its vertices relative to the first one (same operations in the same
+// order), its gradient is the Hessian kernel's (independent per-triangle derivation), and
+// polygons in one block, or in different blocks, do not see each other.
 TEST(FanKernels, BatchOfPolygonsMatchesThePerPolygonKernels)
 {
   Rng rng(7, 0);
