@@ -6,11 +6,11 @@ target_compile_definitions(spherofiber-tests PRIVATE SPHEROFIBER_SOURCE_DIR="${C
 include(GoogleTest)
 gtest_discover_tests(spherofiber-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS unit)
 
-# The element and polygon kernels and every term again on the portable (non-AVX2) path.
-add_test(NAME unit.portable_kernels COMMAND spherofiber-tests --gtest_filter=FiberKernels.*:FiberTerms.*:FanKernels.*:TissueTermsPeriodic.*:Terms/EveryTerm.*)
+# The element, polygon and FIRE kernels and every term again on the portable (non-AVX2) path.
+add_test(NAME unit.portable_kernels COMMAND spherofiber-tests --gtest_filter=FiberKernels.*:FiberTerms.*:FanKernels.*:FirePasses.*:TissueTermsPeriodic.*:Terms/EveryTerm.*)
 set_tests_properties(unit.portable_kernels PROPERTIES ENVIRONMENT SPHEROFIBER_KERNELS=portable LABELS unit)
 # And on the AVX2 path where the CPU has more (AVX-512 has its own fan-area kernel).
-add_test(NAME unit.avx2_kernels COMMAND spherofiber-tests --gtest_filter=FiberKernels.RunsOnTheRequestedInstructionSet:FanKernels.*:TissueTermsPeriodic.*:Terms/EveryTerm.*)
+add_test(NAME unit.avx2_kernels COMMAND spherofiber-tests --gtest_filter=FiberKernels.RunsOnTheRequestedInstructionSet:FiberKernels.FusedEnergyIsTheEightLaneSumOnEveryInstructionSet:FanKernels.*:FirePasses.*:TissueTermsPeriodic.*:Terms/EveryTerm.*)
 set_tests_properties(unit.avx2_kernels PROPERTIES ENVIRONMENT SPHEROFIBER_KERNELS=avx2 LABELS unit)
 
 # The realisation queue on two ranks (the other tests run on one).

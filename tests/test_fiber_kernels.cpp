@@ -4,7 +4,8 @@
 // vector-lane order), across the periodic boundaries in x and y (and z for a periodic cube),
 // on the instruction set this process runs (ctest runs the suite again with
 // SPHEROFIBER_KERNELS=portable). Then the fused fiber pass (energy/fiber_pass.hpp) against those
-// kernels: the same energy and gradient to rounding (it adds in another order).
+// kernels: the same energy and gradient to rounding (it adds in another order); and its energy
+// against its eight-lane definition, bit for bit.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -198,6 +199,39 @@ TEST(FiberKernels, FusedPassMatchesTheSeparateTermsInAPeriodicCube)
   box.L = 8.0;
   box.periodic_z = true;
   for (std::uint64_t seed : {3, 4}) expect_fused_matches_parts(box, seed);
+}
+
+// The fused pass sums its bonds' and its triplets' energies in eight fixed lanes (element m into
+// lane m mod 8, energy/lane_sum.hpp), whatever the vector width: so its energy is this loop's bit
+// for bit on every instruction set (ctest runs it again on the AVX2 and portable levels).
+TEST(FiberKernels, FusedEnergyIsTheEightLaneSumOnEveryInstructionSet)
+{
+  for (const bool periodic_z : {false, true}) {
+    Box box;
+    box.L = 8.0;
+    box.periodic_z = periodic_z;
+    Elements el = random_fibers(box, 60, 12, 9);
+    const double ks = 10.0, kb = 0.3, rest = 0.97;
+    double stretch[8] = {}, bend[8] = {};
+    for (std::size_t b = 0; b < el.springs.size(); ++b) {
+      const Vec3 d = box.delta(load(el.x.data(), el.springs[b][0]), load(el.x.data(), el.springs[b][1]));
+      const double s = std::sqrt(dot(d, d)) - rest;
+      stretch[b % 8] += s * s;
+    }
+    for (std::size_t m = 0; m < el.triplets.size(); ++m) {
+      const auto &t = el.triplets[m];
+      const Vec3 xj = load(el.x.data(), t[1]);
+      const Vec3 a = box.delta(xj, load(el.x.data(), t[0])), b = box.delta(xj, load(el.x.data(), t[2]));
+      const double s = 1.0 + dot(a, b) * (1.0 / std::sqrt(dot(a, a) * dot(b, b)));
+      bend[m % 8] += s * s;
+    }
+    auto lanes = [](const double *l) { return ((l[0] + l[1]) + (l[2] + l[3])) + ((l[4] + l[5]) + (l[6] + l[7])); };
+    const double expected = 0.5 * ks * lanes(stretch) + 0.5 * kb * lanes(bend);
+    const FiberTerm fiber(el.springs, el.triplets, ks, rest, kb);
+    std::vector<double> g(el.x.size(), 0.0);
+    ASSERT_GT(el.springs.size(), 500u);
+    EXPECT_EQ(fiber.energy_gradient(box, el.x.data(), g.data()), expected) << kernel_isa_name(kernel_isa());
+  }
 }
 
 TEST(FiberKernels, FusedTermRefusesTripletsThatAreNotBondPairs)

@@ -7,7 +7,8 @@
 //     single loop over elements adds them.
 // Each node therefore sees the same additions in the same order as in a one-pass scalar loop
 // (the element arithmetic is that loop's, operation for operation, with no FMA): the gradient is
-// bit-identical to it. The energy is summed in the vector lanes' order (a few ulps apart).
+// bit-identical to it. The energy is summed in eight fixed lanes per chunk (energy/lane_sum.hpp),
+// a few ulps from the one-pass loop's sum and the same on every instruction set.
 #include <array>
 #include <cstddef>
 #include <vector>

@@ -190,6 +190,7 @@ struct PassArgs {
   return sums;
 }
 
+[[gnu::target("avx512f,avx512dq,avx512vl,prefer-vector-width=512")]] FiberSums fiber_avx512(const PassArgs a, double *g) { return fiber_body(a, g); }
 [[gnu::target("avx2")]] FiberSums fiber_avx2(const PassArgs a, double *g) { return fiber_body(a, g); }
 FiberSums fiber_portable(const PassArgs a, double *g) { return fiber_body(a, g); }
 
@@ -199,7 +200,12 @@ FiberSums fiber_pass(const Box &box, const double *x, const FiberTopology &t, co
                      FiberScratch &s, double *g)
 {
   const PassArgs a{ImageWrap(box), x, &t, rest, ks, kb, &s};
-  return avx2_kernels() ? fiber_avx2(a, g) : fiber_portable(a, g);
+  switch (kernel_isa()) {
+  case KernelIsa::Avx512: return fiber_avx512(a, g);
+  case KernelIsa::Avx2: return fiber_avx2(a, g);
+  case KernelIsa::Portable: break;
+  }
+  return fiber_portable(a, g);
 }
 
 } // namespace sf

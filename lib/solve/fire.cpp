@@ -4,6 +4,9 @@
 // test and update hook once per iteration); the private TAO struct pins PETSc 3.18.
 #include "solve/fire.hpp"
 
+#include <type_traits>
+
+#include "solve/fire_passes.hpp"
 #include "solve/tao_type_support.hpp"
 
 namespace sf {
@@ -18,7 +21,7 @@ struct TaoFire {
   PetscReal max_step;                     // largest displacement of one node per iteration
   PetscInt n_delay, n_neg_max;            // steps before dt may grow; uphill steps allowed
   PetscBool initial_delay;                // no dt decrease during the first n_delay steps
-  PetscBool local_power;                  // power test per node (see LocalPower)
+  PetscBool local_power;                  // power test per node (see TaoSolve_FIRE)
   PetscBool dt_start_set, dt_min_set;     // given explicitly; else derived from dt_max
   PetscBool objective_unchanged;          // set by the update hook of this iteration
   Vec v;                                  // velocity
@@ -39,104 +42,57 @@ PetscErrorCode NodeBlock(Vec x, PetscInt *block)
   PetscFunctionReturn(0);
 }
 
-// f, |grad f| and grad f . v at the current solution (one pass over g for both); an Inf/NaN
-// in f or the gradient stops with TAO_DIVERGED_NAN.
-PetscErrorCode Evaluate(Tao tao, Vec v, PetscReal *f, PetscReal *gnorm, PetscReal *gv)
+static_assert(std::is_same_v<PetscScalar, double>, "the FIRE passes work on real double vectors");
+
+// The state FIRE needs after an evaluation at the current solution.
+struct Evaluated {
+  PetscReal f, gnorm, gv;     // objective, |grad f|, grad f . v
+  PetscReal uphill, nodes;    // nodes with F_i . v_i < 0 (the per-node power test), of how many
+};
+
+// Evaluates at the current solution, with the sums over g and v in one pass (solve/fire_passes);
+// an Inf/NaN in f or the gradient stops with TAO_DIVERGED_NAN.
+PetscErrorCode Evaluate(Tao tao, Vec v, PetscInt block, Evaluated *e)
 {
-  PetscScalar dot;
-  PetscReal gg;
+  const PetscScalar *ga, *va;
+  PetscInt n;
 
   PetscFunctionBegin;
-  PetscCall(TaoComputeObjectiveAndGradient(tao, tao->solution, f, tao->gradient));
-  PetscCall(VecDotNorm2(v, tao->gradient, &dot, &gg));
-  *gnorm = PetscSqrtReal(gg);
-  *gv = PetscRealPart(dot);
-  if (PetscIsInfOrNanReal(*f) || PetscIsInfOrNanReal(*gnorm)) {
+  PetscCall(TaoComputeObjectiveAndGradient(tao, tao->solution, &e->f, tao->gradient));
+  PetscCall(VecGetLocalSize(v, &n));
+  PetscCall(VecGetArrayRead(tao->gradient, &ga));
+  PetscCall(VecGetArrayRead(v, &va));
+  const GradientSums sums = gradient_sums(ga, va, static_cast<std::size_t>(n), static_cast<int>(block));
+  PetscCall(VecRestoreArrayRead(v, &va));
+  PetscCall(VecRestoreArrayRead(tao->gradient, &ga));
+  PetscReal total[4] = {sums.gv, sums.gg, static_cast<PetscReal>(sums.uphill), static_cast<PetscReal>(n / block)};
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, total, 4, MPIU_REAL, MPIU_SUM, PetscObjectComm((PetscObject)v)));
+  e->gv     = total[0];
+  e->gnorm  = PetscSqrtReal(total[1]);
+  e->uphill = total[2];
+  e->nodes  = total[3];
+  if (PetscIsInfOrNanReal(e->f) || PetscIsInfOrNanReal(e->gnorm)) {
     PetscCall(PetscInfo(tao, "FIRE: objective or gradient is Inf or NaN\n"));
     tao->reason = TAO_DIVERGED_NAN;
   }
   PetscFunctionReturn(0);
 }
 
-// The passes below visit nodes of Block entries (NodeBlock: 3, or 1 when a rank holds partial
-// nodes); a compile-time Block lets the per-node loops unroll without per-node alias checks.
-
-// Whether node i (entries [i, i + Block)) moves uphill: F_i . v_i = -g_i . v_i < 0.
-template <int Block>
-bool NodeUphill(const PetscScalar *g, const PetscScalar *v, PetscInt i)
-{
-  PetscReal p = 0.0;
-  for (PetscInt j = i; j < i + Block; ++j) p -= PetscRealPart(g[j] * PetscConj(v[j]));
-  return p < 0.0;
-}
-
-// Calls f.template operator()<Block>() with the run-time block as a template argument.
-template <class F>
-auto WithBlock(PetscInt block, F f)
-{
-  return block == 3 ? f.template operator()<3>() : f.template operator()<1>();
-}
-
-// The per-node power test (-tao_fire_local_power): how many nodes move uphill, of how many.
-// At a kink of the objective (a cell edge collapsed to a point) the few nodes at the kink
-// overshoot at every step and their uphill power outweighs the rest: the global test then
-// restarts every step and FIRE stalls far from the minimum. Per node, only those nodes
-// restart; the whole system restarts when most nodes move uphill (a time step too large).
-PetscErrorCode LocalPower(Vec g, Vec v, PetscInt block, PetscReal *uphill, PetscReal *nodes)
-{
-  const PetscScalar *ga, *va;
-  PetscInt n;
-
-  PetscFunctionBegin;
-  PetscCall(VecGetLocalSize(v, &n));
-  PetscCall(VecGetArrayRead(g, &ga));
-  PetscCall(VecGetArrayRead(v, &va));
-  PetscReal local[2] = {0.0, 0.0};
-  local[0] = WithBlock(block, [&]<int Block>() {
-    PetscReal count = 0.0; // not address-taken: it stays in a register
-    for (PetscInt i = 0; i < n; i += Block)
-      if (NodeUphill<Block>(ga, va, i)) count += 1.0;
-    return count;
-  });
-  local[1] = static_cast<PetscReal>(n / block);
-  PetscCall(VecRestoreArrayRead(v, &va));
-  PetscCall(VecRestoreArrayRead(g, &ga));
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, local, 2, MPIU_REAL, MPIU_SUM, PetscObjectComm((PetscObject)v)));
-  *uphill = local[0];
-  *nodes = local[1];
-  PetscFunctionReturn(0);
-}
-
-// Semi-implicit Euler velocity update in one pass: on an uphill step (of the whole system, or,
-// with `local`, of a node) the half-step undo dx = -dt v / 2 is recorded and v restarts from
-// 0; then v -= dt g. Returns |v| and counts the nodes restarted alone.
+// The velocity update (velocity_pass); returns |v|.
 PetscErrorCode VelocityPass(Vec g, Vec v, Vec dx, PetscReal dt, PetscBool uphill, PetscBool local, PetscInt block, PetscReal *vnorm, PetscInt *restarted)
 {
   const PetscScalar *ga;
   PetscScalar *va, *da;
-  PetscInt n, restarted_here = 0;
+  PetscInt n;
 
   PetscFunctionBegin;
   PetscCall(VecGetLocalSize(v, &n));
   PetscCall(VecGetArrayRead(g, &ga));
   PetscCall(VecGetArray(v, &va));
   PetscCall(VecGetArrayWrite(dx, &da));
-  const PetscReal sum = WithBlock(block, [&]<int Block>() {
-    const PetscScalar *__restrict gr = ga;
-    PetscScalar *__restrict vr = va, *__restrict dr = da;
-    PetscReal s = 0.0; // summed in entry order, in a register
-    for (PetscInt i = 0; i < n; i += Block) {
-      const bool restart = uphill || (local && NodeUphill<Block>(gr, vr, i));
-      if (restart && !uphill) ++restarted_here;
-      for (PetscInt j = i; j < i + Block; ++j) {
-        dr[j] = restart ? -0.5 * dt * vr[j] : 0.0;
-        vr[j] = (restart ? 0.0 : vr[j]) - dt * gr[j];
-        s += PetscRealPart(vr[j] * PetscConj(vr[j]));
-      }
-    }
-    return s;
-  });
-  *restarted += restarted_here;
+  std::size_t restarted_here = 0;
+  const PetscReal sum = velocity_pass(ga, va, da, static_cast<std::size_t>(n), static_cast<int>(block), dt, uphill, local, &restarted_here);
+  *restarted += static_cast<PetscInt>(restarted_here);
   PetscCall(VecRestoreArrayWrite(dx, &da));
   PetscCall(VecRestoreArray(v, &va));
   PetscCall(VecRestoreArrayRead(g, &ga));
@@ -145,8 +101,7 @@ PetscErrorCode VelocityPass(Vec g, Vec v, Vec dx, PetscReal dt, PetscBool uphill
   PetscFunctionReturn(0);
 }
 
-// FIRE mixing v = (1 - alpha) v - mix g (mix = alpha |v|/|g|) and the step dx += dt v in one
-// pass; returns the largest per-node norm of dx (nodes = groups of `block` entries).
+// The mixing and the step (mixing_pass); returns the largest per-node norm of dx.
 PetscErrorCode MixingPass(Vec g, Vec v, Vec dx, PetscReal dt, PetscReal alpha, PetscReal mix, PetscInt block, PetscReal *max)
 {
   const PetscScalar *ga;
@@ -158,21 +113,7 @@ PetscErrorCode MixingPass(Vec g, Vec v, Vec dx, PetscReal dt, PetscReal alpha, P
   PetscCall(VecGetArrayRead(g, &ga));
   PetscCall(VecGetArray(v, &va));
   PetscCall(VecGetArray(dx, &da));
-  const PetscReal largest = WithBlock(block, [&]<int Block>() {
-    const PetscScalar *__restrict gr = ga;
-    PetscScalar *__restrict vr = va, *__restrict dr = da;
-    PetscReal m = 0.0;
-    for (PetscInt i = 0; i < n; i += Block) {
-      PetscReal s = 0.0;
-      for (PetscInt j = i; j < i + Block; ++j) {
-        vr[j] = (1.0 - alpha) * vr[j] - mix * gr[j];
-        dr[j] += dt * vr[j];
-        s += PetscRealPart(dr[j] * PetscConj(dr[j]));
-      }
-      m = PetscMax(m, s);
-    }
-    return PetscSqrtReal(m);
-  });
+  const PetscReal largest = PetscSqrtReal(mixing_pass(ga, va, da, static_cast<std::size_t>(n), static_cast<int>(block), dt, alpha, mix));
   PetscCall(VecRestoreArray(dx, &da));
   PetscCall(VecRestoreArray(v, &va));
   PetscCall(VecRestoreArrayRead(g, &ga));
@@ -184,7 +125,8 @@ PetscErrorCode TaoSolve_FIRE(Tao tao)
 {
   TaoFire *fire = static_cast<TaoFire *>(tao->data);
   Vec x = tao->solution, g = tao->gradient, dx = tao->stepdirection, v = fire->v;
-  PetscReal f, gnorm, gv, dt = fire->dt_start, alpha = fire->alpha_start;
+  Evaluated e;
+  PetscReal dt = fire->dt_start, alpha = fire->alpha_start;
   PetscInt npos = 0, nneg = 0, block = 3;
 
   PetscFunctionBegin;
@@ -194,27 +136,27 @@ PetscErrorCode TaoSolve_FIRE(Tao tao)
   PetscCall(VecZeroEntries(v));
 
   tao->reason = TAO_CONTINUE_ITERATING;
-  PetscCall(Evaluate(tao, v, &f, &gnorm, &gv));
-  if (tao->reason == TAO_CONTINUE_ITERATING) PetscCall(ReportIterate(tao, f, gnorm, 0.0));
+  PetscCall(Evaluate(tao, v, block, &e));
+  if (tao->reason == TAO_CONTINUE_ITERATING) PetscCall(ReportIterate(tao, e.f, e.gnorm, 0.0));
 
   while (tao->reason == TAO_CONTINUE_ITERATING) {
     // The hook may change the objective (or stop the solve): re-evaluate so F matches it.
     if (tao->ops->update) {
       fire->objective_unchanged = PETSC_FALSE;
       PetscCall((*tao->ops->update)(tao, tao->niter, tao->user_update));
-      if (!fire->objective_unchanged) PetscCall(Evaluate(tao, v, &f, &gnorm, &gv));
+      if (!fire->objective_unchanged) PetscCall(Evaluate(tao, v, block, &e));
       if (tao->reason != TAO_CONTINUE_ITERATING) break;
     }
 
     // Power test P = F.v = -g.v; skipped on the first iteration, where v = 0.
     PetscBool uphill = PETSC_FALSE;
     if (tao->niter > 0) {
-      PetscBool downhill = (PetscBool)(-gv > 0.0);
-      if (fire->local_power) {
-        PetscReal uphill_nodes = 0, nodes = 0;
-        PetscCall(LocalPower(g, v, block, &uphill_nodes, &nodes));
-        downhill = (PetscBool)(uphill_nodes <= 0.5 * nodes);
-      }
+      // The per-node test (-tao_fire_local_power): at a kink of the objective (a cell edge
+      // collapsed to a point) the few nodes at the kink overshoot at every step and their uphill
+      // power outweighs the rest, so the global test would restart every step and FIRE stall far
+      // from the minimum. Per node, only those nodes restart (VelocityPass); the whole system
+      // restarts when most nodes move uphill (a time step too large).
+      const PetscBool downhill = (PetscBool)(fire->local_power ? e.uphill <= 0.5 * e.nodes : -e.gv > 0.0);
       if (downhill) { // accelerate after n_delay steps
         ++npos;
         nneg = 0;
@@ -241,8 +183,8 @@ PetscErrorCode TaoSolve_FIRE(Tao tao)
     // Semi-implicit Euler: v += dt F, then mix v towards F: v = (1-alpha) v + alpha |v| F/|F|.
     PetscReal vnorm, step;
     PetscCall(VelocityPass(g, v, dx, dt, uphill, fire->local_power, block, &vnorm, &fire->stats.node_restarts));
-    const PetscReal mix = gnorm > 0.0 ? alpha * vnorm / gnorm : 0.0;
-    PetscCall(MixingPass(g, v, dx, dt, gnorm > 0.0 ? alpha : 0.0, mix, block, &step));
+    const PetscReal mix = e.gnorm > 0.0 ? alpha * vnorm / e.gnorm : 0.0;
+    PetscCall(MixingPass(g, v, dx, dt, e.gnorm > 0.0 ? alpha : 0.0, mix, block, &step));
 
     // Safeguard: no node moves more than max_step in one iteration (backtrack included).
     if (step > fire->max_step) {
@@ -254,9 +196,9 @@ PetscErrorCode TaoSolve_FIRE(Tao tao)
     }
     PetscCall(VecAXPY(x, 1.0, dx));
 
-    PetscCall(Evaluate(tao, v, &f, &gnorm, &gv));
+    PetscCall(Evaluate(tao, v, block, &e));
     ++tao->niter;
-    if (tao->reason == TAO_CONTINUE_ITERATING) PetscCall(ReportIterate(tao, f, gnorm, step));
+    if (tao->reason == TAO_CONTINUE_ITERATING) PetscCall(ReportIterate(tao, e.f, e.gnorm, step));
   }
   fire->stats.final_dt = dt;
   PetscFunctionReturn(0);
