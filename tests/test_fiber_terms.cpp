@@ -492,6 +492,16 @@ void expect_layout_excludes_fixed_and_isolated(const FiberScene &scene, bool exp
   // node_of_dof is increasing (blocks in node order) and without repeats.
   EXPECT_TRUE(std::is_sorted(layout.node_of_dof.begin(), layout.node_of_dof.end()));
   EXPECT_EQ(std::adjacent_find(layout.node_of_dof.begin(), layout.node_of_dof.end()), layout.node_of_dof.end());
+  // The runs (what scatter and gather copy) are node_of_dof in maximal pieces.
+  std::vector<int> from_runs;
+  for (const DofRun &r : layout.runs) {
+    EXPECT_EQ(r.first_block, static_cast<int>(from_runs.size()));
+    EXPECT_GT(r.count, 0);
+    if (!from_runs.empty()) EXPECT_GT(r.first_node, from_runs.back() + 1) << "two runs that are one";
+    for (int k = 0; k < r.count; ++k) from_runs.push_back(r.first_node + k);
+  }
+  EXPECT_EQ(from_runs, layout.node_of_dof);
+  EXPECT_GT(layout.runs.size(), 1u) << "the fixed nodes split the blocks";
   if (expect_isolated) {
     EXPECT_GT(isolated_free, 0) << "no isolated free node: the exclusion is not exercised";
   }

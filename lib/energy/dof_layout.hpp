@@ -6,9 +6,17 @@
 
 namespace sf {
 
+// Consecutive blocks that are consecutive nodes: blocks first_block .. first_block + count - 1 are
+// nodes first_node .. first_node + count - 1 (what the copies between a PETSc vector and the
+// node-indexed arrays copy in one piece).
+struct DofRun {
+  int first_block, first_node, count;
+};
+
 struct DofLayout {
   std::vector<int> dof_of_node; // block index, or -1 for fixed or unused nodes
   std::vector<int> node_of_dof;
+  std::vector<DofRun> runs;     // node_of_dof as runs, in block order
   int num_blocks() const { return static_cast<int>(node_of_dof.size()); }
   int num_dofs() const { return 3 * num_blocks(); }
 };

@@ -23,13 +23,7 @@ PetscErrorCode Energy::scatter(Vec X)
   const PetscScalar *a;
   PetscFunctionBeginUser;
   PetscCall(VecGetArrayRead(X, &a));
-  const int n = layout_.num_blocks();
-  for (int d = 0; d < n; ++d) {
-    double *xi = &x_[3 * layout_.node_of_dof[d]];
-    xi[0] = a[3 * d];
-    xi[1] = a[3 * d + 1];
-    xi[2] = a[3 * d + 2];
-  }
+  for (const DofRun &r : layout_.runs) std::copy_n(a + 3 * r.first_block, 3 * r.count, &x_[3 * r.first_node]);
   PetscCall(VecRestoreArrayRead(X, &a));
   PetscFunctionReturn(0);
 }
@@ -39,9 +33,7 @@ PetscErrorCode Energy::gather(Vec X) const
   PetscScalar *a;
   PetscFunctionBeginUser;
   PetscCall(VecGetArrayWrite(X, &a));
-  const int n = layout_.num_blocks();
-  for (int d = 0; d < n; ++d)
-    for (int c = 0; c < 3; ++c) a[3 * d + c] = x_[3 * layout_.node_of_dof[d] + c];
+  for (const DofRun &r : layout_.runs) std::copy_n(&x_[3 * r.first_node], 3 * r.count, a + 3 * r.first_block);
   PetscCall(VecRestoreArrayWrite(X, &a));
   PetscFunctionReturn(0);
 }
@@ -68,9 +60,7 @@ PetscErrorCode Energy::objective_gradient(Vec X, PetscReal *f, Vec G)
   for (const auto &t : terms_) e += t->energy_gradient(box_, x_.data(), g_.data());
   ++evaluations_;
   PetscCall(VecGetArrayWrite(G, &ga));
-  const int n = layout_.num_blocks();
-  for (int d = 0; d < n; ++d)
-    for (int c = 0; c < 3; ++c) ga[3 * d + c] = g_[3 * layout_.node_of_dof[d] + c];
+  for (const DofRun &r : layout_.runs) std::copy_n(&g_[3 * r.first_node], 3 * r.count, ga + 3 * r.first_block);
   PetscCall(VecRestoreArrayWrite(G, &ga));
   PetscCall(check_finite(e, g_.data()));
   *f = e;
@@ -82,14 +72,18 @@ PetscErrorCode Energy::check_finite(double total, const double *g)
   PetscFunctionBeginUser;
   bool finite = std::isfinite(total);
   if (finite && g) {
-    // A NaN or Inf entry makes its partial sum non-finite; four sums keep the adds independent.
-    double s[4] = {0, 0, 0, 0};
+    // A NaN or Inf entry makes its partial sum non-finite; sixteen sums keep the adds independent
+    // (four vector chains).
+    constexpr std::size_t kSums = 16;
+    double s[kSums] = {};
     const std::size_t n = g_.size();
     std::size_t i = 0;
-    for (; i + 4 <= n; i += 4)
-      for (int k = 0; k < 4; ++k) s[k] += g_[i + k];
+    for (; i + kSums <= n; i += kSums)
+      for (std::size_t k = 0; k < kSums; ++k) s[k] += g_[i + k];
     for (; i < n; ++i) s[0] += g_[i];
-    finite = std::isfinite(s[0] + s[1] + s[2] + s[3]);
+    double total_g = 0;
+    for (double v : s) total_g += v;
+    finite = std::isfinite(total_g);
   }
   if (finite) PetscFunctionReturn(0);
   // Locate the first term whose energy or gradient is not finite.
