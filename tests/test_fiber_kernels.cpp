@@ -16,6 +16,7 @@
 #include "core/kernel_isa.hpp"
 #include "core/rng.hpp"
 #include "core/error.hpp"
+#include "energy/fiber_pass.hpp"
 #include "energy/fiber_term.hpp"
 
 namespace {
@@ -152,9 +153,30 @@ Elements random_fibers(const Box &box, int chains, int length, std::uint64_t see
   return el;
 }
 
+// Closed fibers: rings of 8 nodes along x around the periodic box (L = 8), jittered so that they
+// bend, each bond pointing either way, a triplet at every node (the fused pass's closing triplets).
+void add_rings(const Box &box, int rings, std::uint64_t seed, Elements &el)
+{
+  Rng rng(seed, 9);
+  const int per_ring = static_cast<int>(box.L);
+  for (int r = 0; r < rings; ++r) {
+    const int first = static_cast<int>(el.x.size() / 3);
+    const double y = rng.uniform(-0.5 * box.L, 0.5 * box.L), z = rng.uniform(-0.4 * box.L, 0.4 * box.L);
+    for (int k = 0; k < per_ring; ++k)
+      el.x.insert(el.x.end(), {-0.5 * box.L + k + rng.uniform(0.0, 0.3), y + rng.uniform(-0.2, 0.2), z + rng.uniform(-0.2, 0.2)});
+    for (int k = 0; k < per_ring; ++k) {
+      const int a = first + k, b = first + (k + 1) % per_ring;
+      el.springs.push_back(rng.uniform() < 0.5 ? std::array<int, 2>{a, b} : std::array<int, 2>{b, a});
+      el.rest.push_back(1.0);
+      el.triplets.push_back({first + (k + per_ring - 1) % per_ring, a, b});
+    }
+  }
+}
+
 void expect_fused_matches_parts(const Box &box, std::uint64_t seed)
 {
   Elements el = random_fibers(box, 60, 12, seed);
+  add_rings(box, 5, seed, el);
   const double ks = 10.0, kb = 0.3;
   // One rest length for the fused term; the parts get the same.
   el.rest.assign(el.springs.size(), 0.97);
@@ -201,9 +223,12 @@ TEST(FiberKernels, FusedPassMatchesTheSeparateTermsInAPeriodicCube)
   for (std::uint64_t seed : {3, 4}) expect_fused_matches_parts(box, seed);
 }
 
-// The fused pass sums its bonds' and its triplets' energies in eight fixed lanes (element m into
-// lane m mod 8, energy/lane_sum.hpp), whatever the vector width: so its energy is this loop's bit
-// for bit on every instruction set (ctest runs it again on the AVX2 and portable levels).
+// The fused pass lays the bonds out fiber by fiber and sums their energies, and those of the
+// neighbouring-bond triplets, in eight fixed lanes (element k into lane k mod 8,
+// energy/lane_sum.hpp) whatever the vector width, then adds the closed fibers' closing triplets:
+// so its energy is this loop's bit for bit on every instruction set (ctest runs it again on the
+// AVX2 and portable levels). The loop takes the layout from the topology and checks it: each bond
+// once, oriented along its fiber, and every triplet once.
 TEST(FiberKernels, FusedEnergyIsTheEightLaneSumOnEveryInstructionSet)
 {
   for (const bool periodic_z : {false, true}) {
@@ -211,22 +236,36 @@ TEST(FiberKernels, FusedEnergyIsTheEightLaneSumOnEveryInstructionSet)
     box.L = 8.0;
     box.periodic_z = periodic_z;
     Elements el = random_fibers(box, 60, 12, 9);
+    add_rings(box, 5, 10, el);
     const double ks = 10.0, kb = 0.3, rest = 0.97;
-    double stretch[8] = {}, bend[8] = {};
-    for (std::size_t b = 0; b < el.springs.size(); ++b) {
-      const Vec3 d = box.delta(load(el.x.data(), el.springs[b][0]), load(el.x.data(), el.springs[b][1]));
-      const double s = std::sqrt(dot(d, d)) - rest;
-      stretch[b % 8] += s * s;
-    }
-    for (std::size_t m = 0; m < el.triplets.size(); ++m) {
-      const auto &t = el.triplets[m];
-      const Vec3 xj = load(el.x.data(), t[1]);
-      const Vec3 a = box.delta(xj, load(el.x.data(), t[0])), b = box.delta(xj, load(el.x.data(), t[2]));
+    const FiberTopology t(el.springs, el.triplets);
+    ASSERT_EQ(t.num_bonds(), el.springs.size());
+    ASSERT_EQ(t.num_triplets(), el.triplets.size());
+    ASSERT_EQ(t.closing_last.size(), 5u);
+    std::vector<int> seen(el.springs.size(), 0);
+    auto x = [&](int node) { return load(el.x.data(), node); };
+    // (1 + cos theta)^2 of the triplet where bond p ends and bond q starts.
+    auto bend = [&](int p, int q) {
+      EXPECT_EQ(t.to[p], t.from[q]);
+      const Vec3 a = box.delta(x(t.to[p]), x(t.from[p])), b = box.delta(x(t.from[q]), x(t.to[q]));
       const double s = 1.0 + dot(a, b) * (1.0 / std::sqrt(dot(a, a) * dot(b, b)));
-      bend[m % 8] += s * s;
+      return s * s;
+    };
+    double stretch[8] = {}, bends[8] = {};
+    for (std::size_t k = 0; k < t.num_bonds(); ++k) {
+      const auto &bond = el.springs[t.bond_of[k]];
+      ++seen[t.bond_of[k]];
+      EXPECT_TRUE((t.from[k] == bond[0] && t.to[k] == bond[1]) || (t.from[k] == bond[1] && t.to[k] == bond[0]));
+      const Vec3 d = box.delta(x(t.from[k]), x(t.to[k]));
+      const double s = std::sqrt(dot(d, d)) - rest;
+      stretch[k % 8] += s * s;
+      if (k + 1 < t.num_bonds() && t.linked[k] != 0.0) bends[k % 8] += bend(k, k + 1);
     }
+    EXPECT_EQ(seen, std::vector<int>(el.springs.size(), 1));
     auto lanes = [](const double *l) { return ((l[0] + l[1]) + (l[2] + l[3])) + ((l[4] + l[5]) + (l[6] + l[7])); };
-    const double expected = 0.5 * ks * lanes(stretch) + 0.5 * kb * lanes(bend);
+    double bend_sum = lanes(bends);
+    for (std::size_t c = 0; c < t.closing_last.size(); ++c) bend_sum += bend(t.closing_last[c], t.closing_first[c]);
+    const double expected = 0.5 * ks * lanes(stretch) + 0.5 * kb * bend_sum;
     const FiberTerm fiber(el.springs, el.triplets, ks, rest, kb);
     std::vector<double> g(el.x.size(), 0.0);
     ASSERT_GT(el.springs.size(), 500u);

@@ -4,13 +4,13 @@ namespace sf {
 
 FiberTerm::FiberTerm(std::vector<std::array<int, 2>> bonds, std::vector<std::array<int, 3>> triplets, double ks, double rest, double kb)
   : stretch_("FiberStretch", TermGroup::Fiber, bonds, ks, std::vector<double>(bonds.size(), rest)), bend_(triplets, kb),
-    topology_(bonds, triplets), scratch_(topology_)
+    topology_(bonds, triplets), scratch_(topology_), rest_(rest)
 {
 }
 
 double FiberTerm::energy_gradient(const Box &box, const double *x, double *g) const
 {
-  const FiberSums sums = fiber_pass(box, x, topology_, stretch_.rest_lengths().data(), stretch_.stiffness(), bend_.stiffness(), scratch_, g);
+  const FiberSums sums = fiber_pass(box, x, topology_, rest_, stretch_.stiffness(), bend_.stiffness(), scratch_, g);
   return 0.5 * stretch_.stiffness() * sums.stretch + 0.5 * bend_.stiffness() * sums.bend;
 }
 

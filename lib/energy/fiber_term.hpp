@@ -28,6 +28,7 @@ private:
   BendTerm bend_;
   FiberTopology topology_;
   mutable FiberScratch scratch_; // of energy_gradient
+  double rest_;
 };
 
 } // namespace sf
