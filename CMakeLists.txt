@@ -30,7 +30,13 @@ file(GLOB_RECURSE SPHEROFIBER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lib/
 set(CGAL_SOURCES ${CMAKE_SOURCE_DIR}/lib/tissue/voronoi_tissue.cpp)
 list(REMOVE_ITEM SPHEROFIBER_SOURCES ${CGAL_SOURCES})
 add_library(spherofiber_cgal OBJECT ${CGAL_SOURCES})
-add_library(spherofiber STATIC ${SPHEROFIBER_SOURCES})
+# The revision the run files record (lib/core/build_revision.hpp), looked up at every build.
+set(BUILD_REVISION_SOURCE ${CMAKE_BINARY_DIR}/generated/build_revision.cpp)
+add_custom_target(build_revision BYPRODUCTS ${BUILD_REVISION_SOURCE}
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${BUILD_REVISION_SOURCE}
+          -P ${CMAKE_SOURCE_DIR}/lib/core/build_revision.cmake)
+add_library(spherofiber STATIC ${SPHEROFIBER_SOURCES} ${BUILD_REVISION_SOURCE})
+add_dependencies(spherofiber build_revision)
 # The vectorised element kernels: without trapping math the minimum-image selects if-convert
 # (values are unchanged; see lib/energy/fiber_kernels.cpp and fiber_pass.cpp).
 set_source_files_properties(${CMAKE_SOURCE_DIR}/lib/energy/fiber_kernels.cpp ${CMAKE_SOURCE_DIR}/lib/energy/fiber_pass.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fopenmp-simd")

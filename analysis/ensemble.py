@@ -105,6 +105,12 @@ class Condition:
             raise RuntimeError(f"condition {self.name}: no complete realisation")
         return self.realisations[0]
 
+    def builds(self):
+        """The builds that computed the realisations (run files' `builds`), in order of first use;
+        "unrecorded" for runs made before run files recorded it."""
+        seen = [b for r in self.realisations for b in r.get("builds", "unrecorded").split(",")]
+        return list(dict.fromkeys(seen))
+
     @property
     def indices(self):
         return [r.index for r in self.realisations]

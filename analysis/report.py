@@ -81,12 +81,14 @@ def runs_section(conditions, large, store_dirs):
              "conditions start from is counted once).", "",
              "Commands that made the summaries:", ""]
     lines += [f"    {c}" for d in store_dirs for c in commands(d)] or ["    (none recorded)"]
-    lines += ["", "| condition | M | issue's M | reading | options hash | core-hours |", "|---|---|---|---|---|---|"]
+    lines += ["", "Builds: the source revisions (`git describe`) that computed each condition's realisations, as their run files "
+              "record them; *unrecorded* for runs made before run files recorded it.", "",
+              "| condition | M | issue's M | reading | options hash | builds | core-hours |", "|---|---|---|---|---|---|---|"]
     for name, c in everything.items():
         target = LARGE_STRAIN_TARGET_M if name.endswith("(γ = 0.5)") else target_m(name)
         short = " (**too small**)" if target and len(c) < target else ""
         lines.append(f"| {name} | {len(c)}{short} | {target or '–'} | {reading(c) if len(c) else '–'} | "
-                     f"{c.first.get('options_hash') if len(c) else '–'} | {c.wall_seconds() / 3600:.3f} |")
+                     f"{c.first.get('options_hash') if len(c) else '–'} | {', '.join(c.builds()) or '–'} | {c.wall_seconds() / 3600:.3f} |")
     return lines
 
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/app_main.hpp"
+#include "core/build_revision.hpp"
 #include "core/error.hpp"
 #include "core/options.hpp"
 #include "core/realization_queue.hpp"
@@ -36,6 +37,7 @@ static PetscErrorCode run()
   PetscBool help_requested;
   PetscCall(PetscOptionsHasHelp(nullptr, &help_requested));
   if (help_requested) {
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "spherofiber-run built from %s\n", sf::build_revision()));
     Tao tao; // lists the -tao_* options of the selected solver
     PetscCall(TaoCreate(PETSC_COMM_WORLD, &tao));
     PetscCall(TaoSetType(tao, "fire"));

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/app_main.hpp"
+#include "core/build_revision.hpp"
 #include "core/options.hpp"
 #include "core/rng.hpp"
 #include "energy/evaluation_timing.hpp"
@@ -127,6 +128,7 @@ void write_output(const Options &o, const std::vector<sf::TissueSample> &series,
     std::string reasons;
     for (const auto &r : reconnector.rejections()) reasons += std::to_string(r.count) + " x " + r.reason + "\n";
     file.attribute("/", "rejections", reasons);
+    file.attribute("/", "builds", std::string(sf::build_revision()));
   });
 }
 

@@ -168,6 +168,13 @@ std::string File::read_attribute_string(const std::string &object, const std::st
   Handle attr{H5Aopen_by_name(id_, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
   if (attr.id < 0) fail("no attribute " + object + "@" + name);
   Handle type{H5Aget_type(attr.id), H5Tclose};
+  if (H5Tis_variable_str(type.id) > 0) { // as h5py writes a Python str
+    char *text = nullptr;
+    if (H5Aread(attr.id, type.id, &text) < 0) fail("cannot read attribute " + object + "@" + name);
+    std::string v = text ? text : "";
+    H5free_memory(text);
+    return v;
+  }
   std::string v(H5Tget_size(type.id), '\0');
   if (H5Aread(attr.id, type.id, v.data()) < 0) fail("cannot read attribute " + object + "@" + name);
   return v.substr(0, v.find('\0'));

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "core/build_revision.hpp"
 #include "network/spanning_fibers.hpp"
 #include "observe/h5.hpp"
 #include "observe/modulus.hpp"
@@ -90,6 +91,7 @@ void write_run_file(const std::string &path, const RunRecord &run, const FiberSc
     f.attribute("/", "scene_name", run.scene_name);
     f.attribute("/", "options", run.options);
     f.attribute("/", "solver", run.solver);
+    f.attribute("/", "builds", run.builds);
     f.attribute("/", "seed", static_cast<std::int64_t>(run.seed));
     f.attribute("/", "realization", run.realization);
     f.attribute("/", "complete", static_cast<std::int64_t>(run.complete));
@@ -181,6 +183,7 @@ RunRecord read_run_file(const std::string &path)
   run.scene_name = f.read_attribute_string("/", "scene_name");
   run.options = f.read_attribute_string("/", "options");
   run.solver = f.read_attribute_string("/", "solver");
+  run.builds = f.has_attribute("/", "builds") ? f.read_attribute_string("/", "builds") : "unrecorded";
   run.seed = static_cast<std::uint64_t>(f.read_attribute_int("/", "seed"));
   run.realization = f.read_attribute_int("/", "realization");
   run.complete = f.read_attribute_int("/", "complete") != 0;
@@ -215,6 +218,14 @@ RunRecord read_run_file(const std::string &path)
       run.snapshots.push_back({step, f.read_attribute_double(g, "gamma"), f.read_doubles(g + "/positions")});
     }
   return run;
+}
+
+void record_build(RunRecord &run)
+{
+  const std::string build = build_revision();
+  const std::size_t last = run.builds.rfind(',');
+  const std::string latest = last == std::string::npos ? run.builds : run.builds.substr(last + 1);
+  if (latest != build) run.builds += (run.builds.empty() ? "" : ",") + build;
 }
 
 } // namespace sf

@@ -42,6 +42,10 @@ std::string snapshot_group(std::int64_t step);
 
 struct RunRecord {
   std::string scene_name, options, solver;
+  // The builds that computed this file's states, oldest first and comma-separated: a resumed
+  // run or one started from another's pretreatment adds its own when it differs from the last.
+  // "unrecorded" stands for a file written before run files recorded it.
+  std::string builds;
   std::uint64_t seed = 0;
   std::int64_t realization = 0;
   std::vector<StepRow> steps;
@@ -59,5 +63,7 @@ void write_run_file(const std::string &path, const RunRecord &run, const FiberSc
                     const std::function<void(h5::File &)> &extra = {});
 // Reads a file written by write_run_file (for resuming); throws std::runtime_error.
 RunRecord read_run_file(const std::string &path);
+// Adds this program's build revision to run.builds unless it is already the last one.
+void record_build(RunRecord &run);
 
 } // namespace sf

@@ -89,6 +89,7 @@ struct Composite {
       throw InputError("-pretreated_from " + source + ": not the finished pretreatment of this realisation (seed " + std::to_string(seed) +
                        ", " + std::to_string(std::lround(sph.pretreat_time / sph.dt)) + " steps)");
     const PretreatedState &p = *from.pretreated;
+    run.builds = other.builds; // the pretreatment's own, then this run's
     run.configuration = p.positions;
     record.mesh = p.mesh;
     record.linkers = p.linkers;
@@ -452,6 +453,7 @@ PetscErrorCode run_composite_realization(const SceneSpec &spec, int index, const
   }
   c.run.scene_name = spec.name;
   c.run.options = all_options();
+  record_build(c.run);
   c.run.seed = seed;
   c.run.realization = index;
   {

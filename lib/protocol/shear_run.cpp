@@ -213,6 +213,7 @@ PetscErrorCode run_shear_realization(const SceneSpec &spec, int index, const std
   }
   run.scene_name = spec.name;
   run.options = all_options();
+  record_build(run);
   run.seed = seed;
   run.realization = index;
 

@@ -250,6 +250,19 @@ class Pipeline(unittest.TestCase):
             own[name] = summarise(path)["pretreatment_seconds"]
         self.assertEqual(own, {"passive": 43.5, "active": 0.25})
 
+    def test_the_builds_of_each_run_reach_the_condition(self):
+        store = SummaryStore(os.path.join(self.dir, "builds", "store"))
+        for i, builds in enumerate(("abc123", "abc123,def456", None)):  # None: a file from before builds were recorded
+            path = os.path.join(self.dir, "builds", "runs", "solid-active-1xR3", f"run-r{i:04d}.h5")
+            write_run(path, i, 0.1, 1e-3, 0.0)
+            if builds:
+                with h5py.File(path, "a") as f:
+                    f.attrs["builds"] = np.bytes_(builds)  # as the program writes it: a fixed-length string
+            store.put(summarise(path))
+        condition = Condition("solid-active-1xR3", store.load("solid-active-1xR3"))
+        self.assertEqual([r.get("builds") for r in condition.realisations], ["abc123", "abc123,def456", "unrecorded"])
+        self.assertEqual(condition.builds(), ["abc123", "def456", "unrecorded"])
+
     def test_summary_of_other_options_is_refused(self):
         path = os.path.join(self.dir, "other", "solid-active-1xR3", "run-r0000.h5")
         write_run(path, 0, 0.1, 1e-3, 0.0, options="-network_p 0.80")
@@ -283,6 +296,7 @@ class Pipeline(unittest.TestCase):
             os.rename(moved, self.runs)
         self.assertEqual(with_runs, without)
         self.assertIn("| α, prestress (Fig. 3) | 1.4 [1.4, 1.4] |", without[1])
+        self.assertRegex(without[1], r"\| solid-active-1xR3 \|[^\n]* \| unrecorded \| [0-9.]+ \|")
         self.assertIn(f"| solid | 48 | 46 | 97336 | {M} |", without[1])
         self.assertIn("- paper's cadence (reconnections every 1000 FIRE iterations), every realisation: changes", without[1])
         self.assertEqual(len(without[0]["finite-size-R6"]["study"]["solid"]["rows"]), 2)

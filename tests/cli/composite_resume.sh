@@ -61,8 +61,13 @@ $COMPARE "$WORK/full.h5" "$WORK/sigkilled.h5" || fail "resumed SIGKILLed composi
 "$RUN" $COMPOSITE -output "$WORK/full.h5" >"$WORK/skip.log" 2>&1 || fail "rerun of a finished composite file failed"
 grep -q "already complete" "$WORK/skip.log" || fail "a finished composite file was not skipped"
 
+# The pretreatment's build stays on record in the runs started from it.
+/usr/bin/python3 -c "import h5py,sys; h5py.File(sys.argv[1], 'r+').attrs['builds'] = 'the-pretreatment-build'" "$WORK/full.h5"
 "$RUN" $COMPOSITE -output "$WORK/branch.h5" -pretreated_from "$WORK/full.h5" >"$WORK/branch.log" 2>&1 || fail "run from a pretreated state failed"
 $COMPARE "$WORK/full.h5" "$WORK/branch.h5" || fail "the run from the pretreated state differs from the run that made it"
+BUILD=$("$RUN" -help 2>/dev/null | sed -n 's/^spherofiber-run built from //p')
+/usr/bin/python3 -c "import h5py,sys; b = h5py.File(sys.argv[1]).attrs['builds'].decode(); assert b == 'the-pretreatment-build,' + sys.argv[2], b" \
+  "$WORK/branch.h5" "$BUILD" || fail "the run from a pretreated state does not record the pretreatment's build before its own"
 # Where the pretreated state came from is not part of the model: a run that pretreated itself
 # resumes with -pretreated_from, and a run from a pretreated state resumes without it.
 "$RUN" $COMPOSITE -output "$WORK/sigkilled.h5" -pretreated_from "$WORK/branch.h5" >"$WORK/from-added.log" 2>&1 \

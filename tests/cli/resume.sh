@@ -14,6 +14,22 @@ $COMPARE "$WORK/full.h5" "$WORK/again.h5" || fail "same seed, different numbers"
   || fail "killed run did not leave 3 finished steps in an unfinished file"
 "$RUN" $SMALL -output "$WORK/killed.h5" -seed 5 >"$WORK/resume.log" 2>&1 || fail "resumed run failed"
 $COMPARE "$WORK/full.h5" "$WORK/killed.h5" || fail "resumed run differs from the uninterrupted one"
+# Every run file names the build that computed it; a file resumed by another build names both,
+# and one written before files recorded it says so.
+BUILD=$("$RUN" -help 2>/dev/null | sed -n 's/^spherofiber-run built from //p')
+[ -n "$BUILD" ] || fail "-help does not name the build"
+builds() { /usr/bin/python3 -c "import h5py,sys; print(h5py.File(sys.argv[1]).attrs['builds'].decode())" "$1"; }
+[ "$(builds "$WORK/killed.h5")" = "$BUILD" ] || fail "a run resumed by its own build records '$(builds "$WORK/killed.h5")', not '$BUILD'"
+for older in an-older-build unrecorded; do
+  "$RUN" $SMALL -output "$WORK/$older.h5" -seed 5 -abort_after_step 1
+  /usr/bin/python3 -c "
+import h5py, sys
+f = h5py.File(sys.argv[1], 'r+')
+if sys.argv[2] == 'unrecorded': del f.attrs['builds']
+else: f.attrs['builds'] = sys.argv[2]" "$WORK/$older.h5" "$older"
+  "$RUN" $SMALL -output "$WORK/$older.h5" -seed 5 || fail "resuming a file of $older failed"
+  [ "$(builds "$WORK/$older.h5")" = "$older,$BUILD" ] || fail "a file of $older resumed records '$(builds "$WORK/$older.h5")'"
+done
 
 "$RUN" $SMALL -output "$WORK/full.h5" -seed 5 >"$WORK/skip.log" 2>&1 || fail "rerun of a finished file failed"
 grep -q "already complete" "$WORK/skip.log" || fail "a finished file was not skipped"
