@@ -145,10 +145,12 @@ class Condition:
         """{realisation index: a scalar of the summaries} (R_b, marked_bonds, ...)."""
         return {r.index: r.get(name) for r in self.realisations if r.get(name) is not None}
 
-    def wall_seconds(self):
-        """Summed wall time of the realisations: the shear protocol and each run's own set-up and
-        pretreatment (a shared pretreatment is counted by the run that did it)."""
-        return float(sum(np.sum(r.steps.get("wall_seconds", 0.0)) + r.get("pretreatment_seconds", 0.0) for r in self.realisations))
+    def core_seconds(self):
+        """(core-seconds, realisations counted by wall time): each realisation's CPU time where its
+        run file records it, its wall time (an upper bound on a shared machine) where not."""
+        cpu = [r.get("cpu_seconds") for r in self.realisations]
+        wall = [np.sum(r.steps.get("wall_seconds", 0.0)) + r.get("pretreatment_seconds", 0.0) for r in self.realisations]
+        return float(sum(w if c is None else c for c, w in zip(cpu, wall))), sum(c is None for c in cpu)
 
     def summary(self, gamma_m=0.01):
         """The condition's headline numbers as mean, SE and ensemble size (for the report)."""

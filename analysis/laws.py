@@ -11,7 +11,9 @@ paired mean is more than two standard errors from zero); otherwise the law reads
 Laws: G - G_pass = C_pre |sigma|^alpha (solid-like, per scan and pooled; two parameters on the
 paired differences), |sigma| = A phi^beta and E_sigma(N) over the number scan, the constrained
 turnover fit ln(dG / |sigma|^alpha) = a - lambda chi_L (alpha ours and 1.4), and ratios of means
-(the 8x / 1x stiffening, the R = 6 jump of |sigma| / phi^(2/3), the R = 6 solid/fluid contrast).
+(the 8x / 1x stiffening, the R = 6 jump of |sigma| / phi^(2/3), the R = 6 solid/fluid contrast), and
+whether G - G_pass peaks at the intermediate activity of Fig. 3 (the fluid-like non-monotonic relation),
+and Fig. S14's slow contraction protocols against the standard one (ratios of paired means).
 """
 import numpy as np
 
@@ -20,7 +22,8 @@ import paper_values as paper
 
 BOOTSTRAP, SEED = 2000, 22
 GAMMA_M = 0.01
-TARGET_M = {"Fig. 3": 30, "Fig. 4": 16, "Fig. 5": 16}  # issue 22: realisations per condition
+# Realisations per condition: issue 22's for Figs. 3-5; Fig. S14's slow protocols as its studies (8).
+TARGET_M = {"Fig. 3": 30, "Fig. 4": 16, "Fig. 5": 16, "Fig. S14": 8}
 MIN_M = 8  # below this a bootstrap over realisations has too few distinct resamples to mean anything
 
 PRESTRESS = [f"1xR4.77{tag}" for tag in ("", "-aim0.1", "-aim0.02")]  # the active levels share one passive control
@@ -52,7 +55,7 @@ class Paired:
             rows = [c.indices.index(i) for i in self.indices]
             self.values[c.name, "sigma0"] = c.sigma0()[rows]
             self.values[c.name, "sigma"] = np.abs(self.values[c.name, "sigma0"])
-            for q, column in (("G", "G"), ("chi", "chi_L")):
+            for q, column in (("G", "G"), ("chi", "chi_L"), ("F_L", "F_L")):
                 self.values[c.name, q] = c.at(column, GAMMA_M)[rows] if c.has_column(column) else np.full(len(rows), np.nan)
 
     @property
@@ -128,7 +131,10 @@ def law(name, figure, unit_paper, alternative, paired, statistic=None, points=No
         row["status"] = f"not enough points ({points} resolved for {parameters} parameters)"
     else:
         estimate, ci, failed = paired.bootstrap(statistic)
-        row.update(estimate=float(estimate[0]), ci=[float(ci[0][0]), float(ci[1][0])], failed_draws=float(failed), status="measured")
+        if np.isfinite(estimate[0]):
+            row.update(estimate=float(estimate[0]), ci=[float(ci[0][0]), float(ci[1][0])], failed_draws=float(failed), status="measured")
+        else:
+            row["status"] = "not measured: no value (a quantity the runs do not record, or a fit without a solution)"
     row["verdict"] = verdict(row)
     return row
 
@@ -215,6 +221,51 @@ def turnover(conditions, state, own_alpha):
                points=points, parameters=2, note=f"{len(used)} resolved ΔG, {distinct} distinct χ_L")
 
 
+def peak(conditions, state):
+    """Whether G - G_pass peaks at the intermediate activity of the Fig. 3 scan: the statistic
+    dG(intermediate) - max(dG(low), dG(high)) is positive for a peak (a non-monotonic modulus-
+    prestress relation; the paper: fluid-like non-monotonic, solid-like monotonic)."""
+    (low, passive), (middle, _), (high, _) = pairs(state, PRESTRESS)
+    paired = Paired(conditions, [low, middle, high, passive])
+
+    def margin(mean):
+        gain = {n: mean(n, "G") - mean(passive, "G") for n in (low, middle, high)}
+        return gain[middle] - max(gain[low], gain[high])
+
+    row = law(f"ΔG(intermediate) − max(ΔG(low), ΔG(high)) ({state})", "Fig. 3", None, 0.0, paired, margin,
+              note="> 0: G − G_pass peaks at the intermediate activity (non-monotonic in |σ|)")
+    if row["status"] == "measured" and row["M"] >= MIN_M:
+        lo, hi = row["ci"]
+        shape = "peaks at the intermediate activity: non-monotonic" if lo > 0 else "no peak at the intermediate activity" if hi < 0 \
+            else "a peak is not resolved"
+        row["verdict"] += f"; {shape} (paper: {'non-monotonic' if state == 'fluid' else 'monotonic'})"
+    return row
+
+
+SLOW_PROTOCOLS = ("slow2x", "slow4x")  # Fig. S14: the rest-length decrement per FIRE iteration halved and quartered
+SLOW_QUANTITIES = (("G", "G(0.01)"), ("F_L", "F_L(0.01)"), ("sigma", "|σ(0)|"))
+
+
+def slow_contraction(conditions, state):
+    """Fig. S14: each quantity of the slow protocols over the standard one, as ratios of paired means
+    on 8 x R3 (the paper: slower contraction lowers G and F_L of solid-like systems at a similar
+    |sigma|; fluid-like ones show no systematic dependence)."""
+    standard = f"{state}-active-8xR3"
+    expected = {"solid": {"G": "lower", "F_L": "lower", "sigma": "a modest change"},
+                "fluid": {"G": "no systematic change", "F_L": "no systematic change"}}[state]
+    rows = []
+    for tag in SLOW_PROTOCOLS:
+        for quantity, label in SLOW_QUANTITIES:
+            row = ratio(conditions, f"{label} {tag[4:]} slow / 1× ({state}, 8 × R3)", "Fig. S14", f"{standard}-{tag}", standard, quantity)
+            if row["status"] == "measured" and row["M"] >= MIN_M:
+                lo, hi = row["ci"]
+                row["verdict"] += "; " + ("lower" if hi < 1 else "higher" if lo > 1 else "no resolved change")
+            if quantity in expected:
+                row["verdict"] += f" (paper: {expected[quantity]})"
+            rows.append(row)
+    return rows
+
+
 def ratio(conditions, name, figure, numerator, denominator, quantity, scale=1.0, paper_value=None):
     """A ratio of paired means, scale x mean(numerator) / mean(denominator)."""
     paired = Paired(conditions, [numerator, denominator])
@@ -232,6 +283,9 @@ def evaluate(conditions):
         rows += additivity(conditions, state)
     for state in ("solid", "fluid"):
         rows += [turnover(conditions, state, own) for own in (True, False)]
+    rows += [peak(conditions, state) for state in ("solid", "fluid")]
+    for state in ("solid", "fluid"):
+        rows += slow_contraction(conditions, state)
     rows.append(ratio(conditions, "G(0.01) 8 × R3 / 1 × R3 (solid)", "Fig. 5", "solid-active-8xR3", "solid-active-1xR3", "G",
                       paper_value=paper.G_M["solid-active-8xR3"] / paper.G_M["solid-active-1xR3"]))
     rows.append(ratio(conditions, "G(0.01) 8 × R3 / 1 × R3 (fluid)", "Fig. 5", "fluid-active-8xR3", "fluid-active-1xR3", "G"))

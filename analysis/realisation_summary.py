@@ -147,13 +147,14 @@ def summarise(path):
         options = options_of(f)
         seed = int(f.attrs.get("seed", 0))
         builds = f.attrs.get("builds", b"unrecorded")
+        cpu = float(f.attrs.get("cpu_seconds", np.nan))
         pretreatment = own_pretreatment_seconds(f)
     summary = {
         "schema": SCHEMA, "condition": os.path.basename(os.path.dirname(os.path.abspath(path))),
         "realisation": r.index, "seed": seed, "options_hash": options_hash(options), "options": options,
         "builds": builds.decode() if isinstance(builds, bytes) else str(builds),
         "box": r.box, "height": r.height, "v_norm": r.v_norm, "cavities": r.cavities.tolist(),
-        "pretreatment_seconds": pretreatment,
+        "pretreatment_seconds": pretreatment, "cpu_seconds": cpu if np.isfinite(cpu) else None,
         "steps": {k: exact(r.steps[k]) for k in COLUMNS if k in r.steps},
     }
     snapshots = r.snapshot_steps()

@@ -70,15 +70,24 @@ def reading(condition):
     return f"{o.get('network_construction', 'loop_cut')}, p = {o.get('network_p', '0.91')}, L = {condition.first.box:g}, γ ≤ {o.get('shear_gamma_max', '0.5')}"
 
 
+def wall_mark(by_wall, m):
+    """' (wall)' when every realisation of a condition is counted by wall time, ' (k wall)' when k are."""
+    return "" if by_wall == 0 else " (wall)" if by_wall == m else f" ({by_wall} wall)"
+
+
 def runs_section(conditions, large, store_dirs):
     everything = {**conditions, **{f"{n} (γ = 0.5)": c for n, c in large.items()}}
-    total = sum(c.wall_seconds() for c in everything.values())
+    core = {n: c.core_seconds() for n, c in everything.items()}
+    total, by_wall = sum(t for t, _ in core.values()), sum(w for _, w in core.values())
+    realisations = sum(len(c) for c in everything.values())
     readings = sorted({reading(c).split(", L =")[0] + ", γ ≤" + reading(c).split("γ ≤")[1] for c in everything.values() if len(c)})
     lines = ["## What was run", "",
-             f"{sum(len(c) for c in everything.values())} realisations of {len(everything)} conditions are summarised "
-             f"({', '.join(f'`{d}`' for d in store_dirs) or 'no summary store yet'}) in the network reading(s) {'; '.join(readings) or '–'}; wall time {total / 3600:.2f} core-hours "
-             "(each run's own set-up, pretreatment and shear protocol, as the summaries record them; a pretreatment that several "
-             "conditions start from is counted once).", "",
+             f"{realisations} realisations of {len(everything)} conditions are summarised "
+             f"({', '.join(f'`{d}`' for d in store_dirs) or 'no summary store yet'}) in the network reading(s) {'; '.join(readings) or '–'}; "
+             f"they cost {total / 3600:.2f} core-hours (each run's own set-up, pretreatment and shear protocol; a pretreatment that "
+             "several conditions start from is counted once): the CPU time each run file records, or, for the "
+             f"{by_wall} realisations run before run files recorded it, their wall time, which overstates the cost when the "
+             "machine was shared (marked *wall* in the table).", "",
              "Commands that made the summaries:", ""]
     lines += [f"    {c}" for d in store_dirs for c in commands(d)] or ["    (none recorded)"]
     lines += ["", "Builds: the source revisions (`git describe`) that computed each condition's realisations, as their run files "
@@ -88,7 +97,7 @@ def runs_section(conditions, large, store_dirs):
         target = LARGE_STRAIN_TARGET_M if name.endswith("(γ = 0.5)") else target_m(name)
         short = " (**too small**)" if target and len(c) < target else ""
         lines.append(f"| {name} | {len(c)}{short} | {target or '–'} | {reading(c) if len(c) else '–'} | "
-                     f"{c.first.get('options_hash') if len(c) else '–'} | {', '.join(c.builds()) or '–'} | {c.wall_seconds() / 3600:.3f} |")
+                     f"{c.first.get('options_hash') if len(c) else '–'} | {', '.join(c.builds()) or '–'} | {core[name][0] / 3600:.3f}{wall_mark(core[name][1], len(c))} |")
     return lines
 
 

@@ -1,9 +1,11 @@
 #include "observe/run_file.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
 #include "core/build_revision.hpp"
+#include "core/cpu_time.hpp"
 #include "network/spanning_fibers.hpp"
 #include "observe/h5.hpp"
 #include "observe/modulus.hpp"
@@ -92,6 +94,7 @@ void write_run_file(const std::string &path, const RunRecord &run, const FiberSc
     f.attribute("/", "options", run.options);
     f.attribute("/", "solver", run.solver);
     f.attribute("/", "builds", run.builds);
+    f.attribute("/", "cpu_seconds", run.cpu_seconds + process_cpu_seconds() - run.cpu_clock_at_start);
     f.attribute("/", "seed", static_cast<std::int64_t>(run.seed));
     f.attribute("/", "realization", run.realization);
     f.attribute("/", "complete", static_cast<std::int64_t>(run.complete));
@@ -184,6 +187,7 @@ RunRecord read_run_file(const std::string &path)
   run.options = f.read_attribute_string("/", "options");
   run.solver = f.read_attribute_string("/", "solver");
   run.builds = f.has_attribute("/", "builds") ? f.read_attribute_string("/", "builds") : "unrecorded";
+  run.cpu_seconds = f.has_attribute("/", "cpu_seconds") ? f.read_attribute_double("/", "cpu_seconds") : std::nan("");
   run.seed = static_cast<std::uint64_t>(f.read_attribute_int("/", "seed"));
   run.realization = f.read_attribute_int("/", "realization");
   run.complete = f.read_attribute_int("/", "complete") != 0;
@@ -220,8 +224,9 @@ RunRecord read_run_file(const std::string &path)
   return run;
 }
 
-void record_build(RunRecord &run)
+void take_up(RunRecord &run, double cpu_clock_at_start)
 {
+  run.cpu_clock_at_start = cpu_clock_at_start;
   const std::string build = build_revision();
   const std::size_t last = run.builds.rfind(',');
   const std::string latest = last == std::string::npos ? run.builds : run.builds.substr(last + 1);

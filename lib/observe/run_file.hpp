@@ -46,6 +46,9 @@ struct RunRecord {
   // run or one started from another's pretreatment adds its own when it differs from the last.
   // "unrecorded" stands for a file written before run files recorded it.
   std::string builds;
+  // CPU seconds spent on this file: the earlier sessions' total (NaN for a file from before run
+  // files recorded it) and this process's CPU clock when it took the file up.
+  double cpu_seconds = 0, cpu_clock_at_start = 0;
   std::uint64_t seed = 0;
   std::int64_t realization = 0;
   std::vector<StepRow> steps;
@@ -63,7 +66,9 @@ void write_run_file(const std::string &path, const RunRecord &run, const FiberSc
                     const std::function<void(h5::File &)> &extra = {});
 // Reads a file written by write_run_file (for resuming); throws std::runtime_error.
 RunRecord read_run_file(const std::string &path);
-// Adds this program's build revision to run.builds unless it is already the last one.
-void record_build(RunRecord &run);
+// This process takes the run up (fresh, resumed or from another's pretreatment): adds its build
+// revision to run.builds unless it is already the last one, and counts its CPU time from
+// cpu_clock_at_start (process_cpu_seconds() where the realisation's work began) on.
+void take_up(RunRecord &run, double cpu_clock_at_start);
 
 } // namespace sf

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/cpu_time.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
 #include "core/text.hpp"
@@ -418,6 +419,7 @@ PetscErrorCode run_composite_realization(const SceneSpec &spec, int index, const
                                          RealizationOutcome *outcome)
 {
   PetscFunctionBeginUser;
+  const double cpu_at_start = process_cpu_seconds();
   outcome->path = realization_output(spec, index);
   const std::uint64_t seed = realisation_seed(spec.seed, static_cast<std::uint64_t>(index));
   RunRecord existing;
@@ -453,7 +455,7 @@ PetscErrorCode run_composite_realization(const SceneSpec &spec, int index, const
   }
   c.run.scene_name = spec.name;
   c.run.options = all_options();
-  record_build(c.run);
+  take_up(c.run, cpu_at_start);
   c.run.seed = seed;
   c.run.realization = index;
   {

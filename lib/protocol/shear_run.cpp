@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "core/cpu_time.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
 #include "core/text.hpp"
@@ -194,6 +195,7 @@ PetscErrorCode run_shear_realization(const SceneSpec &spec, int index, const std
                                      RealizationOutcome *outcome)
 {
   PetscFunctionBeginUser;
+  const double cpu_at_start = process_cpu_seconds();
   outcome->path = realization_output(spec, index);
   const std::uint64_t seed = realisation_seed(spec.seed, static_cast<std::uint64_t>(index));
   RunRecord run;
@@ -213,7 +215,7 @@ PetscErrorCode run_shear_realization(const SceneSpec &spec, int index, const std
   }
   run.scene_name = spec.name;
   run.options = all_options();
-  record_build(run);
+  take_up(run, cpu_at_start);
   run.seed = seed;
   run.realization = index;
 

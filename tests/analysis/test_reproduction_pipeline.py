@@ -36,11 +36,11 @@ def network_modulus(i):
     return 0.05 + 0.04 * i
 
 
-def write_run(path, i, g, sigma, chi, options="", box=BOX, reason=None):
+def write_run(path, i, g, sigma, chi, options="", box=BOX, reason=None, f_l=None):
     """A complete run file whose G(gamma) is g at every strain (E_FB = V g gamma^2 / 2: the
     gradient rule is exact for a quadratic inside, and at the ends up to gamma_1 / gamma_n), in a
     box of side `box` (H = box - 2, V_norm = H^3, as the program has it); reason: the stages' TAO
-    reasons (default: every stage converged)."""
+    reasons (default: every stage converged); f_l: the linker force at every strain (default: none)."""
     os.makedirs(os.path.dirname(path), exist_ok=True)
     height = box - 2.0
     v_norm = height**3
@@ -58,6 +58,8 @@ def write_run(path, i, g, sigma, chi, options="", box=BOX, reason=None):
         steps["chi_L"] = np.array([0.0, chi / 2, chi, chi])
         steps["wall_seconds"] = np.full(len(GAMMA), 9.0)
         steps["reason"] = np.full(len(GAMMA), 4) if reason is None else np.asarray(reason)
+        if f_l is not None:
+            steps["F_L"] = np.full(len(GAMMA), f_l)
         f["snapshots/steps"] = np.array([0, 3])
         f["snapshots/step_0000/positions"] = BENT
         f["snapshots/step_0003/positions"] = BENT + [0.0, 0.01, 0.0]
@@ -82,7 +84,8 @@ def write_ensemble(runs):
             for n in (1, 2, 4, 8):
                 sigma = s_i * n ** (1 - BETA_SHORTFALL)
                 write_run(f"{runs}/{state}-passive-{n}xR3/run-r{i:04d}.h5", i, g_pass, 1e-5, 0.0)
-                write_run(f"{runs}/{state}-active-{n}xR3/run-r{i:04d}.h5", i, g_pass + C_PRE * sigma**ALPHA, sigma, 0.0)
+                write_run(f"{runs}/{state}-active-{n}xR3/run-r{i:04d}.h5", i, g_pass + C_PRE * sigma**ALPHA, sigma, 0.0,
+                          f_l=linker_force(i) if n == 8 else None)
 
 
 # The sensitivity study (fluid-like 1 x R4.77 at l_aim = 0.02, write_ensemble's "aim0.02" level):
@@ -94,6 +97,8 @@ CADENCE_SHIFT, SIGMA_SHIFT, FIRE_JITTER, CAPPED = 0.01, 1e-4, 1e-3, (0, 1)
 # small-R value at L = 32; at L = 48 the solid-like values, rescaled to L = 32, are half of that,
 # the fluid-like ones the same (what a dilute inclusion gives).
 AMPLIFIED, BIG = 5.0, 48.0
+# Fig. S14: the slow protocols scale every realisation's G, F_L and sigma of the standard 8 x R3 run.
+SLOW = {"solid": {"slow2x": 0.9, "slow4x": 0.8}, "fluid": {"slow2x": 1.0, "slow4x": 1.0}}
 
 
 def phi(radius, box):
@@ -108,8 +113,18 @@ def small_r_largest():
     return sigma, gain
 
 
+def linker_force(i):
+    """F_L of realisation i's standard 8 x R3 runs."""
+    return 0.1 + 0.01 * i
+
+
 def write_studies(runs):
     for i in range(M):
+        s_i = 1e-3 * (1 + 0.3 * i) * 8 ** (1 - BETA_SHORTFALL)  # write_ensemble's 8 x R3 sigma
+        for state in ("solid", "fluid"):
+            for tag, k in SLOW[state].items():  # G, F_L and sigma of each realisation scaled by k
+                write_run(f"{runs}/{state}-active-8xR3-{tag}/run-r{i:04d}.h5", i, k * (network_modulus(i) + C_PRE * s_i**ALPHA),
+                          k * s_i, 0.0, f"-linker_q {1 - 0.01 / int(tag[4])}", f_l=k * linker_force(i))
         g_pass, sigma, chi = network_modulus(i), 4e-3, 0.10
         ours = g_pass + C_PRE * sigma**ALPHA * np.exp(-LAMBDA_F * chi)
         reason = [4, -2, 4, 4] if i in CAPPED else None
@@ -177,6 +192,24 @@ class Pipeline(unittest.TestCase):
         self.assertExact(self.laws["λ_f, α ours (Fig. 3)"], LAMBDA_F, places=6)  # our alpha is 1.4 here
         # chi_L = 0 at every solid-like level: one distinct point for two parameters.
         self.assertTrue(self.laws["λ_s, α = 1.4"]["status"].startswith("not enough points"))
+
+    def test_peak_at_the_intermediate_activity(self):
+        # write_ensemble's levels: sigma 2, 3, 4 (x 1e-3), chi 0, 0.05, 0.1 (fluid-like, lambda_f = 20;
+        # solid-like chi = 0): the solid-like gain rises with |sigma|, the fluid-like one falls.
+        gain = {state: [C_PRE * s**ALPHA * np.exp(-lam * chi) for s, chi in ((2e-3, 0.0), (3e-3, 0.05), (4e-3, 0.10))]
+                for state, lam in (("solid", 0.0), ("fluid", LAMBDA_F))}
+        for state, (low, middle, high) in gain.items():
+            row = self.laws[f"ΔG(intermediate) − max(ΔG(low), ΔG(high)) ({state})"]
+            self.assertExact(row, middle - max(low, high))
+            self.assertIn("no peak at the intermediate activity", row["verdict"])
+
+    def test_slow_contraction_ratios(self):
+        for state, factors in SLOW.items():
+            for tag, k in factors.items():
+                for label in ("G(0.01)", "F_L(0.01)", "|σ(0)|"):
+                    row = self.laws[f"{label} {tag[4:]} slow / 1× ({state}, 8 × R3)"]
+                    self.assertExact(row, k)
+                    self.assertIn("lower" if k < 1 else "not resolved: the interval includes 1", row["verdict"])
 
     def test_ratio_of_means_and_missing_conditions(self):
         expected = np.mean([network_modulus(i) + C_PRE * (1e-3 * (1 + 0.3 * i) * 8**0.9) ** ALPHA for i in range(M)]) / \
@@ -250,18 +283,22 @@ class Pipeline(unittest.TestCase):
             own[name] = summarise(path)["pretreatment_seconds"]
         self.assertEqual(own, {"passive": 43.5, "active": 0.25})
 
-    def test_the_builds_of_each_run_reach_the_condition(self):
+    def test_the_builds_and_cpu_time_of_each_run_reach_the_condition(self):
         store = SummaryStore(os.path.join(self.dir, "builds", "store"))
-        for i, builds in enumerate(("abc123", "abc123,def456", None)):  # None: a file from before builds were recorded
+        # None: a file from before run files recorded builds and CPU time
+        for i, (builds, cpu) in enumerate((("abc123", 100.0), ("abc123,def456", 50.0), (None, None))):
             path = os.path.join(self.dir, "builds", "runs", "solid-active-1xR3", f"run-r{i:04d}.h5")
             write_run(path, i, 0.1, 1e-3, 0.0)
             if builds:
                 with h5py.File(path, "a") as f:
                     f.attrs["builds"] = np.bytes_(builds)  # as the program writes it: a fixed-length string
+                    f.attrs["cpu_seconds"] = cpu
             store.put(summarise(path))
         condition = Condition("solid-active-1xR3", store.load("solid-active-1xR3"))
         self.assertEqual([r.get("builds") for r in condition.realisations], ["abc123", "abc123,def456", "unrecorded"])
         self.assertEqual(condition.builds(), ["abc123", "def456", "unrecorded"])
+        # the two CPU times, and the third run's wall time: its four steps of 9 s (write_run)
+        self.assertEqual(condition.core_seconds(), (100.0 + 50.0 + 4 * 9.0, 1))
 
     def test_summary_of_other_options_is_refused(self):
         path = os.path.join(self.dir, "other", "solid-active-1xR3", "run-r0000.h5")
@@ -273,7 +310,7 @@ class Pipeline(unittest.TestCase):
         def redraw(runs):
             out = {}
             jobs = {"fig3-single-spheroid": lambda n: "R4.77" in n and not n.endswith(("-reconnect1000", "-fire2")),
-                    "fig5-multiple": lambda n: "xR3" in n, "sensitivity-fluid-protocol": lambda n: n in sensitivity.CONDITIONS,
+                    "fig5-multiple": lambda n: "xR3" in n and "slow" not in n, "sensitivity-fluid-protocol": lambda n: n in sensitivity.CONDITIONS,
                     "finite-size-R6": lambda n: "xR6" in n}
             for job, wanted in jobs.items():
                 names = [n for n in self.conditions if wanted(n)]
@@ -296,7 +333,7 @@ class Pipeline(unittest.TestCase):
             os.rename(moved, self.runs)
         self.assertEqual(with_runs, without)
         self.assertIn("| α, prestress (Fig. 3) | 1.4 [1.4, 1.4] |", without[1])
-        self.assertRegex(without[1], r"\| solid-active-1xR3 \|[^\n]* \| unrecorded \| [0-9.]+ \|")
+        self.assertRegex(without[1], r"\| solid-active-1xR3 \|[^\n]* \| unrecorded \| 0.100 \(wall\) \|")
         self.assertIn(f"| solid | 48 | 46 | 97336 | {M} |", without[1])
         self.assertIn("- paper's cadence (reconnections every 1000 FIRE iterations), every realisation: changes", without[1])
         self.assertEqual(len(without[0]["finite-size-R6"]["study"]["solid"]["rows"]), 2)

@@ -68,6 +68,8 @@ $COMPARE "$WORK/full.h5" "$WORK/branch.h5" || fail "the run from the pretreated 
 BUILD=$("$RUN" -help 2>/dev/null | sed -n 's/^spherofiber-run built from //p')
 /usr/bin/python3 -c "import h5py,sys; b = h5py.File(sys.argv[1]).attrs['builds'].decode(); assert b == 'the-pretreatment-build,' + sys.argv[2], b" \
   "$WORK/branch.h5" "$BUILD" || fail "the run from a pretreated state does not record the pretreatment's build before its own"
+/usr/bin/python3 -c "import h5py,math,sys; c = h5py.File(sys.argv[1]).attrs['cpu_seconds']; assert c > 0 and math.isfinite(c), c" "$WORK/branch.h5" \
+  || fail "the run from a pretreated state records no CPU time of its own"
 # Where the pretreated state came from is not part of the model: a run that pretreated itself
 # resumes with -pretreated_from, and a run from a pretreated state resumes without it.
 "$RUN" $COMPOSITE -output "$WORK/sigkilled.h5" -pretreated_from "$WORK/branch.h5" >"$WORK/from-added.log" 2>&1 \

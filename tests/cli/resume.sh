@@ -20,15 +20,25 @@ BUILD=$("$RUN" -help 2>/dev/null | sed -n 's/^spherofiber-run built from //p')
 [ -n "$BUILD" ] || fail "-help does not name the build"
 builds() { /usr/bin/python3 -c "import h5py,sys; print(h5py.File(sys.argv[1]).attrs['builds'].decode())" "$1"; }
 [ "$(builds "$WORK/killed.h5")" = "$BUILD" ] || fail "a run resumed by its own build records '$(builds "$WORK/killed.h5")', not '$BUILD'"
+# The CPU time a file records is every session's: a resumed file adds its own to the first
+# session's; a file from before files recorded it stays unknown (NaN) rather than undercounted.
+cpu() { /usr/bin/python3 -c "import h5py,sys; print(h5py.File(sys.argv[1]).attrs['cpu_seconds'])" "$1"; }
 for older in an-older-build unrecorded; do
   "$RUN" $SMALL -output "$WORK/$older.h5" -seed 5 -abort_after_step 1
+  first=$(cpu "$WORK/$older.h5")
   /usr/bin/python3 -c "
 import h5py, sys
 f = h5py.File(sys.argv[1], 'r+')
-if sys.argv[2] == 'unrecorded': del f.attrs['builds']
+if sys.argv[2] == 'unrecorded': del f.attrs['builds'], f.attrs['cpu_seconds']
 else: f.attrs['builds'] = sys.argv[2]" "$WORK/$older.h5" "$older"
   "$RUN" $SMALL -output "$WORK/$older.h5" -seed 5 || fail "resuming a file of $older failed"
   [ "$(builds "$WORK/$older.h5")" = "$older,$BUILD" ] || fail "a file of $older resumed records '$(builds "$WORK/$older.h5")'"
+  /usr/bin/python3 -c "
+import math, sys
+first, total, older = float(sys.argv[1]), float(sys.argv[2]), sys.argv[3]
+assert first > 0 and math.isfinite(first), first
+assert math.isnan(total) if older == 'unrecorded' else total > first, (first, total)" "$first" "$(cpu "$WORK/$older.h5")" "$older" \
+    || fail "the CPU time of a file of $older: $first s in the first session, $(cpu "$WORK/$older.h5") s after resuming"
 done
 
 "$RUN" $SMALL -output "$WORK/full.h5" -seed 5 >"$WORK/skip.log" 2>&1 || fail "rerun of a finished file failed"
