@@ -103,7 +103,8 @@ else
     exit 2
   fi
   echo "$reading" >"$RUNS/reading"
-  echo "[$JOB] $M realisation(s) per condition on $RANKS rank(s), runs in $RUNS, figures in $OUT$([ "$QUICK" = 1 ] && echo ' (quick mode)')"
+  build=$("$RUN" -help 2>/dev/null | sed -n 's/^spherofiber-run built from //p')
+  echo "[$JOB] $M realisation(s) per condition on $RANKS rank(s) by $RUN (build ${build:-not named}), runs in $RUNS, figures in $OUT$([ "$QUICK" = 1 ] && echo ' (quick mode)')"
 fi
 
 # Box side of a geometry: the paper's 32, or in quick mode the smallest that holds its cavities.
