@@ -193,7 +193,8 @@ template <int Block>
 enum class Pass { Gradient, Velocity, Mixing };
 struct PassCall {
   const double *g = nullptr;
-  double *v = nullptr; // read only by Pass::Gradient
+  const double *v_read = nullptr; // Pass::Gradient's velocities
+  double *v = nullptr;            // the other passes update them
   double *dx = nullptr;
   std::size_t n = 0;
   double dt = 0, alpha = 0, mix = 0;
@@ -207,7 +208,7 @@ template <int Block>
 [[gnu::always_inline]] inline void run(Pass pass, PassCall &c)
 {
   switch (pass) {
-  case Pass::Gradient: c.sums = gradient_sums_body<Block>(c.g, c.v, c.n); break;
+  case Pass::Gradient: c.sums = gradient_sums_body<Block>(c.g, c.v_read, c.n); break;
   case Pass::Velocity: c.result = velocity_pass_body<Block>(c.g, c.v, c.dx, c.n, c.dt, c.uphill, c.local, &c.restarted); break;
   case Pass::Mixing: c.result = mixing_pass_body<Block>(c.g, c.v, c.dx, c.n, c.dt, c.alpha, c.mix); break;
   }
@@ -231,7 +232,7 @@ PassCall run(Pass pass, int block, PassCall c)
 
 GradientSums gradient_sums(const double *g, const double *v, std::size_t n, int block)
 {
-  return run(Pass::Gradient, block, {.g = g, .v = const_cast<double *>(v), .n = n}).sums;
+  return run(Pass::Gradient, block, {.g = g, .v_read = v, .n = n}).sums;
 }
 
 double velocity_pass(const double *g, double *v, double *dx, std::size_t n, int block, double dt, bool uphill, bool local,
