@@ -3,10 +3,10 @@
 
 usage: analysis/run_diff.py A.h5 B.h5
 
-Prints every numeric dataset whose shape or values differ, with the largest absolute and
-relative difference (NaN equal to NaN), and "identical" when none does. Timings (datasets and
-attributes named *seconds*) are left out: they differ from run to run. Exit status 0 when
-identical, 1 otherwise.
+Prints the builds that computed each file (the `builds` attribute), then every numeric dataset
+whose shape or values differ, with the largest absolute and relative difference (NaN equal to
+NaN), and "identical" when none does. Timings (datasets and attributes named *seconds*) are left
+out: they differ from run to run. Exit status 0 when identical, 1 otherwise.
 """
 import sys
 
@@ -39,10 +39,17 @@ def differences(a, b):
     return found
 
 
+def builds(f):
+    """The builds a run file names, or "unrecorded" (a file from before they were recorded)."""
+    value = f.attrs.get("builds", b"unrecorded")
+    return value.decode() if isinstance(value, bytes) else str(value)
+
+
 def main():
     if len(sys.argv) != 3:
         sys.exit(__doc__)
     with h5py.File(sys.argv[1], "r") as a, h5py.File(sys.argv[2], "r") as b:
+        print(f"builds: {builds(a)} | {builds(b)}")
         found = differences(a, b)
     print("\n".join(found) if found else "identical")
     sys.exit(1 if found else 0)

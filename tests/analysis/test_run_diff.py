@@ -1,5 +1,5 @@
 """analysis/run_diff.py on two small synthetic run files: identical ones, a changed value, a
-changed shape; NaN equals NaN and timings are ignored."""
+changed shape; NaN equals NaN and timings are ignored; each file's builds are named."""
 import os
 import sys
 import tempfile
@@ -9,7 +9,7 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "analysis"))
-from run_diff import differences  # noqa: E402
+from run_diff import builds, differences  # noqa: E402
 
 
 def write(path, e_total, positions, seconds):
@@ -42,6 +42,12 @@ class RunDiff(unittest.TestCase):
         self.assertEqual(len(found), 1)
         self.assertIn("steps/E_total", found[0])
         self.assertIn("relative", found[0])
+
+    def test_builds_are_named(self):
+        with h5py.File(self.a, "a") as f:
+            self.assertEqual(builds(f), "unrecorded")
+            f.attrs["builds"] = np.bytes_("abc123,def456")
+            self.assertEqual(builds(f), "abc123,def456")
 
     def test_a_changed_shape(self):
         found = self.diff(positions=np.zeros((4, 3)))
