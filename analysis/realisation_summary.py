@@ -53,10 +53,15 @@ def run_options(options):
     return dict(sorted(out.items()))
 
 
+def text_attribute(run, name, default=""):
+    """A string attribute of an open run file (the program writes bytes, h5py a str)."""
+    value = run.attrs.get(name, default)
+    return value.decode() if isinstance(value, bytes) else str(value)
+
+
 def options_string(run):
     """The options an open run file was run with, as one string (run-specific ones included)."""
-    options = run.attrs.get("options", "")
-    return options.decode() if isinstance(options, bytes) else str(options)
+    return text_attribute(run, "options")
 
 
 def options_of(run):
@@ -146,13 +151,13 @@ def summarise(path):
     with h5py.File(path, "r") as f:
         options = options_of(f)
         seed = int(f.attrs.get("seed", 0))
-        builds = f.attrs.get("builds", b"unrecorded")
+        builds = text_attribute(f, "builds", "unrecorded")
         cpu = float(f.attrs.get("cpu_seconds", np.nan))
         pretreatment = own_pretreatment_seconds(f)
     summary = {
         "schema": SCHEMA, "condition": os.path.basename(os.path.dirname(os.path.abspath(path))),
         "realisation": r.index, "seed": seed, "options_hash": options_hash(options), "options": options,
-        "builds": builds.decode() if isinstance(builds, bytes) else str(builds),
+        "builds": builds,
         "box": r.box, "height": r.height, "v_norm": r.v_norm, "cavities": r.cavities.tolist(),
         "pretreatment_seconds": pretreatment, "cpu_seconds": cpu if np.isfinite(cpu) else None,
         "steps": {k: exact(r.steps[k]) for k in COLUMNS if k in r.steps},

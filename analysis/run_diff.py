@@ -13,6 +13,8 @@ import sys
 import h5py
 import numpy as np
 
+from realisation_summary import text_attribute
+
 
 def differences(a, b):
     found = []
@@ -41,8 +43,7 @@ def differences(a, b):
 
 def builds(f):
     """The builds a run file names, or "unrecorded" (a file from before they were recorded)."""
-    value = f.attrs.get("builds", b"unrecorded")
-    return value.decode() if isinstance(value, bytes) else str(value)
+    return text_attribute(f, "builds", "unrecorded")
 
 
 def main():
