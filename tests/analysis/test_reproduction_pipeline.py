@@ -321,6 +321,8 @@ class Pipeline(unittest.TestCase):
                     out[job] = json.load(f)["numbers"]
             report = os.path.join(self.dir, "report.md")
             subprocess.run([sys.executable, os.path.join(top, "analysis", "report.py"), self.out, report], check=True, capture_output=True)
+            with open(os.path.join(self.out, "laws.json")) as f:
+                out["laws.json"] = json.load(f)
             with open(report) as f:
                 return out, f.read()
 
@@ -338,6 +340,12 @@ class Pipeline(unittest.TestCase):
         self.assertIn("- paper's cadence (reconnections every 1000 FIRE iterations), every realisation: changes", without[1])
         self.assertEqual(len(without[0]["finite-size-R6"]["study"]["solid"]["rows"]), 2)
         self.assertEqual(without[0]["fig5-multiple"]["scan"]["solid"]["N_s"], [1, 2, 4, 8])
+        numbers = without[0]["laws.json"]  # the report's laws and ensemble sizes, machine-readable
+        alpha = next(r for r in numbers["laws"] if r["law"] == "α, prestress (Fig. 3)")
+        self.assertAlmostEqual(alpha["estimate"], ALPHA, places=9)
+        self.assertEqual(len(numbers["laws"]), len(laws.evaluate(self.conditions)))
+        self.assertEqual(numbers["conditions"]["solid-active-1xR3"], {"M": M, "target_M": 16, "builds": ["unrecorded"],
+                                                                     "core_hours": M * 4 * 9.0 / 3600, "counted_by_wall": M})
 
 
 if __name__ == "__main__":
