@@ -50,6 +50,7 @@ add_test(NAME analysis.fiber_fields COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOU
 add_test(NAME analysis.spanning_fibers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_spanning_fibers.py)
 add_test(NAME analysis.network_readings COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_network_readings.py)
 add_test(NAME analysis.run_diff COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_run_diff.py)
+add_test(NAME analysis.ensemble_status COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_ensemble_status.py)
 add_test(NAME analysis.reproduction_pipeline COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_reproduction_pipeline.py)
 add_test(NAME analysis.kernel_recheck COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_kernel_recheck.py)
 set_tests_properties(analysis.fits analysis.fiber_fields analysis.spanning_fibers analysis.network_readings analysis.run_diff
