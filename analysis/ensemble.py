@@ -152,6 +152,11 @@ class Condition:
         wall = [np.sum(r.steps.get("wall_seconds", 0.0)) + r.get("pretreatment_seconds", 0.0) for r in self.realisations]
         return float(sum(w if c is None else c for c, w in zip(cpu, wall))), sum(c is None for c in cpu)
 
+    def unconverged(self):
+        """The realisations with a stage that did not end by the paper's criterion (a TAO reason
+        <= 0: stopped at its iteration cap, or diverged), from their recorded stages."""
+        return [r.index for r in self.realisations if np.any(np.asarray(r.steps.get("reason", []), dtype=float) <= 0)]
+
     def summary(self, gamma_m=0.01):
         """The condition's headline numbers as mean, SE and ensemble size (for the report)."""
         out = {"M": len(self), "incomplete": self.incomplete}

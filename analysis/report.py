@@ -228,11 +228,15 @@ def large_strain_section(large):
 
 def conditions_section(conditions):
     lines = ["## Every condition (σ at γ = 0; G, F_L, χ_L at γ_m = 0.01; mean ± SE)", "",
-             "| condition | M | σ(0) | G(0.01) | F_L(0.01) | χ_L(0.01) |", "|---|---|---|---|---|---|"]
+             "The last column names the realisations with a stage that did not end by the paper's criterion (a solver "
+             "reason ≤ 0, such as a stage stopped at its iteration cap); they are kept in the means.", "",
+             "| condition | M | σ(0) | G(0.01) | F_L(0.01) | χ_L(0.01) | stages not ended by the criterion |", "|---|---|---|---|---|---|---|"]
     for name, c in conditions.items():
         s = c.summary(laws.GAMMA_M)
+        stopped = ", ".join(str(i) for i in c.unconverged())
         lines.append(f"| {name} | {s['M']} | {fmt(s.get('sigma0'), s.get('sigma0_se'))} | {fmt(s.get('G_m'), s.get('G_m_se'))} | "
-                     f"{fmt(s.get('F_L_m'), s.get('F_L_m_se'))} | {fmt(s.get('chi_L_m'), s.get('chi_L_m_se'))} |")
+                     f"{fmt(s.get('F_L_m'), s.get('F_L_m_se'))} | {fmt(s.get('chi_L_m'), s.get('chi_L_m_se'))} | "
+                     f"{'realisation(s) ' + stopped if stopped else '–'} |")
     return lines
 
 

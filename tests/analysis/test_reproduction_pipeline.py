@@ -211,6 +211,10 @@ class Pipeline(unittest.TestCase):
                     self.assertExact(row, k)
                     self.assertIn("lower" if k < 1 else "not resolved: the interval includes 1", row["verdict"])
 
+    def test_stages_not_ended_by_the_criterion_are_named(self):
+        self.assertEqual(self.conditions[f"{sensitivity.OURS}-reconnect1000"].unconverged(), list(CAPPED))
+        self.assertEqual(self.conditions[sensitivity.OURS].unconverged(), [])
+
     def test_ratio_of_means_and_missing_conditions(self):
         expected = np.mean([network_modulus(i) + C_PRE * (1e-3 * (1 + 0.3 * i) * 8**0.9) ** ALPHA for i in range(M)]) / \
             np.mean([network_modulus(i) + C_PRE * (1e-3 * (1 + 0.3 * i)) ** ALPHA for i in range(M)])
@@ -335,6 +339,7 @@ class Pipeline(unittest.TestCase):
             os.rename(moved, self.runs)
         self.assertEqual(with_runs, without)
         self.assertIn("| α, prestress (Fig. 3) | 1.4 [1.4, 1.4] |", without[1])
+        self.assertRegex(without[1], r"\| fluid-active-1xR4.77-aim0.02-reconnect1000 \|[^\n]* \| realisation\(s\) 0, 1 \|")
         self.assertRegex(without[1], r"\| solid-active-1xR3 \|[^\n]* \| unrecorded \| 0.100 \(wall\) \|")
         self.assertIn(f"| solid | 48 | 46 | 97336 | {M} |", without[1])
         self.assertIn("- paper's cadence (reconnections every 1000 FIRE iterations), every realisation: changes", without[1])
