@@ -26,7 +26,7 @@ import laws  # noqa: E402
 import paper_values as paper  # noqa: E402
 import sensitivity  # noqa: E402
 from ensemble import Condition, RunFile  # noqa: E402
-from realisation_summary import OptionsMismatch, SummaryStore  # noqa: E402
+from realisation_summary import OptionsMismatch, SummaryStore, finite  # noqa: E402
 from snapshot_xdmf import write_snapshot  # noqa: E402
 
 FIG1_GAMMA = 0.5  # Fig. 1b: the paper's snapshot at 50 % strain
@@ -364,17 +364,6 @@ FIGURES = {
     "figS14-linker-contraction": linker_contraction,
     "sensitivity-fluid-protocol": sensitivity_study, "finite-size-R6": finite_size_study,
 }
-
-
-def finite(value):
-    """The figure's numbers as strict JSON: numpy scalars as floats, NaN as null."""
-    if isinstance(value, dict):
-        return {k: finite(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [finite(v) for v in value]
-    if isinstance(value, (float, np.floating)):
-        return float(value) if np.isfinite(value) else None
-    return value.item() if isinstance(value, np.generic) else value
 
 
 def main():

@@ -79,6 +79,17 @@ def rounded(values, digits=MAP_DIGITS):
     return [rounded(v, digits) for v in a] if a.ndim else (float(f"{a:.{digits}g}") if np.isfinite(a) else None)
 
 
+def finite(value):
+    """Numbers as strict JSON: numpy scalars as Python numbers, NaN and infinities as null."""
+    if isinstance(value, dict):
+        return {k: finite(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [finite(v) for v in value]
+    if isinstance(value, (float, np.floating)):
+        return float(value) if np.isfinite(value) else None
+    return value.item() if isinstance(value, np.generic) else value
+
+
 def exact(values):
     """A list of floats as JSON keeps them exactly (repr round-trips), NaN as None."""
     return [float(v) if np.isfinite(v) else None for v in np.asarray(values, dtype=float)]

@@ -21,7 +21,7 @@ import laws
 import paper_values as paper
 import sensitivity
 from ensemble import Condition
-from realisation_summary import SummaryStore
+from realisation_summary import SummaryStore, finite
 
 
 
@@ -286,17 +286,6 @@ def generate(figures, command):
     return "\n".join(lines), {"laws": law_rows, "conditions": ensemble_sizes(conditions, large)}
 
 
-def plain(value):
-    """JSON-ready: numpy scalars as Python numbers, NaN and infinities as None."""
-    if isinstance(value, dict):
-        return {k: plain(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [plain(v) for v in value]
-    if isinstance(value, (float, np.floating)):
-        return float(value) if np.isfinite(value) else None
-    return value.item() if isinstance(value, np.generic) else value
-
-
 def write_whole(path, text):
     with open(path + ".tmp", "w") as f:
         f.write(text)
@@ -311,7 +300,7 @@ def main():
     a = p.parse_args()
     text, numbers = generate(a.figures, a.command)
     write_whole(a.report, text)
-    write_whole(os.path.join(a.figures, "laws.json"), json.dumps(plain(numbers), indent=1, allow_nan=False) + "\n")
+    write_whole(os.path.join(a.figures, "laws.json"), json.dumps(finite(numbers), indent=1, allow_nan=False) + "\n")
     print(f"report: wrote {a.report} and {os.path.join(a.figures, 'laws.json')}")
 
 
