@@ -11,6 +11,7 @@ files exist. Called by jobs/lib/ensemble.sh (`analyse`). Panels are lettered as 
 import argparse
 import json
 import os
+import re
 import sys
 
 import matplotlib
@@ -298,11 +299,25 @@ def nonaffinity_energy(conditions, out):
 
 
 def linker_contraction(conditions, out):
-    fig, axes = grid(2)
+    """Fig. S14: (a) G(gamma), (b) the linker force, (c) each slow protocol's G(0.01) and F_L(0.01)
+    over the standard one, ratios of paired means with 95 % intervals (laws.slow_contraction)."""
+    fig, axes = grid(3)
     curves = fp.modulus_curves(axes[0], conditions)
     force = fp.column_curves(axes[1], composites(conditions), "F_L",
                              r"linker force $F_L$")
-    return fig, {"G": curves, "F_L": force, "conditions": summaries(conditions)}
+    by_name = {c.name: c for c in conditions}
+    ratios = [r for state in ("solid", "fluid") for r in laws.slow_contraction(by_name, state) if not r["law"].startswith("|σ")]
+    drawn = [(k, r) for k, r in enumerate(ratios) if r["status"] == "measured" and r["M"] >= laws.MIN_M]
+    if drawn:
+        estimates = np.array([r["estimate"] for _, r in drawn])
+        axes[2].errorbar([k for k, _ in drawn], estimates, yerr=np.abs(np.array([r["ci"] for _, r in drawn]).T - estimates), fmt="o", capsize=2)
+    else:
+        axes[2].text(0.5, 0.5, f"not measured (M < {laws.MIN_M} paired realisations)", transform=axes[2].transAxes, ha="center", fontsize=7)
+    axes[2].axhline(1.0, color="k", lw=0.5)
+    short = [re.sub(r"^(\S+)\(0\.01\) (\dx) slow / 1× \((\w+), 8 × R3\)$", r"\1 \2\n\3", r["law"]) for r in ratios]  # "G 2x\nsolid"
+    axes[2].set_xticks(range(len(ratios)), short, fontsize=6)
+    axes[2].set_ylabel("slow / 1× (paired, 95 % CI)")
+    return fig, {"G": curves, "F_L": force, "ratios": ratios, "conditions": summaries(conditions)}
 
 
 def sensitivity_study(conditions, out):

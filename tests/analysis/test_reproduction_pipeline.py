@@ -315,7 +315,7 @@ class Pipeline(unittest.TestCase):
             out = {}
             jobs = {"fig3-single-spheroid": lambda n: "R4.77" in n and not n.endswith(("-reconnect1000", "-fire2")),
                     "fig5-multiple": lambda n: "xR3" in n and "slow" not in n, "sensitivity-fluid-protocol": lambda n: n in sensitivity.CONDITIONS,
-                    "finite-size-R6": lambda n: "xR6" in n}
+                    "finite-size-R6": lambda n: "xR6" in n, "figS14-linker-contraction": lambda n: "active-8xR3" in n}
             for job, wanted in jobs.items():
                 names = [n for n in self.conditions if wanted(n)]
                 cmd = [sys.executable, os.path.join(top, "analysis", "figures.py"), job, "--store", self.store.root,
@@ -345,6 +345,9 @@ class Pipeline(unittest.TestCase):
         self.assertIn("- paper's cadence (reconnections every 1000 FIRE iterations), every realisation: changes", without[1])
         self.assertEqual(len(without[0]["finite-size-R6"]["study"]["solid"]["rows"]), 2)
         self.assertEqual(without[0]["fig5-multiple"]["scan"]["solid"]["N_s"], [1, 2, 4, 8])
+        s14 = {r["law"]: r["estimate"] for r in without[0]["figS14-linker-contraction"]["ratios"]}
+        self.assertAlmostEqual(s14["G(0.01) 4x slow / 1× (solid, 8 × R3)"], SLOW["solid"]["slow4x"], places=9)
+        self.assertEqual(len(s14), 8)  # G and F_L, two protocols, two states
         numbers = without[0]["laws.json"]  # the report's laws and ensemble sizes, machine-readable
         alpha = next(r for r in numbers["laws"] if r["law"] == "α, prestress (Fig. 3)")
         self.assertAlmostEqual(alpha["estimate"], ALPHA, places=9)
