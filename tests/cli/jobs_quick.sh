@@ -36,12 +36,15 @@ echo "ok: composite job with its matched controls"
 # a runs directory made with another reading is refused; an unreadable file is refused.
 cat >"$WORK/record-run" <<'SH'
 #!/usr/bin/env bash
+# -help is the job asking which build it runs with; every other call is a run.
+[ "$*" = -help ] && { echo "spherofiber-run built from stand-in"; exit 0; }
 echo "$*" >>"$(dirname "$0")/calls"
 SH
 chmod +x "$WORK/record-run"
 SPHEROFIBER_RUN="$WORK/record-run" bash "$top/jobs/fig3-single-spheroid.sh" --quick -n 1 --runs "$WORK/r" --states solid \
   --network-options "$top/options/network-paper-modulus.opts" --composite-options "$top/options/spheroid-from-bulk.opts" >"$WORK/r.log" 2>&1
 [ "$(grep -c . "$WORK/calls")" = 6 ] || { fail "fig3 with extra options: expected 6 runs (intact, voided, 4 solid composites)"; cat "$WORK/calls"; }
+grep -q "by $WORK/record-run (build stand-in)" "$WORK/r.log" || { fail "the job's start line does not name the executable and its build"; head -2 "$WORK/r.log"; }
 [ "$(grep -c "network-paper-modulus.opts" "$WORK/calls")" = 6 ] || fail "the network reading did not reach every run"
 [ "$(grep -c "spheroid-from-bulk.opts" "$WORK/calls")" = 4 ] || fail "the composite options did not reach exactly the 4 composites"
 grep "spheroid-from-bulk.opts" "$WORK/calls" | grep -vq "options/composite.opts" && fail "the composite options reached a run that is not a composite"
