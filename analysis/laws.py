@@ -189,10 +189,11 @@ def additivity(conditions, state):
     used = [n for n in names if not paired.missing and paired.resolved(paired.values[n, "sigma"])]
     rows = [law(f"β ({state}), |σ| ∝ φ^β", "Fig. 5", paper.BETA[state], 1.0, paired,
                 lambda mean: power_fit([phi[n] for n in used], [mean(n, "sigma") for n in used])[0], points=len(used), parameters=2)]
-    for g in NUMBERS[1:]:
-        n = int(g.split("x")[0])
-        rows.append(law(f"E_σ({n}) ({state})", "Fig. 5", paper.E_SIGMA_8[state] if n == 8 else None, 1.0, paired,
-                        lambda mean, g=g, n=n: mean(f"{state}-active-{g}", "sigma") / (n * mean(f"{state}-active-1xR3", "sigma"))))
+    single = f"{state}-active-1xR3"
+    for g in NUMBERS[1:]:  # each on the realisations it shares with N = 1, whether or not the others have run
+        n, many = int(g.split("x")[0]), f"{state}-active-{g}"
+        rows.append(law(f"E_σ({n}) ({state})", "Fig. 5", paper.E_SIGMA_8[state] if n == 8 else None, 1.0, Paired(conditions, [single, many]),
+                        lambda mean, many=many, n=n: mean(many, "sigma") / (n * mean(single, "sigma"))))
     return rows
 
 
