@@ -111,22 +111,29 @@ def laws_section(rows):
              f"(paired mean beyond 2 SE) as parameters; with fewer than {laws.MIN_M} realisations no interval is read.", "",
              "| law | ours [95 % CI] | paper | alternative | M | points / parameters | verdict |", "|---|---|---|---|---|---|---|"]
     for row in rows:
-        if row["estimate"] is None:
-            ours = "–"
-        elif row["M"] < laws.MIN_M:
-            ours = f"{row['estimate']:.3g} (no interval)"
-        else:
-            ours = f"{row['estimate']:.3g} [{row['ci'][0]:.3g}, {row['ci'][1]:.3g}]"
+        ours = with_ci(row["estimate"], row["ci"], row["M"], row["alternative"])
         points = f"{row['points']} / {row['parameters']}" if row["points"] is not None else "–"
         lines.append(f"| {cell(row['law'])} | {ours} | {fmt(row['paper'])} | {row['alternative']:g} | {row['M']} | {points} | {cell(row['verdict'])} |")
     return lines
 
 
-def with_ci(estimate, ci, m):
+def bound(value, alternative=None):
+    """An interval's end to three significant digits, or more where three would print it as the
+    alternative it differs from (1.0004 against 1)."""
+    for digits in range(3, 9):
+        text = f"{value:.{digits}g}"
+        if alternative is None or value == alternative or float(text) != alternative:
+            break
+    return text
+
+
+def with_ci(estimate, ci, m, alternative=None):
     """An estimate with its 95 % interval, or without one below laws.MIN_M realisations."""
     if estimate is None or estimate != estimate:
         return "–"
-    return f"{estimate:.3g} (no interval)" if m < laws.MIN_M else f"{estimate:.3g} [{ci[0]:.3g}, {ci[1]:.3g}]"
+    if m < laws.MIN_M:
+        return f"{estimate:.3g} (no interval)"
+    return f"{estimate:.3g} [{bound(ci[0], alternative)}, {bound(ci[1], alternative)}]"
 
 
 def sensitivity_section(conditions):

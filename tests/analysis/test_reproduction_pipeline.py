@@ -18,6 +18,7 @@ top = os.path.join(here, "..", "..")
 sys.path.insert(0, os.path.join(top, "analysis"))
 import finite_size  # noqa: E402
 import laws  # noqa: E402
+import report  # noqa: E402
 import sensitivity  # noqa: E402
 from ensemble import Condition  # noqa: E402
 from realisation_summary import OptionsMismatch, SummaryStore, summarise  # noqa: E402
@@ -303,6 +304,11 @@ class Pipeline(unittest.TestCase):
         self.assertEqual(condition.builds(), ["abc123", "def456", "unrecorded"])
         # the two CPU times, and the third run's wall time: its four steps of 9 s (write_run)
         self.assertEqual(condition.core_seconds(), (100.0 + 50.0 + 4 * 9.0, 1))
+
+    def test_an_interval_end_never_prints_as_the_alternative_it_excludes(self):
+        self.assertEqual([report.bound(v, 1.0) for v in (1.0004, 0.99996, 1.4, 1.0)], ["1.0004", "0.99996", "1.4", "1"])
+        self.assertEqual(report.with_ci(1.16, [1.0031, 1.42], 8, 1.0), "1.16 [1.003, 1.42]")
+        self.assertEqual(report.with_ci(1.16, [1.0031, 1.42], 7, 1.0), "1.16 (no interval)")
 
     def test_summary_of_other_options_is_refused(self):
         path = os.path.join(self.dir, "other", "solid-active-1xR3", "run-r0000.h5")
