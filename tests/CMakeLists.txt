@@ -22,7 +22,7 @@ add_library(sf-fault-shim SHARED fault_shim.c)
 target_link_libraries(sf-fault-shim PRIVATE ${CMAKE_DL_LIBS})
 
 # Command-line behaviour of the main executable: bad input, resume after a kill, ranks, faults.
-foreach(script bad_input resume composite_resume ranks options_files fault_injection)
+foreach(script bad_input resume composite_resume ranks options_files fault_injection spheroid_setups)
   add_test(NAME cli.${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}.sh)
   set_tests_properties(cli.${script} PROPERTIES TIMEOUT 900
                        ENVIRONMENT "SPHEROFIBER_RUN=$<TARGET_FILE:spherofiber-run>;SF_FAULT_SHIM=$<TARGET_FILE:sf-fault-shim>" LABELS cli)

@@ -46,6 +46,22 @@ std::vector<int> patch_border(const VertexMesh &mesh, const std::vector<std::pai
   return loop.size() == border.size() ? loop : std::vector<int>{};
 }
 
+// Whether a patch's border is the loop of another polygon of its cell: merged, the patch would
+// lie on that polygon and flatten the cell (a cell joined to the rest by one face).
+bool bounds_another_polygon(const VertexMesh &mesh, const std::vector<std::pair<int, int>> &patch, std::vector<int> border)
+{
+  std::sort(border.begin(), border.end());
+  const int cell = mesh.polygon_cells[patch[0].first][0];
+  for (int i = mesh.cell_offsets[cell]; i < mesh.cell_offsets[cell + 1]; ++i) {
+    const int p = mesh.cell_polygons[i];
+    if (mesh.exterior[p] || mesh.polygon_size(p) != static_cast<int>(border.size())) continue;
+    std::vector<int> loop(mesh.polygon_loop(p), mesh.polygon_loop(p) + mesh.polygon_size(p));
+    std::sort(loop.begin(), loop.end());
+    if (loop == border) return true;
+  }
+  return false;
+}
+
 // Drops polygons with keep_polygon == 0 (from the mesh and their cells) and vertices no loop
 // uses, renumbering both compactly. `loops` gives new loops for some polygons (-1 size: none).
 void rebuild(VertexMesh &mesh, std::vector<double> &x, const std::vector<std::uint8_t> &keep_polygon,
@@ -110,7 +126,7 @@ void merge_patches(VertexMesh &mesh, std::vector<double> &x, SurfaceMergeStats *
   for (const auto &patch : patches) {
     if (patch.size() < 2) continue;
     std::vector<int> border = patch_border(mesh, patch);
-    if (border.empty() || static_cast<int>(border.size()) > kMaxPolygonVertices) {
+    if (border.empty() || static_cast<int>(border.size()) > kMaxPolygonVertices || bounds_another_polygon(mesh, patch, border)) {
       ++stats->skipped_patches;
       continue;
     }

@@ -22,7 +22,7 @@ struct SurfaceMergeStats {
   int patches = 0;          // multi-polygon patches merged into one polygon
   int removed_polygons = 0; // polygons merged away
   int removed_vertices = 0;
-  int skipped_patches = 0;  // border not a single simple loop, or more than 32 vertices: kept as they were
+  int skipped_patches = 0;  // border not a single simple loop, more than 32 vertices, or another polygon's loop: kept as they were
   int kept_two_edge_vertices = 0; // dropping them would leave a polygon with fewer than 3 vertices
 };
 
