@@ -27,7 +27,7 @@ import fits
 from fiber_fields import FiberState, tension_profile, translation
 
 SCHEMA = 2  # 2: a pretreatment started from another run's file is not counted again
-RUN_SPECIFIC = ("-output", "-realizations", "-pretreated_from", "-snapshot_strains")
+RUN_SPECIFIC = ("-output", "-realizations", "-skip_realizations", "-pretreated_from", "-snapshot_strains")
 # The step columns the figures use (G is derived from E_FB, so it is not stored).
 COLUMNS = ("gamma", "E_FB", "sigma", "F_L", "A_L", "N_new", "chi_L", "N_LS", "T_FB", "U_NA",
            "E_stretch", "E_bend", "wall_seconds", "reason")

@@ -46,6 +46,11 @@ static PetscErrorCode run()
     PetscFunctionReturn(0);
   }
   sf::validate_scene_spec(spec);
+  if (spec.print_options) { // what the run would record, for the jobs to compare with stored summaries
+    PetscCall(PetscOptionsClearValue(nullptr, "-print_options"));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s\n", sf::all_options().c_str()));
+    PetscFunctionReturn(0);
+  }
 
   // A realisation that fails at run time (a non-finite energy, a solver or file error) is
   // reported and the rank goes on with its other realisations; the program then exits non-zero
@@ -53,12 +58,16 @@ static PetscErrorCode run()
   // Every output of the run is checked on every rank before any work starts, so that a bad one
   // stops all ranks alike.
   for (int index = spec.first_realization; index < spec.first_realization + spec.realizations; ++index)
-    sf::check_realization_output(spec, index);
+    if (!sf::skips_realization(spec, index)) sf::check_realization_output(spec, index);
 
   bool checked = false;
   std::string failed;
   sf::RealizationQueue queue(PETSC_COMM_WORLD, spec.first_realization, spec.realizations);
   for (int index; queue.next(&index);) {
+    if (sf::skips_realization(spec, index)) {
+      PetscCall(PetscPrintf(PETSC_COMM_SELF, "[%s] realisation %d skipped (-skip_realizations)\n", sf::realization_output(spec, index).c_str(), index));
+      continue;
+    }
     sf::RealizationOutcome outcome;
     auto check_once = [&]() -> PetscErrorCode {
       PetscFunctionBeginUser;

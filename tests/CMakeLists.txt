@@ -51,7 +51,9 @@ add_test(NAME analysis.spanning_fibers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_
 add_test(NAME analysis.network_readings COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_network_readings.py)
 add_test(NAME analysis.run_diff COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_run_diff.py)
 add_test(NAME analysis.ensemble_status COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_ensemble_status.py)
+add_test(NAME analysis.realisation_plan COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_realisation_plan.py)
 add_test(NAME analysis.reproduction_pipeline COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_reproduction_pipeline.py)
 add_test(NAME analysis.kernel_recheck COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_kernel_recheck.py)
 set_tests_properties(analysis.fits analysis.fiber_fields analysis.spanning_fibers analysis.network_readings analysis.run_diff
-                     analysis.reproduction_pipeline analysis.kernel_recheck PROPERTIES LABELS unit)
+                     analysis.ensemble_status analysis.realisation_plan analysis.reproduction_pipeline analysis.kernel_recheck
+                     PROPERTIES LABELS unit)

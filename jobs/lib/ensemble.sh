@@ -103,7 +103,11 @@ else
     exit 2
   fi
   echo "$reading" >"$RUNS/reading"
-  build=$("$RUN" -help 2>/dev/null | sed -n 's/^spherofiber-run built from //p')
+  run_help=$("$RUN" -help 2>/dev/null)
+  build=$(sed -n 's/^spherofiber-run built from //p' <<<"$run_help")
+  # A build older than -print_options (a pinned one) runs every realisation not finished in $RUNS.
+  PRINTS_OPTIONS=0
+  grep -q -- "-print_options" <<<"$run_help" && PRINTS_OPTIONS=1
   echo "[$JOB] $M realisation(s) per condition on $RANKS rank(s) by $RUN (build ${build:-not named}), runs in $RUNS, figures in $OUT$([ "$QUICK" = 1 ] && echo ' (quick mode)')"
 fi
 
@@ -118,10 +122,27 @@ shrink() { # geometry: SHRINK holds what quick mode changes in every scene of it
   return 0
 }
 
-# condition NAME OPTIONS...: M realisations of the scene into $RUNS/NAME (resumable).
 summarise() { # condition: its finished realisations into the store
   /usr/bin/python3 analysis/realisation_summary.py --runs "$RUNS" --store "$STORE" --conditions "$1" >>"$RUNS/$1/log" 2>&1
 }
+# The spherofiber-run calls a condition needs (analysis/realisation_plan.py): none for a stored
+# realisation; a realisation whose pretreatment source file is missing pretreats itself.
+plan_realisations() { # condition options...
+  local name=$1 options plan
+  shift
+  # Bad options: run as given, and the run reports them in its log.
+  [ "$PRINTS_OPTIONS" = 1 ] && options=$("$RUN" "$@" -print_options 2>/dev/null) || { echo "main -"; return 0; }
+  plan=$(/usr/bin/python3 analysis/realisation_plan.py --store "$STORE" --condition "$name" <<<"$options" 2>&1) || { echo "refused $plan"; return 0; }
+  echo "$plan"
+}
+run_realisations() { # run-dir skip-list ('-': none) options...: one call over the condition's realisations
+  local dir=$1 skip=$2
+  shift 2
+  [ "$skip" = - ] || set -- "$@" -skip_realizations "$skip"
+  mpiexec -n "$RANKS" "$RUN" "$@" >>"$dir/log" 2>&1 </dev/null
+}
+# condition NAME OPTIONS...: M realisations of the scene into $RUNS/NAME (resumable; those
+# summarised in $STORE already are not run again).
 condition() {
   local name=$1
   shift
@@ -144,9 +165,19 @@ condition() {
       summarise "$name"
     done
   ) &
-  local summariser=$! status=0
-  mpiexec -n "$RANKS" "$RUN" "$@" "${NETWORK_EXTRA[@]}" ${GAMMA_MAX:+-shear_gamma_max "$GAMMA_MAX"} -snapshot_strains "$snapshots" -realizations "$M" -scene_name "$name" \
-    -output "$dir/run.h5" >>"$dir/log" 2>&1 || status=$?
+  local summariser=$! status=0 call skip k own=()
+  local args=("$@" "${NETWORK_EXTRA[@]}" ${GAMMA_MAX:+-shear_gamma_max "$GAMMA_MAX"} -snapshot_strains "$snapshots" -realizations "$M" -scene_name "$name" -output "$dir/run.h5")
+  for ((k = 0; k < ${#args[@]}; k++)); do
+    if [ "${args[k]}" = -pretreated_from ]; then k=$((k + 1)); else own+=("${args[k]}"); fi
+  done
+  while read -r call skip; do
+    case $call in
+      summarised) [ "$skip" = 0 ] || echo "[$JOB] $name: $skip realisation(s) summarised in $STORE already, not run again" ;;
+      main) run_realisations "$dir" "$skip" "${args[@]}" || status=$? ;;
+      self) run_realisations "$dir" "$skip" "${own[@]}" || status=$? ;;
+      *) echo "[$JOB] $name: $skip" >&2 && status=2 ;;
+    esac
+  done < <(plan_realisations "$name" "${args[@]}")
   kill "$summariser" 2>/dev/null
   wait "$summariser" 2>/dev/null || true
   summarise "$name" || status=1

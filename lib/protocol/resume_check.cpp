@@ -18,7 +18,7 @@ bool is_option_name(const std::string &token)
 
 // -pretreated_from says where the pretreated state was taken from, which does not change it (the
 // same pretreatment, tests/cli/composite_resume.sh): a run may resume with or without it.
-const std::set<std::string> kNotCompared = {"output", "resume", "progress", "realizations", "first_realization", "abort_after_step",
+const std::set<std::string> kNotCompared = {"output", "resume", "progress", "realizations", "first_realization", "skip_realizations", "abort_after_step",
                                             "snapshot_strains", "scene_name", "network_write_lammps", "shear_gamma_max", "help",
                                             "pretreated_from"};
 } // namespace

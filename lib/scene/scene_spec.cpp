@@ -77,6 +77,7 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscInt check = s->relax.check_interval;
   PetscInt abort_step = s->abort_after_step;
   PetscInt count = s->cavities.count, nreal = s->realizations, first = s->first_realization;
+  PetscBool print = s->print_options ? PETSC_TRUE : PETSC_FALSE;
   PetscBool resume = s->resume ? PETSC_TRUE : PETSC_FALSE, progress = s->progress ? PETSC_TRUE : PETSC_FALSE;
   const char *criteria[] = {"energy", "gradient", "force"};
   PetscInt min_its = s->relax.min_iterations, nlinkers = s->linkers.count;
@@ -96,6 +97,13 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   PetscCall(get_string(PetscOptionsObject, "-seed", "Base random seed, an integer in [0, 2^64) (network, cavities; realisation seeds derive from it)", &seed));
   PetscCall(PetscOptionsInt("-realizations", "Number of realisations of this scene (spread over MPI ranks)", "", nreal, &nreal, nullptr));
   PetscCall(PetscOptionsInt("-first_realization", "Index of the first realisation", "", first, &first, nullptr));
+  // One more slot than the range holds, so that a list too long for it is seen (PETSc drops the rest).
+  std::vector<PetscInt> skips(static_cast<std::size_t>(std::max<PetscInt>(nreal, 0)) + 1);
+  PetscInt nskip = static_cast<PetscInt>(skips.size());
+  PetscBool skip_set = PETSC_FALSE;
+  PetscCall(PetscOptionsIntArray("-skip_realizations", "Realisation indices of the range not to run, e.g. 0,3,7 (the ensemble jobs pass those whose summaries are stored already)", "", skips.data(), &nskip, &skip_set));
+  if (skip_set) s->skip_realizations.assign(skips.begin(), skips.begin() + nskip);
+  PetscCall(PetscOptionsBool("-print_options", "Print the options a run would record (the options files expanded) and exit without running", "", print, &print, nullptr));
   PetscCall(get_string(PetscOptionsObject, "-output", "HDF5 output file (one per realisation: -rNNNN is appended when there are several)", &s->output));
   PetscCall(PetscOptionsBool("-resume", "Resume an unfinished output file and skip a finished one (false: start afresh)", "", resume, &resume, nullptr));
   PetscCall(PetscOptionsBool("-progress", "Print one line per strain step", "", progress, &progress, nullptr));
@@ -197,6 +205,7 @@ PetscErrorCode parse_scene_spec(MPI_Comm comm, SceneSpec *s)
   s->seed = parse_seed(seed);
   s->realizations = static_cast<int>(nreal);
   s->first_realization = static_cast<int>(first);
+  s->print_options = print;
   s->resume = resume;
   s->progress = progress;
   s->abort_after_step = static_cast<int>(abort_step);
@@ -213,6 +222,11 @@ void validate_scene_spec(const SceneSpec &s)
 {
   require(s.realizations >= 1, "-realizations", s.realizations, "must be at least 1");
   require(s.first_realization >= 0, "-first_realization", s.first_realization, "must be non-negative");
+  require(s.skip_realizations.size() <= static_cast<std::size_t>(s.realizations), "-skip_realizations", s.skip_realizations.size(),
+          "lists more indices than -realizations runs");
+  for (int index : s.skip_realizations)
+    require(index >= s.first_realization && index < s.first_realization + s.realizations, "-skip_realizations", index,
+            "must lie in the range -first_realization, ..., -first_realization + -realizations - 1");
   require(!s.output.empty(), "-output", "\"\"", "must name a file");
   require(s.network.p > 0 && s.network.p <= 1, "-network_p", s.network.p, "must lie in (0, 1]");
   require(!s.network.loop_cut_cavities_first || s.network.construction == FiberConstruction::LoopCut, "-network_loop_cut_order",
@@ -262,6 +276,11 @@ void validate_scene_spec(const SceneSpec &s)
   require(rule.q > 0 && rule.q < 1, "-linker_q", rule.q, "must lie in (0, 1)");
   require(rule.stop_tolerance > 0, "-linker_stop_tolerance", rule.stop_tolerance, "must be positive");
   require(rule.pause_stretch > 0, "-linker_pause_stretch", rule.pause_stretch, "must be positive");
+}
+
+bool skips_realization(const SceneSpec &spec, int index)
+{
+  return std::find(spec.skip_realizations.begin(), spec.skip_realizations.end(), index) != spec.skip_realizations.end();
 }
 
 std::string realization_output(const SceneSpec &spec, int index)

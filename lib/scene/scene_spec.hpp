@@ -88,6 +88,8 @@ struct SceneSpec {
   std::uint64_t seed = 1;
   int realizations = 1;
   int first_realization = 0;
+  std::vector<int> skip_realizations; // indices of the range not to run (summarised already)
+  bool print_options = false;         // print the options a run would record, run nothing
   std::string output = "spherofiber.h5";
   bool resume = true;
   bool progress = true;
@@ -116,5 +118,7 @@ PetscErrorCode parse_tissue_dynamics(PetscOptionItems *PetscOptionsObject, Spher
 void validate_tissue_dynamics(const SpheroidSpec &sph);
 // Output file of realisation `index` ("out.h5" -> "out-r0003.h5" when there are several).
 std::string realization_output(const SceneSpec &spec, int index);
+// Whether -skip_realizations names the realisation.
+bool skips_realization(const SceneSpec &spec, int index);
 
 } // namespace sf

@@ -45,6 +45,8 @@ expect_rejected spheroid_source "Unknown option crystal for -spheroid_source" -c
 expect_rejected bulk_relax_time "-spheroid_bulk_relax_time = -1" -cavity_count 1 -cavity_radius 2.5 -spheroids -spheroid_source bulk -spheroid_bulk_relax_time -1
 expect_rejected pretreated_from "cannot open" -cavity_count 1 -cavity_radius 2.5 -spheroids -pretreat_time 0 -pretreated_from "$WORK/missing.h5"
 expect_rejected snapshot_strain "-snapshot_strains = 0.0123" -snapshot_strains 0,0.0123
+expect_rejected skip_outside "-skip_realizations = 3: must lie in the range" -realizations 3 -skip_realizations 0,3
+expect_rejected skip_too_many "-skip_realizations = 3: lists more indices than -realizations runs" -realizations 2 -skip_realizations 0,1,1
 expect_rejected force_tolerance "-relax_force_sq_atol = -1" -relax_force_sq_atol -1
 # The kernel choice, read before anything starts.
 SPHEROFIBER_KERNELS=avx9 expect_rejected kernels "SPHEROFIBER_KERNELS = 'avx9'"

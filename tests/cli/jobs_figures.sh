@@ -3,7 +3,8 @@
 # reproduction-report job, two ranks): each writes its PNG, PDF and JSON summary and the report
 # gets its tables; the studies' variants share the pretreatment they should. Then: a removed
 # realisation is redone and nothing else is (resume), and a job run on one rank gives the
-# files and numbers it gave on two.
+# files and numbers it gave on two; on a new machine with the summaries but no run files, only
+# the unsummarised realisations run.
 . "$(dirname "$0")/common.sh"
 top=$(cd "$(dirname "$0")/../.." && pwd)
 COMPARE="/usr/bin/python3 $top/tests/cli/compare_runs.py"
@@ -32,10 +33,11 @@ pretreated() { /usr/bin/python3 -c "import h5py, sys; o = h5py.File(sys.argv[1],
 [ "$(pretreated "$WORK/q/solid-passive-1xR6-L32/run-r0000.h5")" = - ] || fail "the L32 passive control did not pretreat itself"
 echo "ok: $(echo "$jobs $studies" | wc -w) jobs drew their figures in quick mode"
 
-# Resume: remove one finished realisation; the rerun redoes it (bit-identically) and nothing else.
+# Resume: remove one finished realisation and its summary; the rerun redoes it (bit-identically)
+# and nothing else.
 cond=$WORK/q/voided-8xR3
 cp "$cond/run-r0001.h5" "$WORK/kept.h5"
-rm "$cond/run-r0001.h5"
+rm "$cond/run-r0001.h5" "$WORK/q/figures/realisations/voided-8xR3/r0001.json"
 before=$(stat -c '%n %Y' "$WORK"/q/*/*.h5 | sort)
 sleep 1
 bash "$top/jobs/fig2-large-strain.sh" --quick -n 2 --runs "$WORK/q" >"$WORK/again.log" 2>&1 || fail "fig2 rerun"
@@ -71,4 +73,26 @@ a, b = (json.load(open(p))["numbers"] for p in sys.argv[1:])
 sys.exit(0 if a == b else 1)
 PY
 echo "ok: one rank and two ranks give the same files and numbers"
+
+# A new machine: the committed summaries, but no run files. The rerun runs only the realisation
+# whose summary is missing, an active one whose passive source file is gone too, so that it
+# pretreats itself; its numbers and the figure's are the first machine's.
+fresh=$WORK/fresh
+mkdir -p "$fresh/figures/realisations" "$fresh/solid-passive-1xR4.77"
+for c in voided-1xR4.77 solid-passive-1xR4.77 solid-active-1xR4.77; do cp -r "$WORK/q/figures/realisations/$c" "$fresh/figures/realisations/"; done
+rm "$fresh/figures/realisations/solid-active-1xR4.77/r0001.json"
+cp "$WORK/q/solid-passive-1xR4.77/run-r0000.h5" "$fresh/solid-passive-1xR4.77/"
+bash "$top/jobs/figS1-translation-maps.sh" --quick -n 2 --runs "$fresh" >"$WORK/fresh.log" 2>&1 || { fail "figS1 on a new machine"; tail -5 "$WORK/fresh.log"; }
+[ "$(cd "$fresh" && ls -- */*.h5 | tr '\n' ' ')" = "solid-active-1xR4.77/run-r0001.h5 solid-passive-1xR4.77/run-r0000.h5 " ] \
+  || fail "on a new machine the job ran $(cd "$fresh" && ls -- */*.h5 | tr '\n' ' ')(expected the unsummarised realisation only)"
+grep -q "solid-passive-1xR4.77: 2 realisation(s) summarised in $fresh/figures/realisations already, not run again" "$WORK/fresh.log" \
+  || { fail "the job does not say it skipped the summarised realisations"; cat "$WORK/fresh.log"; }
+grep -q "run-r0001.h5\] pretreatment" "$fresh/solid-active-1xR4.77/log" || fail "the realisation without its source file did not pretreat itself"
+$COMPARE "$fresh/solid-active-1xR4.77/run-r0001.h5" "$WORK/q/solid-active-1xR4.77/run-r0001.h5" || fail "the rerun realisation differs from the first machine's"
+/usr/bin/python3 - "$fresh/figures/figS1-translation-maps.json" "$WORK/q/figures/figS1-translation-maps.json" <<'PY' || fail "figS1 numbers differ on the new machine"
+import json, sys
+a, b = (json.load(open(p))["numbers"] for p in sys.argv[1:])
+sys.exit(0 if a == b else 1)
+PY
+echo "ok: on a new machine only the unsummarised realisation ran, with the same numbers"
 finish

@@ -44,6 +44,23 @@ done
 "$RUN" $SMALL -output "$WORK/full.h5" -seed 5 >"$WORK/skip.log" 2>&1 || fail "rerun of a finished file failed"
 grep -q "already complete" "$WORK/skip.log" || fail "a finished file was not skipped"
 
+# -skip_realizations runs the rest of the range, which are the realisations a full run gives;
+# -print_options writes nothing and prints options with the options hash the run files get.
+"$RUN" $SMALL -output "$WORK/range.h5" -seed 5 -realizations 3 -skip_realizations 0,2 >"$WORK/range.log" 2>&1 || fail "run skipping realisations failed"
+[ "$(cd "$WORK" && ls range*.h5)" = range-r0001.h5 ] || fail "-skip_realizations 0,2 of 3 wrote $(cd "$WORK" && ls range*.h5 | tr '\n' ' ')"
+[ "$(grep -c "skipped (-skip_realizations)" "$WORK/range.log")" = 2 ] || fail "the skipped realisations are not named in the log"
+"$RUN" $SMALL -output "$WORK/range.h5" -seed 5 -realizations 3 -skip_realizations 0 -print_options >"$WORK/options.txt" || fail "-print_options failed"
+[ "$(cd "$WORK" && ls range*.h5)" = range-r0001.h5 ] || fail "-print_options wrote a run file"
+"$RUN" $SMALL -output "$WORK/one.h5" -seed 5 -first_realization 1 >/dev/null 2>&1 || fail "realisation 1 alone failed"
+$COMPARE "$WORK/one-r0001.h5" "$WORK/range-r0001.h5" || fail "realisation 1 of a skipping run differs from realisation 1 alone"
+PYTHONPATH="$(dirname "$0")/../../analysis" /usr/bin/python3 -c "
+import h5py, sys
+from realisation_summary import options_hash, options_of, run_options
+printed = open(sys.argv[1]).read()
+assert '-print_options' not in printed, printed
+assert options_hash(run_options(printed)) == options_hash(options_of(h5py.File(sys.argv[2]))), printed" "$WORK/options.txt" "$WORK/range-r0001.h5" \
+  || fail "-print_options does not give the run file's options hash"
+
 "$RUN" $SMALL -output "$WORK/other.h5" -seed 6 || fail "run with another seed failed"
 $COMPARE "$WORK/full.h5" "$WORK/other.h5" >/dev/null 2>&1 && fail "another seed gave identical numbers"
 # The toy control: a run killed after the contraction step resumes with the contracted
