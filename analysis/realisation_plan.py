@@ -17,7 +17,7 @@ import argparse
 import os
 import sys
 
-from realisation_summary import OptionsMismatch, SummaryStore, options_hash, run_options
+from realisation_summary import OptionsMismatch, SummaryStore, differing_options, options_hash, run_options
 
 
 def option(text, name, default=""):
@@ -42,9 +42,9 @@ def plan(text, stored):
     digest = options_hash(options)
     for s in stored.values():
         if s["options_hash"] != digest:
-            differ = sorted(k for k in set(s["options"]) | set(options) if s["options"].get(k) != options.get(k))
             raise OptionsMismatch(f"its {len(stored)} stored summaries were made with other options ({s['options_hash']}, this run "
-                                  f"{digest}), differing in: {', '.join(differ)}. Pass another --out, or remove them.")
+                                  f"{digest}), differing in: {', '.join(differing_options(s['options'], options))}. "
+                                  "Pass another --out, or remove them.")
     summarised = [i for i in indices if i in stored]
     source = option(text, "-pretreated_from")
     unsourced = [i for i in indices if i not in stored and source and not os.path.exists(realisation_file(source, i, count, first))]

@@ -73,6 +73,11 @@ def options_hash(options):
     return hashlib.sha256(json.dumps(options, sort_keys=True).encode()).hexdigest()[:12]
 
 
+def differing_options(a, b):
+    """The names of the options two {name: value} sets give different values (or only one gives)."""
+    return sorted(k for k in set(a) | set(b) if a.get(k) != b.get(k))
+
+
 def rounded(values, digits=MAP_DIGITS):
     """Nested lists of finite values to `digits` significant digits, NaN as None."""
     a = np.asarray(values, dtype=float)
@@ -231,7 +236,7 @@ class SummaryStore:
         stored = self.load(condition)
         for s in stored.values():
             if s["options_hash"] != summary["options_hash"]:
-                differ = sorted(k for k in set(s["options"]) | set(summary["options"]) if s["options"].get(k) != summary["options"].get(k))
+                differ = differing_options(s["options"], summary["options"])
                 raise OptionsMismatch(
                     f"{condition} realisation {summary['realisation']}: its options ({summary['options_hash']}) differ from the "
                     f"{len(stored)} stored in {self.root}/{condition} ({s['options_hash']}) in: {', '.join(differ)}. "
