@@ -2,6 +2,8 @@
 realisations' summaries) on an axis and returns the numbers it drew, so that the job summaries
 hold exactly what the figures show. Ensemble curves are mean +- SE over realisations; the
 paper's values, where it gives numbers, are drawn as red open markers (paper_values.py)."""
+import re
+
 import matplotlib.patches
 import numpy as np
 
@@ -18,6 +20,49 @@ def label(name):
     return "intact" if name.startswith("intact") else name.replace("-", " ")
 
 
+def spheroid_set(name):
+    """The cavities and tag a condition's spheroids share ('fluid-active-1xR4.77-aim0.1' ->
+    '1xR4.77-aim0.1'), None for a control without spheroids."""
+    words = name.split("-")
+    return "-".join(words[2:]) if words[0] in ("solid", "fluid") else None
+
+
+def set_order(key):
+    """Spheroid sets by number, radius, box and tag."""
+    m = re.match(r"(\d+)xR([\d.]+)(.*)", key)
+    return (int(m.group(1)), float(m.group(2)), m.group(3)) if m else (0, 0.0, key)
+
+
+def curve_style(name, names):
+    """How a condition is drawn among the conditions `names`: its colour names its spheroid set,
+    the same in every panel of a figure (controls grey or black); solid-like full lines and
+    circles, fluid-like dashed lines and triangles; passive markers open, active ones filled."""
+    if spheroid_set(name) is None:
+        return {"color": "black" if name.startswith("intact") else "grey", "ls": ":", "marker": "s", "mfc": "none"}
+    sets = sorted({spheroid_set(n) for n in names} - {None}, key=set_order)
+    fluid = name.startswith("fluid")
+    return {"color": f"C{sets.index(spheroid_set(name)) % 10}", "ls": "--" if fluid else "-", "marker": "^" if fluid else "o",
+            "mfc": "none" if "-passive-" in name else None}
+
+
+def legend(ax, entries):
+    """A legend that stays readable with many curves: two compact columns of smaller type above
+    the curves, the y range grown by the height the legend takes."""
+    if entries <= 6:
+        ax.legend(fontsize=6)
+        return
+    shown = ax.legend(fontsize=5, ncol=2, loc="upper center", handlelength=1.5, columnspacing=0.8, handletextpad=0.4)
+    height = shown.get_window_extent(ax.figure.canvas.get_renderer()).transformed(ax.transAxes.inverted()).height
+    low, high = ax.get_ylim()
+    ax.set_ylim(low, low + (high - low) / max(1 - height - 0.03, 0.3))
+
+
+def curve_label(condition, curves):
+    """A curve's legend entry: the condition, and its sigma(0) while the legend is short enough
+    (up to 6 curves) to take it."""
+    return label(condition.name) + (sigma_text(condition) if curves <= 6 else "")
+
+
 def sigma_text(condition):
     if not condition.has_column("sigma") or condition.name.startswith(("intact", "voided")):
         return ""
@@ -27,19 +72,19 @@ def sigma_text(condition):
 def column_curves(ax, conditions, column, ylabel, skip_zero=False):
     """Ensemble mean +- SE of one step column against gamma, one curve per condition."""
     drawn = {}
+    curves = sum(1 for c in conditions if len(c) and c.has_column(column))
     for c in conditions:
         if not len(c) or not c.has_column(column):
             continue
         gamma, mean, se = c.curve(column)
         k = slice(1, None) if skip_zero else slice(None)
-        marker = "o" if "passive" in c.name else "."
-        ax.errorbar(gamma[k], mean[k], yerr=se[k], marker=marker, ms=3, capsize=2, mfc="none" if marker == "o" else None,
-                    label=label(c.name) + sigma_text(c))
+        ax.errorbar(gamma[k], mean[k], yerr=se[k], ms=3, capsize=2, label=curve_label(c, curves),
+                    **curve_style(c.name, [d.name for d in conditions]))
         drawn[c.name] = {"gamma": gamma.tolist(), "mean": mean.tolist(), "se": se.tolist(), "M": len(c)}
     ax.set_xlabel(r"shear strain $\gamma$")
     ax.set_ylabel(ylabel)
     if drawn:
-        ax.legend(fontsize=6)
+        legend(ax, len(drawn))
     else:
         ax.text(0.5, 0.5, "no condition of this panel was run", transform=ax.transAxes, ha="center", fontsize=7)
     return drawn
@@ -51,7 +96,7 @@ def modulus_curves(ax, conditions):
     marks = [paper.G_M[n] for n in drawn if n in paper.G_M]
     if marks:
         ax.plot([GAMMA_M] * len(marks), marks, label="paper", **PAPER_STYLE)
-        ax.legend(fontsize=6)
+        legend(ax, len(drawn) + 1)
     return drawn
 
 
@@ -84,7 +129,8 @@ def gain_against_prestress(ax, conditions, fit):
         gain = paired_gain(c, passive)
         s, s_se = fits.mean_se(np.abs(c.sigma0()))
         g, g_se = fits.mean_se(gain)
-        ax.errorbar(s, g, xerr=s_se, yerr=g_se, marker="o" if c.name.startswith("solid") else "^", ms=4, capsize=2, label=label(c.name))
+        ax.errorbar(s, g, xerr=s_se, yerr=g_se, ms=4, capsize=2, label=label(c.name),
+                    **{**curve_style(c.name, [d.name for d in conditions]), "ls": "none"})
         points[c.name] = {"abs_sigma": float(s), "abs_sigma_se": float(s_se), "delta_G": float(g), "delta_G_se": float(g_se), "M": len(gain)}
     alpha, c_pre = fit
     if alpha["estimate"] is not None and c_pre["estimate"] is not None:
@@ -104,6 +150,7 @@ def gain_against_prestress(ax, conditions, fit):
 def tension_profiles(ax, conditions):
     """Mean pre-shear bond tension against distance from the nearest spheroid surface."""
     drawn = {}
+    curves = sum(1 for c in conditions if any(r.get("tension_profile") for r in c.realisations))
     for c in conditions:
         profiles = [r.get("tension_profile") for r in c.realisations if r.get("tension_profile")]
         if not profiles:
@@ -112,11 +159,12 @@ def tension_profiles(ax, conditions):
         values = np.array([[np.nan if v is None else v for v in p["tension"][:n]] for p in profiles], dtype=float)
         mean, se = fits.mean_se(values, axis=0)
         centres = np.array(profiles[0]["distance"][:n])
-        ax.errorbar(centres, mean, yerr=se, marker=".", capsize=2, label=label(c.name) + sigma_text(c))
+        ax.errorbar(centres, mean, yerr=se, ms=3, capsize=2, label=curve_label(c, curves),
+                    **curve_style(c.name, [d.name for d in conditions]))
         drawn[c.name] = {"distance": centres.tolist(), "tension": mean.tolist(), "se": se.tolist(), "M": len(profiles)}
     ax.set_xlabel("distance from the spheroid surface")
     ax.set_ylabel("mean fiber tension before shear")
-    ax.legend(fontsize=6)
+    legend(ax, len(drawn))
     return drawn
 
 

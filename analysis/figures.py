@@ -18,6 +18,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
 
 import figure_panels as fp  # noqa: E402
@@ -196,10 +197,13 @@ def additivity_panel(ax, state, done):
                 label=f"{state}: {text} (paper {paper.BETA[state]})")
     if state == "solid":  # one additive guide through the smallest solid-like point
         ax.plot(phi, sig[0][0] * phi / phi[0], "k:", lw=1, label=r"additive, $\beta$ = 1")
+    # Ticks at the scan's volume fractions: the log axis's own minor labels overlap here.
+    ax.set_xticks(phi, [f"{p:.2g}" for p in phi])
+    ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
     reference = paper.table1_sigma("number")
     ax.plot([c.count * 4 / 3 * np.pi * c.radius**3 / 32**3 for c in done], [abs(reference.get(c.name, np.nan)) for c in done],
             label=f"paper ({state}, L = 32)", **{**fp.PAPER_STYLE, "marker": "s" if state == "solid" else "D"})
-    inset = ax.inset_axes([0.1, 0.64, 0.32, 0.3]) if state == "solid" else ax.child_axes[0]
+    inset = ax.inset_axes([0.17, 0.64, 0.3, 0.3]) if state == "solid" else ax.child_axes[0]
     ratios = [r for r in rows[1:] if r["estimate"] is not None]
     if ratios:
         n = [int(r["law"].split("(")[1].split(")")[0]) for r in ratios]
