@@ -261,9 +261,7 @@ def slow_contraction(conditions, state):
             if row["status"] == "measured" and row["M"] >= MIN_M:
                 lo, hi = row["ci"]
                 row["verdict"] += "; " + ("lower" if hi < 1 else "higher" if lo > 1 else "no resolved change")
-            if quantity in expected:
-                row["verdict"] += f" (paper: {expected[quantity]})"
-            rows.append(row)
+            rows.append(expecting(row, expected[quantity]) if quantity in expected else row)
     return rows
 
 
@@ -289,12 +287,23 @@ def evaluate(conditions):
         rows += slow_contraction(conditions, state)
     rows.append(ratio(conditions, "G(0.01) 8 × R3 / 1 × R3 (solid)", "Fig. 5", "solid-active-8xR3", "solid-active-1xR3", "G",
                       paper_value=paper.G_M["solid-active-8xR3"] / paper.G_M["solid-active-1xR3"]))
-    rows.append(ratio(conditions, "G(0.01) 8 × R3 / 1 × R3 (fluid)", "Fig. 5", "fluid-active-8xR3", "fluid-active-1xR3", "G"))
+    rows.append(expecting(ratio(conditions, "G(0.01) 8 × R3 / 1 × R3 (fluid)", "Fig. 5", "fluid-active-8xR3", "fluid-active-1xR3", "G"),
+                          "a weak, non-monotonic dependence on N_s"))
     sigma_r = paper.table1_sigma("radius")
     for state in ("solid", "fluid"):
         big, small = f"{state}-active-1xR6", f"{state}-active-1xR4.77"
         phi = [conditions[n].volume_fraction() if n in conditions and len(conditions[n]) else np.nan for n in (big, small)]
         rows.append(ratio(conditions, f"|σ|/φ^(2/3), R = 6 / R = 4.77 ({state})", "Fig. 4", big, small, "sigma",
                           (phi[1] / phi[0]) ** (2 / 3), (4.77 / 6.0) ** 2 * sigma_r[big] / sigma_r[small]))  # the paper's: both at L = 32
-    rows.append(ratio(conditions, "G(0.01) R = 6, solid / fluid", "Fig. 4", "solid-active-1xR6", "fluid-active-1xR6", "G"))
+    rows.append(expecting(ratio(conditions, "G(0.01) R = 6, solid / fluid", "Fig. 4", "solid-active-1xR6", "fluid-active-1xR6", "G"),
+                          "solid-like stiffer"))
+    for state, expectation in (("solid", "pronounced stiffening"), ("fluid", "close to the intact network")):
+        rows.append(expecting(ratio(conditions, f"G(0.01) R = 6 / intact ({state})", "Fig. 4", f"{state}-active-1xR6", "intact", "G"),
+                              expectation))
     return rows
+
+
+def expecting(row, expectation):
+    """A ratio row with what the paper says of it, where the paper gives no number."""
+    row["verdict"] += f" (paper: {expectation})"
+    return row

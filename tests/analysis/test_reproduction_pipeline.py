@@ -147,6 +147,8 @@ def write_studies(runs):
                 write_run(f"{runs}/{state}-active-1xR6{tag}/run-r{i:04d}.h5", i, g_pass + gain, sigma, 0.0, box=box)
         for i in range(M):
             write_run(f"{runs}/voided-1xR6{tag}/run-r{i:04d}.h5", i, 0.9 * network_modulus(i), 0.0, 0.0, box=box)
+    for i in range(M):  # the intact network: the passive controls' modulus
+        write_run(f"{runs}/intact/run-r{i:04d}.h5", i, network_modulus(i), 0.0, 0.0)
 
 
 def by_law(rows):
@@ -221,6 +223,18 @@ class Pipeline(unittest.TestCase):
             np.mean([network_modulus(i) + C_PRE * (1e-3 * (1 + 0.3 * i)) ** ALPHA for i in range(M)])
         self.assertAlmostEqual(self.laws["G(0.01) 8 × R3 / 1 × R3 (solid)"]["estimate"], expected, places=12)
         self.assertTrue(self.laws["α, radius (Fig. 4)"]["status"].startswith("not measured"))
+
+    def test_r6_against_the_intact_network_and_between_states(self):
+        # write_studies: at L = 32 both states' R = 6 gains are AMPLIFIED x the largest small-R gain.
+        gain = AMPLIFIED * small_r_largest()[1]
+        expected = np.mean([network_modulus(i) + gain for i in range(M)]) / np.mean([network_modulus(i) for i in range(M)])
+        for state, paper_says in (("solid", "pronounced stiffening"), ("fluid", "close to the intact network")):
+            row = self.laws[f"G(0.01) R = 6 / intact ({state})"]
+            self.assertAlmostEqual(row["estimate"], expected, places=12)
+            self.assertIn("resolved: the interval excludes 1", row["verdict"])
+            self.assertTrue(row["verdict"].endswith(f"(paper: {paper_says})"), row["verdict"])
+        self.assertExact(self.laws["G(0.01) R = 6, solid / fluid"], 1.0)
+        self.assertTrue(self.laws["G(0.01) 8 × R3 / 1 × R3 (fluid)"]["verdict"].endswith("(paper: a weak, non-monotonic dependence on N_s)"))
 
     def test_bootstrap_interval_of_a_spread_covers_it(self):
         paired = laws.Paired(self.conditions, ["solid-active-1xR3"])
