@@ -9,7 +9,7 @@
 # <runs>/figures and <runs>/reproduction.md).
 # --redraw     runs nothing: every figure and the report from the summaries in OUT alone (the
 #              one command that regenerates the committed report: jobs/reproduction-report.sh --redraw)
-# --gamma-max  cuts the small-strain jobs; the large-strain ones (Figs. 1, 2, S11, S12) then run to
+# --gamma-max  cuts the small-strain jobs; the large-strain ones (Figs. 1, 2, S11, S12, S13) then run to
 #              their scenes' own gamma = 0.5 with --large-m M realisations (default: -m) into
 #              RUNS/large-strain, figures and summaries in OUT/large-strain.
 # --jobs restricts the run to some jobs (default: all twenty-two); the report shows what exists.
@@ -25,7 +25,7 @@ all_jobs=(table1-prestress fig1-deformation fig2-large-strain fig3-single-sphero
   figS6-pretension-single figS7-lability-radius figS8-aggregated-dispersed figS9-pretension-multiple
   figS10-lability-number figS11-large-strain-forces figS12-voided-networks figS13-nonaffinity-energy
   figS14-linker-contraction sensitivity-fluid-protocol finite-size-R6)
-large_jobs=" fig1-deformation fig2-large-strain figS11-large-strain-forces figS12-voided-networks "
+large_jobs=" fig1-deformation fig2-large-strain figS11-large-strain-forces figS12-voided-networks figS13-nonaffinity-energy "
 args=() report="" quick=0 redraw=0 runs="" out="" gamma_max="" m="" large_m="" jobs=("${all_jobs[@]}")
 while [ $# -gt 0 ]; do
   case $1 in
