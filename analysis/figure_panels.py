@@ -72,14 +72,12 @@ def sigma_text(condition):
 def column_curves(ax, conditions, column, ylabel, skip_zero=False):
     """Ensemble mean +- SE of one step column against gamma, one curve per condition."""
     drawn = {}
-    curves = sum(1 for c in conditions if len(c) and c.has_column(column))
-    for c in conditions:
-        if not len(c) or not c.has_column(column):
-            continue
+    names = [c.name for c in conditions]
+    shown = [c for c in conditions if len(c) and c.has_column(column)]
+    for c in shown:
         gamma, mean, se = c.curve(column)
         k = slice(1, None) if skip_zero else slice(None)
-        ax.errorbar(gamma[k], mean[k], yerr=se[k], ms=3, capsize=2, label=curve_label(c, curves),
-                    **curve_style(c.name, [d.name for d in conditions]))
+        ax.errorbar(gamma[k], mean[k], yerr=se[k], ms=3, capsize=2, label=curve_label(c, len(shown)), **curve_style(c.name, names))
         drawn[c.name] = {"gamma": gamma.tolist(), "mean": mean.tolist(), "se": se.tolist(), "M": len(c)}
     ax.set_xlabel(r"shear strain $\gamma$")
     ax.set_ylabel(ylabel)
@@ -121,6 +119,7 @@ def gain_against_prestress(ax, conditions, fit):
     """Fig. 3b / 4c / 5c: the paired excess G - G_pass at gamma_m against |sigma(0)| (mean +- SE),
     and the law G - G_pass = C_pre |sigma|^alpha fitted to the solid-like points (laws.py)."""
     by_name = {c.name: c for c in conditions}
+    names = list(by_name)
     points = {}
     for c in conditions:
         passive = by_name.get(c.name.replace("-active-", "-passive-").split("-aim")[0])
@@ -130,7 +129,7 @@ def gain_against_prestress(ax, conditions, fit):
         s, s_se = fits.mean_se(np.abs(c.sigma0()))
         g, g_se = fits.mean_se(gain)
         ax.errorbar(s, g, xerr=s_se, yerr=g_se, ms=4, capsize=2, label=label(c.name),
-                    **{**curve_style(c.name, [d.name for d in conditions]), "ls": "none"})
+                    **{**curve_style(c.name, names), "ls": "none"})
         points[c.name] = {"abs_sigma": float(s), "abs_sigma_se": float(s_se), "delta_G": float(g), "delta_G_se": float(g_se), "M": len(gain)}
     alpha, c_pre = fit
     if alpha["estimate"] is not None and c_pre["estimate"] is not None:
@@ -150,17 +149,15 @@ def gain_against_prestress(ax, conditions, fit):
 def tension_profiles(ax, conditions):
     """Mean pre-shear bond tension against distance from the nearest spheroid surface."""
     drawn = {}
-    curves = sum(1 for c in conditions if any(r.get("tension_profile") for r in c.realisations))
-    for c in conditions:
-        profiles = [r.get("tension_profile") for r in c.realisations if r.get("tension_profile")]
-        if not profiles:
-            continue
+    names = [c.name for c in conditions]
+    shown = [(c, [r["tension_profile"] for r in c.realisations if r.get("tension_profile")]) for c in conditions]
+    shown = [(c, profiles) for c, profiles in shown if profiles]
+    for c, profiles in shown:
         n = min(len(p["tension"]) for p in profiles)
         values = np.array([[np.nan if v is None else v for v in p["tension"][:n]] for p in profiles], dtype=float)
         mean, se = fits.mean_se(values, axis=0)
         centres = np.array(profiles[0]["distance"][:n])
-        ax.errorbar(centres, mean, yerr=se, ms=3, capsize=2, label=curve_label(c, curves),
-                    **curve_style(c.name, [d.name for d in conditions]))
+        ax.errorbar(centres, mean, yerr=se, ms=3, capsize=2, label=curve_label(c, len(shown)), **curve_style(c.name, names))
         drawn[c.name] = {"distance": centres.tolist(), "tension": mean.tolist(), "se": se.tolist(), "M": len(profiles)}
     ax.set_xlabel("distance from the spheroid surface")
     ax.set_ylabel("mean fiber tension before shear")
