@@ -150,7 +150,7 @@ def tension_profiles(ax, conditions):
     """Mean pre-shear bond tension against distance from the nearest spheroid surface."""
     drawn = {}
     names = [c.name for c in conditions]
-    shown = [(c, [r["tension_profile"] for r in c.realisations if r.get("tension_profile")]) for c in conditions]
+    shown = [(c, [r.get("tension_profile") for r in c.realisations if r.get("tension_profile")]) for c in conditions]
     shown = [(c, profiles) for c, profiles in shown if profiles]
     for c, profiles in shown:
         n = min(len(p["tension"]) for p in profiles)
