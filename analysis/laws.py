@@ -13,7 +13,8 @@ paired differences), |sigma| = A phi^beta and E_sigma(N) over the number scan, t
 turnover fit ln(dG / |sigma|^alpha) = a - lambda chi_L (alpha ours and 1.4), and ratios of means
 (the 8x / 1x stiffening, the R = 6 jump of |sigma| / phi^(2/3), the R = 6 solid/fluid contrast), and
 whether G - G_pass peaks at the intermediate activity of Fig. 3 (the fluid-like non-monotonic relation),
-and Fig. S14's slow contraction protocols against the standard one (ratios of paired means).
+Fig. S14's slow contraction protocols against the standard one, and Fig. S3's toy control, floppy
+against rigid inclusions (ratios of paired means).
 """
 import numpy as np
 
@@ -23,7 +24,8 @@ import paper_values as paper
 BOOTSTRAP, SEED = 2000, 22
 GAMMA_M = 0.01
 # Realisations per condition: issue 22's for Figs. 3-5; Fig. S14's slow protocols as its studies (8).
-TARGET_M = {"Fig. 3": 30, "Fig. 4": 16, "Fig. 5": 16, "Fig. S14": 8}
+# Fig. S3's toy control: 8, as the studies (the issue names no M for it).
+TARGET_M = {"Fig. 3": 30, "Fig. 4": 16, "Fig. 5": 16, "Fig. S14": 8, "Fig. S3": 8}
 MIN_M = 8  # below this a bootstrap over realisations has too few distinct resamples to mean anything
 
 PRESTRESS = [f"1xR4.77{tag}" for tag in ("", "-aim0.1", "-aim0.02")]  # the active levels share one passive control
@@ -265,6 +267,28 @@ def slow_contraction(conditions, state):
     return rows
 
 
+TOY_INCLUSIONS = ("floppy", "rigid")
+TOY_CONDITIONS = [f"toy-{inclusion}-{linkers}" for inclusion in TOY_INCLUSIONS for linkers in ("noncontractile", "active")]
+
+
+def toy_control(conditions):
+    """Fig. S3: the fixed-topology inclusions, whose four runs of one realisation share the network,
+    the inclusion sites and the linker endpoints. The active linkers stiffen either inclusion, and
+    the floppy inclusion against the rigid one (the paper: similar noncontractile moduli and similar
+    active excess moduli at closely matched prestress), as ratios of paired means."""
+    f_n, f_a, r_n, r_a = TOY_CONDITIONS
+    rows = [expecting(ratio(conditions, f"G(0.01) active / noncontractile ({inclusion} toy)", "Fig. S3", f"toy-{inclusion}-active",
+                            f"toy-{inclusion}-noncontractile", "G"), "prestress-mediated stiffening") for inclusion in TOY_INCLUSIONS]
+    rows.append(expecting(ratio(conditions, "G(0.01) floppy / rigid, noncontractile (toy)", "Fig. S3", f_n, r_n, "G"),
+                          "similar noncontractile moduli"))
+    excess = law("(G_act − G_nonc)(0.01) floppy / rigid (toy)", "Fig. S3", None, 1.0, Paired(conditions, TOY_CONDITIONS),
+                 lambda mean: (mean(f_a, "G") - mean(f_n, "G")) / (mean(r_a, "G") - mean(r_n, "G")))
+    rows.append(expecting(excess, "similar active excess moduli"))
+    rows.append(expecting(ratio(conditions, "|σ(0)| floppy / rigid, active (toy)", "Fig. S3", f_a, r_a, "sigma"),
+                          "closely matched prestress"))
+    return rows
+
+
 def ratio(conditions, name, figure, numerator, denominator, quantity, scale=1.0, paper_value=None):
     """A ratio of paired means, scale x mean(numerator) / mean(denominator)."""
     paired = Paired(conditions, [numerator, denominator])
@@ -300,7 +324,7 @@ def evaluate(conditions):
     for state, expectation in (("solid", "pronounced stiffening"), ("fluid", "close to the intact network")):
         rows.append(expecting(ratio(conditions, f"G(0.01) R = 6 / intact ({state})", "Fig. 4", f"{state}-active-1xR6", "intact", "G"),
                               expectation))
-    return rows
+    return rows + toy_control(conditions)
 
 
 def expecting(row, expectation):

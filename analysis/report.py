@@ -27,7 +27,9 @@ from realisation_summary import SummaryStore, finite
 
 def target_m(name):
     """The issue's ensemble size for a condition: 30 for Fig. 3's, 16 for Fig. 4's and 5's, 8 for
-    the sensitivity and finite-size studies' own conditions, else None."""
+    the sensitivity and finite-size studies' own conditions and Fig. S3's toy control, else None."""
+    if name in laws.TOY_CONDITIONS:
+        return laws.TARGET_M["Fig. S3"]
     if name in sensitivity.VARIANT_CONDITIONS:
         return sensitivity.TARGET_M
     if finite_size.is_study_condition(name):
@@ -252,7 +254,7 @@ def small_m_section(conditions, large):
     short += [f"{n}, γ = 0.5 ({len(c)} of {LARGE_STRAIN_TARGET_M})" for n, c in large.items() if len(c) < LARGE_STRAIN_TARGET_M]
     expected = [f"{s}-{kind}-{g}" for s in ("solid", "fluid") for kind in ("passive", "active") for g in laws.RADII + laws.NUMBERS]
     expected += [f"{s}-active-{g}" for s in ("solid", "fluid") for g in laws.PRESTRESS[1:]]
-    expected += [f"voided-{g}" for g in dict.fromkeys(laws.RADII + laws.NUMBERS)] + sensitivity.CONDITIONS
+    expected += [f"voided-{g}" for g in dict.fromkeys(laws.RADII + laws.NUMBERS)] + sensitivity.CONDITIONS + laws.TOY_CONDITIONS
     missing = [n for n in dict.fromkeys(expected) if n not in conditions]
     lines = ["## Where M is too small", ""]
     if not short and not missing:

@@ -98,6 +98,11 @@ CADENCE_SHIFT, SIGMA_SHIFT, FIRE_JITTER, CAPPED = 0.01, 1e-4, 1e-3, (0, 1)
 # small-R value at L = 32; at L = 48 the solid-like values, rescaled to L = 32, are half of that,
 # the fluid-like ones the same (what a dilute inclusion gives).
 AMPLIFIED, BIG = 5.0, 48.0
+# Fig. S3's toy control: the rigid inclusion adds TOY_RIGID to the network's modulus, the floppy one
+# TOY_FLOPPY_G times that; the active linkers add the excess TOY_EXCESS[inclusion] at the prestress
+# TOY_SIGMA[inclusion], in every realisation.
+TOY_RIGID, TOY_FLOPPY_G = 0.01, 0.98
+TOY_EXCESS, TOY_SIGMA = {"rigid": 0.02, "floppy": 0.019}, {"rigid": 0.030, "floppy": 0.031}
 # Fig. S14: the slow protocols scale every realisation's G, F_L and sigma of the standard 8 x R3 run.
 SLOW = {"solid": {"slow2x": 0.9, "slow4x": 0.8}, "fluid": {"slow2x": 1.0, "slow4x": 1.0}}
 
@@ -149,6 +154,18 @@ def write_studies(runs):
             write_run(f"{runs}/voided-1xR6{tag}/run-r{i:04d}.h5", i, 0.9 * network_modulus(i), 0.0, 0.0, box=box)
     for i in range(M):  # the intact network: the passive controls' modulus
         write_run(f"{runs}/intact/run-r{i:04d}.h5", i, network_modulus(i), 0.0, 0.0)
+    for i in range(M):
+        for inclusion in laws.TOY_INCLUSIONS:
+            g_nonc = toy_noncontractile(i, inclusion)
+            write_run(f"{runs}/toy-{inclusion}-noncontractile/run-r{i:04d}.h5", i, g_nonc, 0.0, 0.0, f"-inclusion_type {inclusion}")
+            write_run(f"{runs}/toy-{inclusion}-active/run-r{i:04d}.h5", i, g_nonc + TOY_EXCESS[inclusion], TOY_SIGMA[inclusion], 0.0,
+                      f"-inclusion_type {inclusion} -linker_active true")
+
+
+def toy_noncontractile(i, inclusion):
+    """G of realisation i's toy inclusion with noncontractile linkers."""
+    rigid = network_modulus(i) + TOY_RIGID
+    return rigid * (TOY_FLOPPY_G if inclusion == "floppy" else 1.0)
 
 
 def by_law(rows):
@@ -235,6 +252,18 @@ class Pipeline(unittest.TestCase):
             self.assertTrue(row["verdict"].endswith(f"(paper: {paper_says})"), row["verdict"])
         self.assertExact(self.laws["G(0.01) R = 6, solid / fluid"], 1.0)
         self.assertTrue(self.laws["G(0.01) 8 × R3 / 1 × R3 (fluid)"]["verdict"].endswith("(paper: a weak, non-monotonic dependence on N_s)"))
+
+    def test_toy_control_floppy_against_rigid(self):
+        self.assertExact(self.laws["G(0.01) floppy / rigid, noncontractile (toy)"], TOY_FLOPPY_G)
+        self.assertExact(self.laws["(G_act − G_nonc)(0.01) floppy / rigid (toy)"], TOY_EXCESS["floppy"] / TOY_EXCESS["rigid"])
+        row = self.laws["|σ(0)| floppy / rigid, active (toy)"]
+        self.assertExact(row, TOY_SIGMA["floppy"] / TOY_SIGMA["rigid"])
+        self.assertTrue(row["verdict"].endswith("(paper: closely matched prestress)"), row["verdict"])
+        for inclusion in laws.TOY_INCLUSIONS:
+            nonc = np.mean([toy_noncontractile(i, inclusion) for i in range(M)])
+            row = self.laws[f"G(0.01) active / noncontractile ({inclusion} toy)"]
+            self.assertAlmostEqual(row["estimate"], (nonc + TOY_EXCESS[inclusion]) / nonc, places=12)
+            self.assertIn("resolved: the interval excludes 1", row["verdict"])
 
     def test_bootstrap_interval_of_a_spread_covers_it(self):
         paired = laws.Paired(self.conditions, ["solid-active-1xR3"])
