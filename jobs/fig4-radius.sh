@@ -5,13 +5,5 @@
 # xi_p = L - 2R; (e) pre-shear tension against distance from the surface; (f) F_L against gamma.
 # Usage: jobs/fig4-radius.sh [--quick] [-m M] [-n N] [--runs DIR] [--out DIR] [--gamma-max G]; see jobs/lib/ensemble.sh.
 . "$(dirname "$0")/lib/ensemble.sh"
-# The matched controls of every geometry: realisation i of voided, passive and active shares its
-# network, so G - G_pass is formed per realisation (analysis/laws.py).
-for geometry in 1xR3 1xR3.78 1xR4.77 1xR6; do
-  voided "$geometry"
-  for state in solid fluid; do
-    spheroids "$state" passive "$geometry"
-    spheroids "$state" active "$geometry"
-  done
-done
+matched_controls 1xR3 1xR3.78 1xR4.77 1xR6
 analyse

@@ -234,6 +234,19 @@ spheroids() {
     -options_file "options/spheroid-$state.opts" -options_file "options/linkers-$linkers.opts" \
     "${SHRINK[@]}" "${quick[@]}" "${from[@]}" "${COMPOSITE_EXTRA[@]}" "$@"
 }
+# matched_controls GEOMETRY...: per geometry, the voided control and each state's passive and active
+# spheroids; realisation i of the three shares its network, so G - G_pass is formed per
+# realisation (analysis/laws.py).
+matched_controls() {
+  local geometry state
+  for geometry in "$@"; do
+    voided "$geometry"
+    for state in solid fluid; do
+      spheroids "$state" passive "$geometry"
+      spheroids "$state" active "$geometry"
+    done
+  done
+}
 toy() { # inclusion (floppy|rigid) linkers (noncontractile|active)
   local quick=() SCENE_GAMMA_MAX=0.1 # options/toy-control.opts
   [ "$QUICK" = 1 ] && quick=(-relax_force_sq_atol 1e-6)
