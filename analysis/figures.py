@@ -325,13 +325,15 @@ def linker_contraction(conditions, out):
 
 
 def sensitivity_study(conditions, out):
-    """Issue 22: (a) G(gamma) of every condition; (b, c) the paired differences of G - G_pass and
-    sigma(0) from ours per variant (95 % intervals), both selections (analysis/sensitivity.py)."""
-    fig, axes = grid(3)
+    """Issue 22: (a) G(gamma) of every condition; (b, c, d) the paired differences of G - G_pass,
+    sigma(0) and the passive control's E_FB(gamma_m) from ours per variant (95 % intervals), both
+    selections (analysis/sensitivity.py)."""
+    fig, axes = grid(4)
     curves = fp.modulus_curves(axes[0], conditions)
     rows = sensitivity.evaluate({c.name: c for c in conditions})
     variants = [v for v in sensitivity.VARIANTS if sensitivity.VARIANTS[v][0] != sensitivity.OURS]
-    for ax, q, ylabel in ((axes[1], "gain", r"$\Delta(G - G_{pass})$ vs ours"), (axes[2], "sigma0", r"$\Delta\sigma(0)$ vs ours")):
+    for ax, q, ylabel in ((axes[1], "gain", r"$\Delta(G - G_{pass})$ vs ours"), (axes[2], "sigma0", r"$\Delta\sigma(0)$ vs ours"),
+                          (axes[3], "E_pass", r"$\Delta E_{FB,pass}(\gamma_m)$ vs ours")):
         for k, selection in enumerate(sensitivity.SELECTIONS):
             drawn = [(j, r) for j, v in enumerate(variants) for r in rows if r["variant"] == v and r["selection"] == selection and q in r["difference"]]
             if drawn:

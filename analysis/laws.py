@@ -43,8 +43,8 @@ SCANS = {"prestress (Fig. 3)": ("Fig. 3", pairs("solid", PRESTRESS)),
 
 
 class Paired:
-    """G(gamma_m), |sigma(0)| (and signed, "sigma0") and chi_L(gamma_m) of several conditions on
-    their shared realisations (only those in `keep`, when given)."""
+    """G(gamma_m), |sigma(0)| (and signed, "sigma0"), chi_L, F_L and E_FB at gamma_m of several
+    conditions on their shared realisations (only those in `keep`, when given)."""
 
     def __init__(self, conditions, names, keep=None):
         names = list(dict.fromkeys(names))
@@ -57,7 +57,7 @@ class Paired:
             rows = [c.indices.index(i) for i in self.indices]
             self.values[c.name, "sigma0"] = c.sigma0()[rows]
             self.values[c.name, "sigma"] = np.abs(self.values[c.name, "sigma0"])
-            for q, column in (("G", "G"), ("chi", "chi_L"), ("F_L", "F_L")):
+            for q, column in (("G", "G"), ("chi", "chi_L"), ("F_L", "F_L"), ("E_FB", "E_FB")):
                 self.values[c.name, q] = c.at(column, GAMMA_M)[rows] if c.has_column(column) else np.full(len(rows), np.nan)
 
     @property

@@ -147,9 +147,9 @@ def sensitivity_section(conditions):
              "per-realisation differences on the realisations both hold, with bootstrap 95 % intervals (pairs kept; "
              f"with fewer than {laws.MIN_M} realisations no interval is read). The second selection keeps the realisations whose "
              f"stages up to the strain after γ_m = {laws.GAMMA_M:g} all ended by the paper's criterion, in the variant and in ours. "
-             f"Values at γ_m = {laws.GAMMA_M:g} (G, χ_L) and γ = 0 (σ); mean ± SE.", "",
-             "| variant | selection | M (shared) | G(0.01) | σ(0) | G − G_pass | χ_L(0.01) | ΔG(0.01) | Δσ(0) | Δ(G − G_pass) |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             f"Values at γ_m = {laws.GAMMA_M:g} (G, χ_L, and E_FB,pass: the fiber energy the passive control's stage ends at) and γ = 0 (σ); mean ± SE.", "",
+             "| variant | selection | M (shared) | G(0.01) | σ(0) | G − G_pass | E_FB,pass(0.01) | χ_L(0.01) | ΔG(0.01) | Δσ(0) | Δ(G − G_pass) | ΔE_FB,pass(0.01) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     rows = sensitivity.evaluate(conditions)
     for r in rows:
         v = r["values"]

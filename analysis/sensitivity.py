@@ -31,7 +31,9 @@ CONDITIONS = list(dict.fromkeys([VOIDED] + [n for pair in VARIANTS.values() for 
 VARIANT_CONDITIONS = [n for n in CONDITIONS if n not in (VOIDED, OURS, PASSIVE)]  # this study's own (Fig. 3 runs the others)
 TARGET_M = 8  # issue 22: M >= 8 per variant
 SELECTIONS = ("every realisation", "stages ended by the criterion")
-QUANTITIES = ("G", "sigma0", "gain")  # G(gamma_m), sigma(0), G - G_pass
+# G(gamma_m), sigma(0), G - G_pass, and the passive control's E_FB(gamma_m): a variant whose passive
+# relaxation stalls ends its stages at a higher fiber energy than ours on the same network.
+QUANTITIES = ("G", "sigma0", "gain", "E_pass")
 
 
 def criterion_ended(condition):
@@ -47,13 +49,13 @@ def criterion_ended(condition):
 
 
 def statistics(active, passive):
-    """statistic(mean) of G(gamma_m), sigma(0) and G - G_pass of one variant."""
-    return lambda mean: [mean(active, "G"), mean(active, "sigma0"), mean(active, "G") - mean(passive, "G")]
+    """statistic(mean) of G(gamma_m), sigma(0), G - G_pass and E_FB,pass(gamma_m) of one variant."""
+    return lambda mean: [mean(active, "G"), mean(active, "sigma0"), mean(active, "G") - mean(passive, "G"), mean(passive, "E_FB")]
 
 
 def compare(conditions, label, selection):
-    """One row: the variant's G(gamma_m), sigma(0), G - G_pass (mean +- SE) and, for a variant
-    other than ours, their paired differences from ours with 95 % intervals."""
+    """One row: the variant's G(gamma_m), sigma(0), G - G_pass, E_FB,pass(gamma_m) (mean +- SE)
+    and, for a variant other than ours, their paired differences from ours with 95 % intervals."""
     active, passive = VARIANTS[label]
     ours_active, ours_passive = VARIANTS[next(iter(VARIANTS))]
     names = [active, passive, ours_active, ours_passive]
@@ -72,7 +74,8 @@ def compare(conditions, label, selection):
         return row
     own = statistics(active, passive)
     for k, q in enumerate(QUANTITIES):
-        per_realisation = [paired.values[active, "G"], paired.values[active, "sigma0"], paired.gain(active, passive)][k]
+        per_realisation = [paired.values[active, "G"], paired.values[active, "sigma0"], paired.gain(active, passive),
+                           paired.values[passive, "E_FB"]][k]
         row["values"][q] = [float(v) for v in fits.mean_se(per_realisation)]
     row["chi_L"] = [float(v) for v in fits.mean_se(paired.values[active, "chi"])]
     row["status"] = "measured"
@@ -123,6 +126,10 @@ def verdict(row):
             + (f" ({' and '.join(moved)} moved)" if moved else "")
             + f": Δ(G − G_pass) = {d['gain']['estimate']:.3g} [{d['gain']['ci'][0]:.3g}, {d['gain']['ci'][1]:.3g}]"
             + f" ({100 * share:+.0f} % of ours), Δσ(0) = {d['sigma0']['estimate']:.3g} [{d['sigma0']['ci'][0]:.3g}, {d['sigma0']['ci'][1]:.3g}]")
+    if excludes_zero(d["E_pass"]):
+        e = d["E_pass"]
+        text += (f"; its passive control ends at a {'higher' if e['estimate'] > 0 else 'lower'} fiber energy than ours on the same networks, "
+                 f"ΔE_FB,pass({laws.GAMMA_M:g}) = {e['estimate']:.3g} [{e['ci'][0]:.3g}, {e['ci'][1]:.3g}]: the two passive controls are not the same state")
     return text + contrast
 
 

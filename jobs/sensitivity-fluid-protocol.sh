@@ -14,7 +14,8 @@
 #   fire2          the literal FIRE 2.0, -relax_fire_local_power false (the global power test),
 #                  active and its own passive control.
 # The voided control is the same for every variant (a fiber scene: plain FIRE, no reconnections).
-# The report (analysis/sensitivity.py) gives per variant G(0.01), sigma(0) and G - G_pass, the
+# The report (analysis/sensitivity.py) gives per variant G(0.01), sigma(0), G - G_pass and the passive
+# control's E_FB(0.01) (a stalled passive relaxation ends above ours on the same network), the
 # differences against ours paired per realisation with bootstrap 95 % intervals, and whether the
 # fluid-like phenomenology changes. Default M = 8 (issue 22: M >= 8).
 # Usage: jobs/sensitivity-fluid-protocol.sh [--quick] [-m M] [-n N] [--runs DIR] [--out DIR] [--gamma-max G]; see jobs/lib/ensemble.sh.

@@ -37,11 +37,13 @@ def network_modulus(i):
     return 0.05 + 0.04 * i
 
 
-def write_run(path, i, g, sigma, chi, options="", box=BOX, reason=None, f_l=None):
+def write_run(path, i, g, sigma, chi, options="", box=BOX, reason=None, f_l=None, stalled=0.0):
     """A complete run file whose G(gamma) is g at every strain (E_FB = V g gamma^2 / 2: the
     gradient rule is exact for a quadratic inside, and at the ends up to gamma_1 / gamma_n), in a
     box of side `box` (H = box - 2, V_norm = H^3, as the program has it); reason: the stages' TAO
-    reasons (default: every stage converged); f_l: the linker force at every strain (default: none)."""
+    reasons (default: every stage converged); f_l: the linker force at every strain (default: none);
+    stalled: an energy every sheared stage ends above its minimum (a stalled relaxation: G at the
+    interior strains keeps g, since the central difference cancels it)."""
     os.makedirs(os.path.dirname(path), exist_ok=True)
     height = box - 2.0
     v_norm = height**3
@@ -54,7 +56,7 @@ def write_run(path, i, g, sigma, chi, options="", box=BOX, reason=None, f_l=None
         net["fixed"] = np.zeros(len(LATTICE), dtype=np.int64)
         net["cavities"] = np.array([[0.0, 0.0, 0.0, 1.0]])
         steps = f.create_group("steps")
-        steps["gamma"], steps["E_FB"] = GAMMA, 0.5 * v_norm * g * GAMMA**2
+        steps["gamma"], steps["E_FB"] = GAMMA, 0.5 * v_norm * g * GAMMA**2 + np.where(GAMMA > 0, stalled, 0.0)
         steps["sigma"] = np.full(len(GAMMA), -sigma)
         steps["chi_L"] = np.array([0.0, chi / 2, chi, chi])
         steps["wall_seconds"] = np.full(len(GAMMA), 9.0)
@@ -92,8 +94,9 @@ def write_ensemble(runs):
 # The sensitivity study (fluid-like 1 x R4.77 at l_aim = 0.02, write_ensemble's "aim0.02" level):
 # the paper's cadence shifts G by CADENCE_SHIFT and sigma by -SIGMA_SHIFT in every realisation, and
 # two of its realisations end a stage by the iteration cap; the literal FIRE 2.0 moves G by
-# +-FIRE_JITTER alternately (mean zero), its passive control not at all.
-CADENCE_SHIFT, SIGMA_SHIFT, FIRE_JITTER, CAPPED = 0.01, 1e-4, 1e-3, (0, 1)
+# +-FIRE_JITTER alternately (mean zero), its passive control not at all, but that control's sheared
+# stages stall FIRE_STALL above their minimum energy.
+CADENCE_SHIFT, SIGMA_SHIFT, FIRE_JITTER, FIRE_STALL, CAPPED = 0.01, 1e-4, 1e-3, 0.02, (0, 1)
 # The finite-size study: R = 6 with |sigma|/phi^(2/3) and G - G_pass AMPLIFIED times the largest
 # small-R value at L = 32; at L = 48 the solid-like values, rescaled to L = 32, are half of that,
 # the fluid-like ones the same (what a dilute inclusion gives).
@@ -136,7 +139,8 @@ def write_studies(runs):
         reason = [4, -2, 4, 4] if i in CAPPED else None
         write_run(f"{runs}/{sensitivity.OURS}-reconnect1000/run-r{i:04d}.h5", i, ours + CADENCE_SHIFT, sigma + SIGMA_SHIFT, chi,
                   "-fire_reconnect_interval 1000", reason=reason)
-        write_run(f"{runs}/{sensitivity.PASSIVE}-fire2/run-r{i:04d}.h5", i, g_pass, 3e-5, 0.0, "-relax_fire_local_power false")
+        write_run(f"{runs}/{sensitivity.PASSIVE}-fire2/run-r{i:04d}.h5", i, g_pass, 3e-5, 0.0, "-relax_fire_local_power false",
+                  stalled=FIRE_STALL)
         write_run(f"{runs}/{sensitivity.OURS}-fire2/run-r{i:04d}.h5", i, ours + FIRE_JITTER * (-1) ** i, sigma, chi,
                   "-relax_fire_local_power false")
     x_sigma, x_gain = small_r_largest()
@@ -297,6 +301,12 @@ class Pipeline(unittest.TestCase):
         lo, hi = fire["difference"]["gain"]["ci"]
         self.assertTrue(lo < 0 < hi)
         self.assertTrue(fire["verdict"].startswith("does not resolvably change"), fire["verdict"])
+        # The stalled passive control: its E_FB(gamma_m) is FIRE_STALL above ours in every realisation.
+        for v in [fire["difference"]["E_pass"]["estimate"]] + fire["difference"]["E_pass"]["ci"]:
+            self.assertAlmostEqual(v, FIRE_STALL, places=12)
+        self.assertIn("its passive control ends at a higher fiber energy than ours on the same networks", fire["verdict"])
+        self.assertEqual(cadence["difference"]["E_pass"]["estimate"], 0.0)  # its passive control is ours
+        self.assertNotIn("passive control ends", cadence["verdict"])
         self.assertTrue(rows["ours", every]["verdict"].startswith("the reference; its G − G_pass is 0.135 [0.135, 0.135] of the solid-like one (below 1)"))
 
     def test_finite_size_trends(self):
