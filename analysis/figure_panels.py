@@ -46,12 +46,11 @@ def curve_style(name, names):
 
 
 def legend(ax, entries):
-    """A legend that stays readable with many curves: two compact columns of smaller type above
-    the curves, the y range grown by the height the legend takes."""
-    if entries <= 6:
-        ax.legend(fontsize=6)
-        return
-    shown = ax.legend(fontsize=5, ncol=2, loc="upper center", handlelength=1.5, columnspacing=0.8, handletextpad=0.4)
+    """A legend above the curves that hides none of them: the y range grows by the height the
+    legend takes; one column up to 6 entries, else two compact columns of smaller type."""
+    many = entries > 6
+    shown = ax.legend(fontsize=5 if many else 6, ncol=2 if many else 1, loc="upper center", handlelength=1.5,
+                      columnspacing=0.8, handletextpad=0.4)
     height = shown.get_window_extent(ax.figure.canvas.get_renderer()).transformed(ax.transAxes.inverted()).height
     low, high = ax.get_ylim()
     ax.set_ylim(low, low + (high - low) / max(1 - height - 0.03, 0.3))
@@ -69,8 +68,9 @@ def sigma_text(condition):
     return f" ($\\sigma$ = {np.mean(condition.sigma0()):.2e})"
 
 
-def column_curves(ax, conditions, column, ylabel, skip_zero=False):
-    """Ensemble mean +- SE of one step column against gamma, one curve per condition."""
+def column_curves(ax, conditions, column, ylabel, skip_zero=False, overlay=None):
+    """Ensemble mean +- SE of one step column against gamma, one curve per condition; overlay(ax,
+    drawn) draws more labelled marks before the legend and returns how many entries it added."""
     drawn = {}
     names = [c.name for c in conditions]
     shown = [c for c in conditions if len(c) and c.has_column(column)]
@@ -82,20 +82,24 @@ def column_curves(ax, conditions, column, ylabel, skip_zero=False):
     ax.set_xlabel(r"shear strain $\gamma$")
     ax.set_ylabel(ylabel)
     if drawn:
-        legend(ax, len(drawn))
+        legend(ax, len(drawn) + (overlay(ax, drawn) if overlay else 0))
     else:
         ax.text(0.5, 0.5, "no condition of this panel was run", transform=ax.transAxes, ha="center", fontsize=7)
     return drawn
 
 
-def modulus_curves(ax, conditions):
-    """G(gamma) of every condition, with the paper's G(0.01) where it gives one (Fig. 5a)."""
-    drawn = column_curves(ax, conditions, "G", r"apparent shear modulus $G$", skip_zero=True)
+def paper_moduli(ax, drawn):
+    """The paper's G(0.01) of the drawn conditions where it gives one (Fig. 5a): one legend entry."""
     marks = [paper.G_M[n] for n in drawn if n in paper.G_M]
-    if marks:
-        ax.plot([GAMMA_M] * len(marks), marks, label="paper", **PAPER_STYLE)
-        legend(ax, len(drawn) + 1)
-    return drawn
+    if not marks:
+        return 0
+    ax.plot([GAMMA_M] * len(marks), marks, label="paper", **PAPER_STYLE)
+    return 1
+
+
+def modulus_curves(ax, conditions):
+    """G(gamma) of every condition, with the paper's G(0.01) where it gives one."""
+    return column_curves(ax, conditions, "G", r"apparent shear modulus $G$", skip_zero=True, overlay=paper_moduli)
 
 
 def law_text(symbol, row):

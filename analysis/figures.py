@@ -141,17 +141,17 @@ def turnover_panel(ax, by_name):
     return drawn
 
 
-def scan_figure(conditions, scan_panel, scan):
+def scan_figure(conditions, scan_panel, scan, legend_loc):
     """Figs. 4 and 5: (a, b) G(gamma) of the solid- and fluid-like scans, (c) the paired
-    G - G_pass against |sigma| with the alpha fit, (d) the scan's own panel, (e) the pre-shear
-    tension profile, (f) F_L against gamma."""
+    G - G_pass against |sigma| with the alpha fit, (d) the scan's own panel with its legend at
+    legend_loc (where it hides no point), (e) the pre-shear tension profile, (f) F_L against gamma."""
     fig, axes = grid(6)
     curves = {s: fp.modulus_curves(ax, by_state(conditions, s)) for ax, s in zip(axes[:2], ("solid", "fluid"))}
     points = fp.gain_against_prestress(axes[2], composites(conditions), scan_law(conditions, scan))
     active = [c for c in composites(conditions) if "-active-" in c.name and len(c)]
     scan = {state: scan_panel(axes[3], state, [c for c in active if c.name.startswith(state)])
             for state in ("solid", "fluid")}
-    axes[3].legend(fontsize=5, loc="lower right")
+    axes[3].legend(fontsize=5, loc=legend_loc)
     profiles = fp.tension_profiles(axes[4], active)
     force = fp.column_curves(axes[5], conditions, "F_L", r"linker force $F_L$")
     return fig, {"G": curves, "G_vs_sigma": points, "scan": {k: v for k, v in scan.items() if v},
@@ -220,11 +220,11 @@ def additivity_panel(ax, state, done):
 
 
 def fig4(conditions, out):
-    return scan_figure(conditions, spacing_panel, "radius (Fig. 4)")
+    return scan_figure(conditions, spacing_panel, "radius (Fig. 4)", "best")
 
 
 def fig5(conditions, out):
-    return scan_figure(conditions, additivity_panel, "number (Fig. 5)")
+    return scan_figure(conditions, additivity_panel, "number (Fig. 5)", "lower right")
 
 
 def translation_maps(conditions, out):
