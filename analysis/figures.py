@@ -13,6 +13,7 @@ import json
 import os
 import re
 import sys
+import textwrap
 
 import matplotlib
 
@@ -412,7 +413,8 @@ def main():
     fig, numbers = FIGURES[a.job](drawn, a.out)
     sizes = sorted({len(c) for c in drawn})
     m = f"{sizes[0]}" if len(sizes) == 1 else f"{sizes[0]}–{sizes[-1]}"
-    fig.suptitle(f"{a.job}: M = {m} realisation(s) per condition drawn (mean ± SE; paper's values red)", fontsize=8)
+    title = f"{a.job}: M = {m} realisation(s) per condition drawn (mean ± SE; paper's values red)"
+    fig.suptitle("\n".join(textwrap.wrap(title, int(15 * fig.get_figwidth()))), fontsize=8)  # a one-panel figure takes two lines
     fig.tight_layout()
     for ext in ("png", "pdf"):  # no creation date: a redraw of the same summaries gives the same bytes
         fig.savefig(os.path.join(a.out, f"{a.job}.{ext}"), dpi=150, metadata={"CreationDate": None} if ext == "pdf" else None)
