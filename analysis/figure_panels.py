@@ -39,11 +39,10 @@ def curve_style(name, names):
     circles, fluid-like dashed lines and triangles; passive markers open, active ones filled.
     The toy control's inclusions likewise: rigid like solid-like, floppy like fluid-like, each its
     own colour; noncontractile markers open."""
-    toy = re.fullmatch(r"toy-(floppy|rigid)-(noncontractile|active)", name)
-    if toy:
-        floppy = toy.group(1) == "floppy"
+    if name in laws.TOY_CONDITIONS:
+        floppy = name.startswith("toy-floppy")
         return {"color": "C0" if floppy else "C1", "ls": "--" if floppy else "-", "marker": "^" if floppy else "o",
-                "mfc": "none" if toy.group(2) == "noncontractile" else None}
+                "mfc": "none" if name.endswith("-noncontractile") else None}
     if spheroid_set(name) is None:
         return {"color": "black" if name.startswith("intact") else "grey", "ls": ":", "marker": "s", "mfc": "none"}
     sets = sorted({spheroid_set(n) for n in names} - {None}, key=set_order)

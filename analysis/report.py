@@ -120,8 +120,8 @@ def laws_section(rows):
 
 
 def bound(value, alternative=None):
-    """An interval's end to three significant digits, or more where three would print it as the
-    alternative it differs from (1.0004 against 1)."""
+    """An estimate or an interval's end to three significant digits, or more where three would
+    print it as the alternative it differs from (1.0004 against 1)."""
     for digits in range(3, 9):
         text = f"{value:.{digits}g}"
         if alternative is None or value == alternative or float(text) != alternative:
@@ -135,7 +135,7 @@ def with_ci(estimate, ci, m, alternative=None):
         return "–"
     if m < laws.MIN_M:
         return f"{estimate:.3g} (no interval)"
-    return f"{estimate:.3g} [{bound(ci[0], alternative)}, {bound(ci[1], alternative)}]"
+    return f"{bound(estimate, alternative)} [{bound(ci[0], alternative)}, {bound(ci[1], alternative)}]"
 
 
 def sensitivity_section(conditions):
@@ -229,7 +229,7 @@ def large_strain_section(large):
             continue
         pick = lambda cond: cond.at("G", cond.gamma()[-1])[[cond.indices.index(i) for i in shared]]  # noqa: E731
         r, ci = laws.ratio_of_means(pick(c), pick(ref))
-        rows.append(f"| {name} | {c.gamma()[-1]:.3g} | {len(shared)} | {r:.3g} [{ci[0]:.3g}, {ci[1]:.3g}] |")
+        rows.append(f"| {name} | {c.gamma()[-1]:.3g} | {len(shared)} | {with_ci(r, ci, len(shared), 1.0)} |")
     if not rows:
         return lines + ["No paired large-strain runs are summarised yet (`jobs/reproduction-report.sh` runs them into `large-strain/`)."]
     return lines + ["| condition | γ | M | ratio of means [95 % CI] |", "|---|---|---|---|"] + rows
