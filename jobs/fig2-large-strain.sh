@@ -3,8 +3,5 @@
 # eight solid- or fluid-like R = 3 spheroids with active linkers; sigma(0) in the legend.
 # Usage: jobs/fig2-large-strain.sh [--quick] [-m M] [-n N] [--runs DIR] [--out DIR] [--gamma-max G]; see jobs/lib/ensemble.sh.
 . "$(dirname "$0")/lib/ensemble.sh"
-intact 8xR3
-voided 8xR3
-spheroids solid active 8xR3
-spheroids fluid active 8xR3
+eight_spheroids
 analyse

@@ -3,8 +3,5 @@
 # reference and eight solid- or fluid-like R = 3 spheroids; (b) their linker force F_L.
 # Usage: jobs/figS11-large-strain-forces.sh [--quick] [-m M] [-n N] [--runs DIR] [--out DIR] [--gamma-max G]; see jobs/lib/ensemble.sh.
 . "$(dirname "$0")/lib/ensemble.sh"
-intact 8xR3
-voided 8xR3
-spheroids solid active 8xR3
-spheroids fluid active 8xR3
+eight_spheroids
 analyse

@@ -247,6 +247,14 @@ matched_controls() {
     done
   done
 }
+# eight_spheroids: Fig. 2's conditions (also Fig. S11's): the intact network, the eight-void
+# reference and eight solid- or fluid-like R = 3 spheroids with active linkers.
+eight_spheroids() {
+  intact 8xR3
+  voided 8xR3
+  spheroids solid active 8xR3
+  spheroids fluid active 8xR3
+}
 toy() { # inclusion (floppy|rigid) linkers (noncontractile|active)
   local quick=() SCENE_GAMMA_MAX=0.1 # options/toy-control.opts
   [ "$QUICK" = 1 ] && quick=(-relax_force_sq_atol 1e-6)
