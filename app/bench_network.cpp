@@ -9,29 +9,15 @@
 #include <string>
 #include <vector>
 
-#include "bench_fire.hpp"
+#include "bench_shared.hpp"
 #include "core/rng.hpp"
 #include "network/ordering.hpp"
 #include "protocol/shear_run.hpp"
 #include "scene/fiber_scene.hpp"
 #include "solve/solver_types.hpp"
 #include "solve/relaxer.hpp"
-// jobs/bench-kernels also builds these programs against older trees, which lack the dispatch.
-#if __has_include("core/kernel_isa.hpp")
-#include "core/kernel_isa.hpp"
-#define SF_KERNELS sf::kernel_isa_name(sf::kernel_isa())
-#else
-#define SF_KERNELS "scalar"
-#endif
 
 namespace {
-
-double now()
-{
-  PetscLogDouble t;
-  PetscTime(&t);
-  return t;
-}
 
 // Small seeded perturbation so that no kernel sees the special straight-lattice values.
 void perturb(sf::Energy &energy, double amplitude)

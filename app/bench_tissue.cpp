@@ -9,7 +9,7 @@
 #include <memory>
 #include <vector>
 
-#include "bench_fire.hpp"
+#include "bench_shared.hpp"
 #include "core/rng.hpp"
 #include "solve/solver_types.hpp"
 #include "energy/evaluation_timing.hpp"
@@ -18,22 +18,8 @@
 #include "tissue/reconnection_surface.hpp"
 #include "tissue/tissue_dynamics.hpp"
 #include "tissue/voronoi_tissue.hpp"
-// jobs/bench-kernels also builds these programs against older trees, which lack the dispatch.
-#if __has_include("core/kernel_isa.hpp")
-#include "core/kernel_isa.hpp"
-#define SF_KERNELS sf::kernel_isa_name(sf::kernel_isa())
-#else
-#define SF_KERNELS "scalar"
-#endif
 
 namespace {
-
-double now()
-{
-  PetscLogDouble t;
-  PetscTime(&t);
-  return t;
-}
 
 struct EvaluationTimes {
   double terms = 0, energy = 0; // s per energy + gradient: the three terms alone, through sf::Energy
