@@ -183,7 +183,8 @@ def finite_size_section(conditions):
         for r in s["rows"]:
             g_void = fmt(*r["G_void"]) if "G_void" in r else "–"
             if r["status"] != "measured":
-                lines.append(f"| {state} | {r['tag']} | – | – | {r['M']} | – | {cell(r['status'])} | – | – | – | {g_void} |")
+                side = r["tag"][1:] if r["tag"].startswith("L") else r["tag"]
+                lines.append(f"| {state} | {side} | – | – | {r['M']} | – | {cell(r['status'])} | – | – | – | {g_void} |")
                 continue
             v = r["values"]
             cells = [with_ci(v[q][k], v[q][k + "_ci"], r["M"]) for q in finite_size.QUANTITIES for k in ("literal", "rescaled")]

@@ -85,6 +85,8 @@ def compare(conditions, label, selection):
     ours = statistics(ours_active, ours_passive)
     estimate, ci, failed = paired.bootstrap(lambda mean: np.subtract(own(mean), ours(mean)))
     for k, q in enumerate(QUANTITIES):
+        if q == "E_pass" and passive == ours_passive:
+            continue  # the same passive runs: the difference is zero by construction, not measured
         row["difference"][q] = {"estimate": float(estimate[k]), "ci": [float(ci[0][k]), float(ci[1][k])]}
     row["ours_gain"] = float(paired.evaluate(ours)[2])
     row["failed_draws"] = float(failed)
@@ -126,7 +128,7 @@ def verdict(row):
             + (f" ({' and '.join(moved)} moved)" if moved else "")
             + f": Δ(G − G_pass) = {d['gain']['estimate']:.3g} [{d['gain']['ci'][0]:.3g}, {d['gain']['ci'][1]:.3g}]"
             + f" ({100 * share:+.0f} % of ours), Δσ(0) = {d['sigma0']['estimate']:.3g} [{d['sigma0']['ci'][0]:.3g}, {d['sigma0']['ci'][1]:.3g}]")
-    if excludes_zero(d["E_pass"]):
+    if "E_pass" in d and excludes_zero(d["E_pass"]):
         e = d["E_pass"]
         text += (f"; its passive control ends at a {'higher' if e['estimate'] > 0 else 'lower'} fiber energy than ours on the same networks, "
                  f"ΔE_FB,pass({laws.GAMMA_M:g}) = {e['estimate']:.3g} [{e['ci'][0]:.3g}, {e['ci'][1]:.3g}]: the two passive controls are not the same state")

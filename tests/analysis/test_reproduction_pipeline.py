@@ -305,7 +305,7 @@ class Pipeline(unittest.TestCase):
         for v in [fire["difference"]["E_pass"]["estimate"]] + fire["difference"]["E_pass"]["ci"]:
             self.assertAlmostEqual(v, FIRE_STALL, places=12)
         self.assertIn("its passive control ends at a higher fiber energy than ours on the same networks", fire["verdict"])
-        self.assertEqual(cadence["difference"]["E_pass"]["estimate"], 0.0)  # its passive control is ours
+        self.assertNotIn("E_pass", cadence["difference"])  # its passive control is ours: nothing to compare
         self.assertNotIn("passive control ends", cadence["verdict"])
         self.assertTrue(rows["ours", every]["verdict"].startswith("the reference; its G − G_pass is 0.135 [0.135, 0.135] of the solid-like one (below 1)"))
 
