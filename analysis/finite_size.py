@@ -14,7 +14,9 @@ its periodic images (the fiber virial sum T l and the excess shear energy indepe
 stay constant for such an inclusion, and only the interaction with the images changes them. The
 boxes have different networks, so a box is compared with the reference by the ratio of the two
 ensembles' means, each resampled on its own (laws.independent_ratio). The small-R values are
-Fig. 4's R = 3, 3.78 and 4.77 conditions, rescaled to the reference box the same way.
+Fig. 4's R = 3, 3.78 and 4.77 conditions, rescaled to the reference box the same way. The voided
+control's own G(gamma_m) per box says whether the medium itself changes with the box (then the
+rescaled values are not the periodic images' effect alone).
 """
 import re
 
@@ -119,6 +121,26 @@ def trend(box, ref, quantity, reference):
     return out
 
 
+def medium(conditions, tag):
+    """The voided network's own G(gamma_m) in the box `tag` over the reference box's (independent
+    ensembles), and the sentence saying whether the medium itself changed with the box; None when
+    either voided control is not summarised."""
+    voided = [f"voided-{GEOMETRY}" + (f"-{t}" if t else "") for t in (tag, "")]
+    ensembles = [laws.Paired(conditions, [name]) for name in voided]
+    if any(e.missing or e.m < 2 for e in ensembles):
+        return None
+    ratio, ci, _ = laws.independent_ratio(*((e, lambda mean, n=n: mean(n, "G")) for e, n in zip(ensembles, voided)))
+    m = min(e.m for e in ensembles)
+    head = f"the voided network's own G({laws.GAMMA_M:g}) in this box is {ratio:.3g}"
+    if m < laws.MIN_M:
+        return {"ratio": ratio, "ci": ci, "verdict": f"{head} of the reference box's (no interval: M = {m})"}
+    changed = ci[1] < 1 or ci[0] > 1
+    return {"ratio": ratio, "ci": ci,
+            "verdict": f"{head} [{ci[0]:.3g}, {ci[1]:.3g}] of the reference box's: "
+                       + ("the medium itself changes with the box, so the rescaled values mix the periodic images with a different network"
+                          if changed else "no resolved change of the medium")}
+
+
 def evaluate(conditions):
     """Per state: the reference box and each larger one (values, M, box, H, V_norm, phi), the
     trends against the reference and the small-R values; None where a box is not summarised."""
@@ -142,6 +164,7 @@ def evaluate(conditions):
             row.update(status="measured", box=box.box, height=box.height, v_norm=box.v_norm, phi=box.phi, values=box.measure(ref))
             if tag:
                 row["trend"] = {q: trend(box, ref, q, reference) for q in QUANTITIES}
+                row["medium"] = medium(conditions, tag)
             rows.append(row)
         out[state] = {"rows": rows, "small_r": reference}
     return out

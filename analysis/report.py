@@ -178,7 +178,7 @@ def finite_size_section(conditions):
              "| state | L | H | V_norm | M | φ | \|σ\|/φ^(2/3) | rescaled | G − G_pass | rescaled | G_void(0.01) |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
     study = finite_size.evaluate(conditions)
-    sentences = []
+    sentences, media = [], {}
     for state, s in study.items():
         for r in s["rows"]:
             g_void = fmt(*r["G_void"]) if "G_void" in r else "–"
@@ -190,10 +190,13 @@ def finite_size_section(conditions):
             cells = [with_ci(v[q][k], v[q][k + "_ci"], r["M"]) for q in finite_size.QUANTITIES for k in ("literal", "rescaled")]
             lines.append(f"| {state} | {r['box']:g} | {r['height']:g} | {r['v_norm']:g} | {r['M']} | {r['phi']:.3g} | " + " | ".join(cells) + f" | {g_void} |")
             sentences += [f"- {state}-like: {t['verdict']}." for t in r.get("trend", {}).values()]
+            if r.get("medium"):
+                media[r["box"]] = r["medium"]["verdict"]
         small = s["small_r"]
         if small:
             sentences.append(f"- {state}-like small-R values (R = {', '.join(small['radii'])}, rescaled to the reference box, M ≥ {small['M']}): "
                              + "; ".join(f"{finite_size.QUANTITIES[q]} {small[q][0]:.3g}–{small[q][1]:.3g}" for q in finite_size.QUANTITIES) + ".")
+    sentences += [f"- L = {box:g}: {verdict}." for box, verdict in media.items()]
     if not finite_size.box_tags(conditions):
         sentences.append("- No larger box is summarised yet (`jobs/finite-size-R6.sh`).")
     return lines + [""] + sentences

@@ -99,8 +99,9 @@ def write_ensemble(runs):
 CADENCE_SHIFT, SIGMA_SHIFT, FIRE_JITTER, FIRE_STALL, CAPPED = 0.01, 1e-4, 1e-3, 0.02, (0, 1)
 # The finite-size study: R = 6 with |sigma|/phi^(2/3) and G - G_pass AMPLIFIED times the largest
 # small-R value at L = 32; at L = 48 the solid-like values, rescaled to L = 32, are half of that,
-# the fluid-like ones the same (what a dilute inclusion gives).
-AMPLIFIED, BIG = 5.0, 48.0
+# the fluid-like ones the same (what a dilute inclusion gives). The voided network at L = 48 has
+# MEDIUM_BIG times the modulus of the one at L = 32, in every realisation.
+AMPLIFIED, BIG, MEDIUM_BIG = 5.0, 48.0, 0.6
 # Fig. S3's toy control: the rigid inclusion adds TOY_RIGID to the network's modulus, the floppy one
 # TOY_FLOPPY_G times that; the active linkers add the excess TOY_EXCESS[inclusion] at the prestress
 # TOY_SIGMA[inclusion], in every realisation.
@@ -155,7 +156,7 @@ def write_studies(runs):
                 write_run(f"{runs}/{state}-passive-1xR6{tag}/run-r{i:04d}.h5", i, g_pass, 1e-5, 0.0, box=box)
                 write_run(f"{runs}/{state}-active-1xR6{tag}/run-r{i:04d}.h5", i, g_pass + gain, sigma, 0.0, box=box)
         for i in range(M):
-            write_run(f"{runs}/voided-1xR6{tag}/run-r{i:04d}.h5", i, 0.9 * network_modulus(i), 0.0, 0.0, box=box)
+            write_run(f"{runs}/voided-1xR6{tag}/run-r{i:04d}.h5", i, 0.9 * network_modulus(i) * (MEDIUM_BIG if tag else 1.0), 0.0, 0.0, box=box)
     for i in range(M):  # the intact network: the passive controls' modulus
         write_run(f"{runs}/intact/run-r{i:04d}.h5", i, network_modulus(i), 0.0, 0.0)
     for i in range(M):
@@ -325,6 +326,13 @@ class Pipeline(unittest.TestCase):
                 expected = "falls back towards them" if fall < 1 else "does not resolvably move towards them"
                 self.assertTrue(t["verdict"].endswith(expected), t["verdict"])
             self.assertAlmostEqual(study[state]["small_r"]["sigma"][1], x_sigma, places=9)
+            self.assertNotIn("medium", ref)
+            # the boxes' networks differ, so their ensembles are resampled each on its own: the
+            # interval is wide, but it excludes 1 here
+            lo, hi = big["medium"]["ci"]
+            self.assertAlmostEqual(big["medium"]["ratio"], MEDIUM_BIG, places=9)
+            self.assertTrue(lo < MEDIUM_BIG < hi < 1, big["medium"])
+            self.assertIn("the medium itself changes with the box", big["medium"]["verdict"])
         # the literal |sigma|/phi^(2/3) falls with the box alone: L^2 / V_norm
         fluid = study["fluid"]["rows"]
         self.assertAlmostEqual(fluid[1]["values"]["sigma"]["literal"] / fluid[0]["values"]["sigma"]["literal"],
