@@ -16,7 +16,9 @@ boxes have different networks, so a box is compared with the reference by the ra
 ensembles' means, each resampled on its own (laws.independent_ratio). The small-R values are
 Fig. 4's R = 3, 3.78 and 4.77 conditions, rescaled to the reference box the same way. The voided
 control's own G(gamma_m) per box says whether the medium itself changes with the box (then the
-rescaled values are not the periodic images' effect alone).
+rescaled values are not the periodic images' effect alone), and (G - G_pass)/G_void, paired per
+realisation with the voided control of the same network, is the excess in units of that box's
+own medium, compared between boxes as it is.
 """
 import re
 
@@ -28,11 +30,16 @@ SMALL = [g for g in laws.RADII if g != GEOMETRY]
 STATES = ("solid", "fluid")
 TARGET_M = 8  # issue 22: M >= 8 per condition
 QUANTITIES = {"sigma": "|σ|/φ^(2/3)", "gain": "G − G_pass"}
+RELATIVE = "(G − G_pass)/G_void"
 
 
 def names(state, geometry=GEOMETRY, tag=""):
     suffix = f"-{tag}" if tag else ""
     return f"{state}-active-{geometry}{suffix}", f"{state}-passive-{geometry}{suffix}"
+
+
+def voided_name(geometry=GEOMETRY, tag=""):
+    return f"voided-{geometry}" + (f"-{tag}" if tag else "")
 
 
 def box_tags(conditions):
@@ -51,7 +58,9 @@ class Box:
 
     def __init__(self, conditions, state, geometry=GEOMETRY, tag=""):
         self.active, self.passive = names(state, geometry, tag)
+        self.voided = voided_name(geometry, tag)
         self.paired = laws.Paired(conditions, [self.active, self.passive])
+        self.with_void = laws.Paired(conditions, [self.active, self.passive, self.voided])
         self.ok = not self.paired.missing and self.paired.m >= 2
         if self.ok:
             first = conditions[self.active].first
@@ -67,6 +76,19 @@ class Box:
         if quantity == "sigma":
             return lambda mean: factor * mean(self.active, "sigma") / self.phi ** (2 / 3)
         return lambda mean: factor * (mean(self.active, "G") - mean(self.passive, "G"))
+
+    def relative_statistic(self, mean):
+        """(G - G_pass) / G_void: the excess in units of the same box's voided network, which
+        carries the medium's own box dependence; not rescaled (both moduli are this box's)."""
+        return (mean(self.active, "G") - mean(self.passive, "G")) / mean(self.voided, "G")
+
+    def relative(self):
+        """The relative excess with its 95 % interval over the realisations the three share, or
+        None without a voided control."""
+        if self.with_void.missing or self.with_void.m < 2:
+            return None
+        estimate, ci, _ = self.with_void.bootstrap(self.relative_statistic)
+        return {"estimate": float(estimate[0]), "ci": [float(ci[0][0]), float(ci[1][0])], "M": self.with_void.m}
 
     def measure(self, ref):
         """Literal and rescaled values with their 95 % intervals."""
@@ -85,8 +107,24 @@ def small_r(conditions, state, ref):
     if not boxes:
         return None
     values = {q: [b.scale(ref)[q] * b.paired.evaluate(b.statistic(q))[0] for b in boxes] for q in QUANTITIES}
+    relative = [r["estimate"] for r in (b.relative() for b in boxes) if r]
     return {"radii": [b.active.split("xR")[1] for b in boxes], "M": min(b.paired.m for b in boxes),
-            **{q: [float(min(v)), float(max(v))] for q, v in values.items()}}
+            **{q: [float(min(v)), float(max(v))] for q, v in values.items()},
+            **({"relative": [float(min(relative)), float(max(relative))]} if relative else {})}
+
+
+def relative_trend(box, ref):
+    """The box's (G - G_pass)/G_void over the reference box's (independent ensembles) and the
+    sentence saying so; None without the voided controls."""
+    if box.relative() is None or ref.relative() is None:
+        return None
+    ratio, ci, _ = laws.independent_ratio((box.with_void, box.relative_statistic), (ref.with_void, ref.relative_statistic))
+    m = min(box.with_void.m, ref.with_void.m)
+    head = f"{RELATIVE} (the same box's voided network as the unit, not rescaled) at L = {box.box:g} is {ratio:.3g}"
+    if m < laws.MIN_M:
+        return {"ratio": ratio, "ci": ci, "verdict": f"{head} of its L = {ref.box:g} value (no interval: M = {m})"}
+    word = "lower" if ci[1] < 1 else "higher" if ci[0] > 1 else "not resolvably different"
+    return {"ratio": ratio, "ci": ci, "verdict": f"{head} [{ci[0]:.3g}, {ci[1]:.3g}] of its L = {ref.box:g} value: {word}"}
 
 
 def trend(box, ref, quantity, reference):
@@ -125,7 +163,7 @@ def medium(conditions, tag):
     """The voided network's own G(gamma_m) in the box `tag` over the reference box's (independent
     ensembles), and the sentence saying whether the medium itself changed with the box; None when
     either voided control is not summarised."""
-    voided = [f"voided-{GEOMETRY}" + (f"-{t}" if t else "") for t in (tag, "")]
+    voided = [voided_name(tag=t) for t in (tag, "")]
     ensembles = [laws.Paired(conditions, [name]) for name in voided]
     if any(e.missing or e.m < 2 for e in ensembles):
         return None
@@ -153,7 +191,7 @@ def evaluate(conditions):
         for tag in [""] + tags:
             box = ref if not tag else Box(conditions, state, tag=tag)
             row = {"tag": tag or "reference", "active": box.active, "passive": box.passive, "M": box.paired.m}
-            voided = f"voided-{GEOMETRY}" + (f"-{tag}" if tag else "")
+            voided = voided_name(tag=tag)
             if voided in conditions and len(conditions[voided]):
                 row["G_void"] = [float(v) for v in fits.mean_se(conditions[voided].at("G", laws.GAMMA_M))]
             if not box.ok or not ref.ok:
@@ -161,9 +199,11 @@ def evaluate(conditions):
                 row["status"] = f"not measured: no summary of {', '.join(missing)}" if missing else "not measured (fewer than two paired realisations)"
                 rows.append(row)
                 continue
-            row.update(status="measured", box=box.box, height=box.height, v_norm=box.v_norm, phi=box.phi, values=box.measure(ref))
+            row.update(status="measured", box=box.box, height=box.height, v_norm=box.v_norm, phi=box.phi, values=box.measure(ref),
+                       relative=box.relative())
             if tag:
                 row["trend"] = {q: trend(box, ref, q, reference) for q in QUANTITIES}
+                row["relative_trend"] = relative_trend(box, ref)
                 row["medium"] = medium(conditions, tag)
             rows.append(row)
         out[state] = {"rows": rows, "small_r": reference}

@@ -175,8 +175,8 @@ def finite_size_section(conditions):
              "*Rescaled* values are referred to the reference box: |σ|/φ^(2/3) × (V_norm/V_norm,ref)(L_ref/L)² and "
              "(G − G_pass) × V_norm/V_norm,ref, which stay constant for an inclusion that does not feel its periodic images "
              "(the literal values fall with the box alone, as L²/V_norm and 1/V_norm). φ = 4πN_sR³/(3L³). Bootstrap 95 % intervals.", "",
-             "| state | L | H | V_norm | M | φ | \|σ\|/φ^(2/3) | rescaled | G − G_pass | rescaled | G_void(0.01) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+             f"| state | L | H | V_norm | M | φ | \|σ\|/φ^(2/3) | rescaled | G − G_pass | rescaled | G_void(0.01) | {finite_size.RELATIVE} |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     study = finite_size.evaluate(conditions)
     sentences, media = [], {}
     for state, s in study.items():
@@ -184,18 +184,23 @@ def finite_size_section(conditions):
             g_void = fmt(*r["G_void"]) if "G_void" in r else "–"
             if r["status"] != "measured":
                 side = r["tag"][1:] if r["tag"].startswith("L") else r["tag"]
-                lines.append(f"| {state} | {side} | – | – | {r['M']} | – | {cell(r['status'])} | – | – | – | {g_void} |")
+                lines.append(f"| {state} | {side} | – | – | {r['M']} | – | {cell(r['status'])} | – | – | – | {g_void} | – |")
                 continue
             v = r["values"]
             cells = [with_ci(v[q][k], v[q][k + "_ci"], r["M"]) for q in finite_size.QUANTITIES for k in ("literal", "rescaled")]
-            lines.append(f"| {state} | {r['box']:g} | {r['height']:g} | {r['v_norm']:g} | {r['M']} | {r['phi']:.3g} | " + " | ".join(cells) + f" | {g_void} |")
+            relative = with_ci(r["relative"]["estimate"], r["relative"]["ci"], r["relative"]["M"]) if r["relative"] else "–"
+            lines.append(f"| {state} | {r['box']:g} | {r['height']:g} | {r['v_norm']:g} | {r['M']} | {r['phi']:.3g} | " + " | ".join(cells)
+                         + f" | {g_void} | {relative} |")
             sentences += [f"- {state}-like: {t['verdict']}." for t in r.get("trend", {}).values()]
+            if r.get("relative_trend"):
+                sentences.append(f"- {state}-like: {r['relative_trend']['verdict']}.")
             if r.get("medium"):
                 media[r["box"]] = r["medium"]["verdict"]
         small = s["small_r"]
         if small:
             sentences.append(f"- {state}-like small-R values (R = {', '.join(small['radii'])}, rescaled to the reference box, M ≥ {small['M']}): "
-                             + "; ".join(f"{finite_size.QUANTITIES[q]} {small[q][0]:.3g}–{small[q][1]:.3g}" for q in finite_size.QUANTITIES) + ".")
+                             + "; ".join(f"{finite_size.QUANTITIES[q]} {small[q][0]:.3g}–{small[q][1]:.3g}" for q in finite_size.QUANTITIES)
+                             + (f"; {finite_size.RELATIVE} {small['relative'][0]:.3g}–{small['relative'][1]:.3g} (as it is)" if "relative" in small else "") + ".")
     sentences += [f"- L = {box:g}: {verdict}." for box, verdict in media.items()]
     if not finite_size.box_tags(conditions):
         sentences.append("- No larger box is summarised yet (`jobs/finite-size-R6.sh`).")

@@ -333,6 +333,13 @@ class Pipeline(unittest.TestCase):
             self.assertAlmostEqual(big["medium"]["ratio"], MEDIUM_BIG, places=9)
             self.assertTrue(lo < MEDIUM_BIG < hi < 1, big["medium"])
             self.assertIn("the medium itself changes with the box", big["medium"]["verdict"])
+            # (G - G_pass)/G_void: the excess over the same box's voided network (0.9 network_modulus,
+            # times MEDIUM_BIG at L = 48), as it is
+            g_void = 0.9 * np.mean([network_modulus(i) for i in range(M)])
+            v_ratio = ((BIG - 2) / (BOX - 2)) ** 3
+            self.assertAlmostEqual(ref["relative"]["estimate"], AMPLIFIED * x_gain / g_void, places=9)
+            self.assertAlmostEqual(big["relative"]["estimate"], fall * AMPLIFIED * x_gain / (v_ratio * MEDIUM_BIG * g_void), places=9)
+            self.assertAlmostEqual(big["relative_trend"]["ratio"], fall / (v_ratio * MEDIUM_BIG), places=9)
         # the literal |sigma|/phi^(2/3) falls with the box alone: L^2 / V_norm
         fluid = study["fluid"]["rows"]
         self.assertAlmostEqual(fluid[1]["values"]["sigma"]["literal"] / fluid[0]["values"]["sigma"]["literal"],
