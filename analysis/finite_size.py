@@ -82,10 +82,14 @@ class Box:
         carries the medium's own box dependence; not rescaled (both moduli are this box's)."""
         return (mean(self.active, "G") - mean(self.passive, "G")) / mean(self.voided, "G")
 
+    @property
+    def has_void(self):
+        return not self.with_void.missing and self.with_void.m >= 2
+
     def relative(self):
         """The relative excess with its 95 % interval over the realisations the three share, or
         None without a voided control."""
-        if self.with_void.missing or self.with_void.m < 2:
+        if not self.has_void:
             return None
         estimate, ci, _ = self.with_void.bootstrap(self.relative_statistic)
         return {"estimate": float(estimate[0]), "ci": [float(ci[0][0]), float(ci[1][0])], "M": self.with_void.m}
@@ -116,7 +120,7 @@ def small_r(conditions, state, ref):
 def relative_trend(box, ref):
     """The box's (G - G_pass)/G_void over the reference box's (independent ensembles) and the
     sentence saying so; None without the voided controls."""
-    if box.relative() is None or ref.relative() is None:
+    if not (box.has_void and ref.has_void):
         return None
     ratio, ci, _ = laws.independent_ratio((box.with_void, box.relative_statistic), (ref.with_void, ref.relative_statistic))
     m = min(box.with_void.m, ref.with_void.m)
