@@ -246,6 +246,7 @@ def peak(conditions, state):
 
 
 SLOW_PROTOCOLS = ("slow2x", "slow4x")  # Fig. S14: the rest-length decrement per FIRE iteration halved and quartered
+SLOW_CONDITIONS = [f"{state}-active-8xR3-{tag}" for state in ("solid", "fluid") for tag in SLOW_PROTOCOLS]
 SLOW_QUANTITIES = (("G", "G(0.01)"), ("F_L", "F_L(0.01)"), ("sigma", "|σ(0)|"))
 
 

@@ -27,9 +27,12 @@ from realisation_summary import SummaryStore, finite
 
 def target_m(name):
     """The issue's ensemble size for a condition: 30 for Fig. 3's, 16 for Fig. 4's and 5's, 8 for
-    the sensitivity and finite-size studies' own conditions and Fig. S3's toy control, else None."""
+    the sensitivity and finite-size studies' own conditions, Fig. S3's toy control and Fig. S14's
+    slow protocols, else None."""
     if name in laws.TOY_CONDITIONS:
         return laws.TARGET_M["Fig. S3"]
+    if name in laws.SLOW_CONDITIONS:
+        return laws.TARGET_M["Fig. S14"]
     if name in sensitivity.VARIANT_CONDITIONS:
         return sensitivity.TARGET_M
     if finite_size.is_study_condition(name):

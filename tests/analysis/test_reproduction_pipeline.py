@@ -373,6 +373,11 @@ class Pipeline(unittest.TestCase):
         # the two CPU times, and the third run's wall time: its four steps of 9 s (write_run)
         self.assertEqual(condition.core_seconds(), (100.0 + 50.0 + 4 * 9.0, 1))
 
+    def test_the_issue_ensemble_size_of_each_study(self):
+        names = ["fluid-active-1xR4.77-aim0.02", "voided-8xR3", "solid-passive-1xR6-L48", "toy-rigid-active",
+                 "fluid-active-8xR3-slow4x", f"{sensitivity.OURS}-fire2", "intact"]
+        self.assertEqual([report.target_m(n) for n in names], [30, 16, 8, 8, 8, 8, None])
+
     def test_an_interval_end_never_prints_as_the_alternative_it_excludes(self):
         self.assertEqual([report.bound(v, 1.0) for v in (1.0004, 0.99996, 1.4, 1.0)], ["1.0004", "0.99996", "1.4", "1"])
         self.assertEqual(report.with_ci(1.16, [1.0031, 1.42], 8, 1.0), "1.16 [1.003, 1.42]")
