@@ -24,6 +24,7 @@ import re
 
 import fits
 import laws
+from interval_text import bound, side, with_ci
 
 GEOMETRY = "1xR6"
 SMALL = [g for g in laws.RADII if g != GEOMETRY]
@@ -117,49 +118,54 @@ def small_r(conditions, state, ref):
             **({"relative": [float(min(relative)), float(max(relative))]} if relative else {})}
 
 
+def box_ratio(numerator, denominator, head, of):
+    """The ratio of two boxes' statistics (independent ensembles, each (Paired, statistic)), its
+    interval, and the sentence "HEAD is RATIO [CI] of OF"; not "read" below laws.MIN_M, and the
+    sentence says so."""
+    ratio, ci, _ = laws.independent_ratio(numerator, denominator)
+    m = min(numerator[0].m, denominator[0].m)
+    out = {"ratio": ratio, "ci": ci, "read": m >= laws.MIN_M, "verdict": f"{head} is {with_ci(ratio, ci, m, 1.0)} of {of}"}
+    if not out["read"]:
+        out["verdict"] += f"; not read: **M = {m} is too small** (issue: M ≥ {TARGET_M})"
+    return out
+
+
 def relative_trend(box, ref):
     """The box's (G - G_pass)/G_void over the reference box's (independent ensembles) and the
     sentence saying so; None without the voided controls."""
     if not (box.has_void and ref.has_void):
         return None
-    ratio, ci, _ = laws.independent_ratio((box.with_void, box.relative_statistic), (ref.with_void, ref.relative_statistic))
-    m = min(box.with_void.m, ref.with_void.m)
-    head = f"{RELATIVE} (the same box's voided network as the unit, not rescaled) at L = {box.box:g} is {ratio:.3g}"
-    if m < laws.MIN_M:
-        return {"ratio": ratio, "ci": ci, "verdict": f"{head} of its L = {ref.box:g} value (no interval: M = {m})"}
-    word = "lower" if ci[1] < 1 else "higher" if ci[0] > 1 else "not resolvably different"
-    return {"ratio": ratio, "ci": ci, "verdict": f"{head} [{ci[0]:.3g}, {ci[1]:.3g}] of its L = {ref.box:g} value: {word}"}
+    out = box_ratio((box.with_void, box.relative_statistic), (ref.with_void, ref.relative_statistic),
+                    f"{RELATIVE} (the same box's voided network as the unit, not rescaled) at L = {box.box:g}",
+                    f"its L = {ref.box:g} value")
+    if out["read"]:
+        out["verdict"] += ": " + {-1: "lower", 1: "higher", 0: "not resolvably different"}[side(out["ci"], 1.0)]
+    return out
 
 
 def trend(box, ref, quantity, reference):
     """The ratio of the box's rescaled mean to the reference box's, and the sentence saying whether
     it falls back towards the small-R values."""
-    ratio, ci, _ = laws.independent_ratio((box.paired, box.statistic(quantity, box.scale(ref)[quantity])),
-                                          (ref.paired, ref.statistic(quantity)))
-    out = {"ratio": ratio, "ci": ci}
-    m = min(box.paired.m, ref.paired.m)
-    head = f"{QUANTITIES[quantity]} (rescaled) at L = {box.box:g} is {ratio:.3g}"
-    if m < laws.MIN_M:
-        out["verdict"] = f"{head} of its L = {ref.box:g} value (no interval); not read: **M = {m} is too small** (issue: M ≥ {TARGET_M})"
+    out = box_ratio((box.paired, box.statistic(quantity, box.scale(ref)[quantity])), (ref.paired, ref.statistic(quantity)),
+                    f"{QUANTITIES[quantity]} (rescaled) at L = {box.box:g}", f"its L = {ref.box:g} value")
+    if not out["read"]:
         return out
-    head += f" [{ci[0]:.3g}, {ci[1]:.3g}] of its L = {ref.box:g} value"
-    falls, rises = ci[1] < 1, ci[0] > 1
+    move = side(out["ci"], 1.0)
     if reference is None:
-        word = "falls" if falls else "rises" if rises else "does not resolvably change"
-        out["verdict"] = f"{head}: it {word} (no small-R values of Fig. 4 are summarised to compare with)"
+        out["verdict"] += ": it " + {-1: "falls", 1: "rises", 0: "does not resolvably change"}[move] \
+                          + " (no small-R values of Fig. 4 are summarised to compare with)"
         return out
     base = ref.paired.evaluate(ref.statistic(quantity))[0]
     lo, hi = (v / base for v in reference[quantity])
-    where = f"the small-R values (R = {', '.join(reference['radii'])}) being {lo:.3g}–{hi:.3g} of it"
+    out["verdict"] += f", the small-R values (R = {', '.join(reference['radii'])}) being {bound(lo)}–{bound(hi)} of it: "
     if lo <= 1 <= hi:
-        word = "R = 6 is already within the small-R values at the reference box"
-    else:
-        towards = falls if hi < 1 else rises
-        away = rises if hi < 1 else falls
-        word = "falls back towards them" if towards else "moves away from them" if away else "does not resolvably move towards them"
-        if towards and (ci[0] <= hi and lo <= ci[1]):
-            word += " and reaches their range"
-    out["verdict"] = f"{head}, {where}: {word}"
+        out["verdict"] += "R = 6 is already within the small-R values at the reference box"
+        return out
+    towards = -1 if hi < 1 else 1
+    word = {towards: "falls back towards them", -towards: "moves away from them", 0: "does not resolvably move towards them"}[move]
+    if move == towards and out["ci"][0] <= hi and lo <= out["ci"][1]:
+        word += " and reaches their range"
+    out["verdict"] += word
     return out
 
 
@@ -171,16 +177,12 @@ def medium(conditions, tag):
     ensembles = [laws.Paired(conditions, [name]) for name in voided]
     if any(e.missing or e.m < 2 for e in ensembles):
         return None
-    ratio, ci, _ = laws.independent_ratio(*((e, lambda mean, n=n: mean(n, "G")) for e, n in zip(ensembles, voided)))
-    m = min(e.m for e in ensembles)
-    head = f"the voided network's own G({laws.GAMMA_M:g}) in this box is {ratio:.3g}"
-    if m < laws.MIN_M:
-        return {"ratio": ratio, "ci": ci, "verdict": f"{head} of the reference box's (no interval: M = {m})"}
-    changed = ci[1] < 1 or ci[0] > 1
-    return {"ratio": ratio, "ci": ci,
-            "verdict": f"{head} [{ci[0]:.3g}, {ci[1]:.3g}] of the reference box's: "
-                       + ("the medium itself changes with the box, so the rescaled values mix the periodic images with a different network"
-                          if changed else "no resolved change of the medium")}
+    out = box_ratio(*((e, lambda mean, n=n: mean(n, "G")) for e, n in zip(ensembles, voided)),
+                    f"the voided network's own G({laws.GAMMA_M:g}) in this box", "the reference box's")
+    if out["read"]:
+        out["verdict"] += ": " + ("the medium itself changes with the box, so the rescaled values mix the periodic images "
+                                  "with a different network" if side(out["ci"], 1.0) else "no resolved change of the medium")
+    return out
 
 
 def evaluate(conditions):

@@ -21,6 +21,7 @@ import laws
 import paper_values as paper
 import sensitivity
 from ensemble import Condition
+from interval_text import with_ci
 from realisation_summary import SummaryStore, finite
 
 
@@ -120,25 +121,6 @@ def laws_section(rows):
         points = f"{row['points']} / {row['parameters']}" if row["points"] is not None else "–"
         lines.append(f"| {cell(row['law'])} | {ours} | {fmt(row['paper'])} | {row['alternative']:g} | {row['M']} | {points} | {cell(row['verdict'])} |")
     return lines
-
-
-def bound(value, alternative=None):
-    """An estimate or an interval's end to three significant digits, or more where three would
-    print it as the alternative it differs from (1.0004 against 1)."""
-    for digits in range(3, 9):
-        text = f"{value:.{digits}g}"
-        if alternative is None or value == alternative or float(text) != alternative:
-            break
-    return text
-
-
-def with_ci(estimate, ci, m, alternative=None):
-    """An estimate with its 95 % interval, or without one below laws.MIN_M realisations."""
-    if estimate is None or estimate != estimate:
-        return "–"
-    if m < laws.MIN_M:
-        return f"{estimate:.3g} (no interval)"
-    return f"{bound(estimate, alternative)} [{bound(ci[0], alternative)}, {bound(ci[1], alternative)}]"
 
 
 def sensitivity_section(conditions):

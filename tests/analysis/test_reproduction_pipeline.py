@@ -17,6 +17,7 @@ here = os.path.dirname(os.path.abspath(__file__))
 top = os.path.join(here, "..", "..")
 sys.path.insert(0, os.path.join(top, "analysis"))
 import finite_size  # noqa: E402
+import interval_text  # noqa: E402
 import laws  # noqa: E402
 import report  # noqa: E402
 import sensitivity  # noqa: E402
@@ -379,9 +380,10 @@ class Pipeline(unittest.TestCase):
         self.assertEqual([report.target_m(n) for n in names], [30, 16, 8, 8, 8, 8, None])
 
     def test_an_interval_end_never_prints_as_the_alternative_it_excludes(self):
-        self.assertEqual([report.bound(v, 1.0) for v in (1.0004, 0.99996, 1.4, 1.0)], ["1.0004", "0.99996", "1.4", "1"])
-        self.assertEqual(report.with_ci(1.16, [1.0031, 1.42], 8, 1.0), "1.16 [1.003, 1.42]")
-        self.assertEqual(report.with_ci(1.16, [1.0031, 1.42], 7, 1.0), "1.16 (no interval)")
+        self.assertEqual([interval_text.bound(v, 1.0) for v in (1.0004, 0.99996, 1.4, 1.0)], ["1.0004", "0.99996", "1.4", "1"])
+        self.assertEqual(interval_text.with_ci(1.16, [1.0031, 1.42], 8, 1.0), "1.16 [1.003, 1.42]")
+        self.assertEqual(interval_text.with_ci(1.16, [1.0031, 1.42], 7, 1.0), "1.16 (no interval)")
+        self.assertEqual([interval_text.side(ci, 1.0) for ci in ([0.5, 0.99], [0.99, 1.01], [1.0004, 2.0])], [-1, 0, 1])
 
     def test_summary_of_other_options_is_refused(self):
         path = os.path.join(self.dir, "other", "solid-active-1xR3", "run-r0000.h5")
