@@ -27,6 +27,12 @@ def spheroid_set(name):
     return "-".join(words[2:]) if words[0] in ("solid", "fluid") else None
 
 
+def cavity_set(name):
+    """The cavities of a spheroid or voided condition ('voided-4xR3' -> '4xR3'), None for the
+    intact network and the toy control."""
+    return "-".join(name.split("-")[1:]) if name.startswith("voided-") else spheroid_set(name)
+
+
 def set_order(key):
     """Spheroid sets by number, radius, box and tag."""
     m = re.match(r"(\d+)xR([\d.]+)(.*)", key)
@@ -35,19 +41,22 @@ def set_order(key):
 
 def curve_style(name, names):
     """How a condition is drawn among the conditions `names`: its colour names its spheroid set,
-    the same in every panel of a figure (controls grey or black); solid-like full lines and
-    circles, fluid-like dashed lines and triangles; passive markers open, active ones filled.
+    the same in every panel of a figure; solid-like full lines and circles, fluid-like dashed lines
+    and triangles; passive markers open, active ones filled. Controls are dotted open squares: the
+    intact network black, a voided one grey, or its cavities' colour when several are drawn.
     The toy control's inclusions likewise: rigid like solid-like, floppy like fluid-like, each its
     own colour; noncontractile markers open."""
     if name in laws.TOY_CONDITIONS:
         floppy = name.startswith("toy-floppy")
         return {"color": "C0" if floppy else "C1", "ls": "--" if floppy else "-", "marker": "^" if floppy else "o",
                 "mfc": "none" if name.endswith("-noncontractile") else None}
+    sets = sorted({cavity_set(n) for n in names} - {None}, key=set_order)
+    colour = f"C{sets.index(cavity_set(name)) % 10}" if cavity_set(name) else "black"
     if spheroid_set(name) is None:
-        return {"color": "black" if name.startswith("intact") else "grey", "ls": ":", "marker": "s", "mfc": "none"}
-    sets = sorted({spheroid_set(n) for n in names} - {None}, key=set_order)
+        several_voided = sum(n.startswith("voided-") for n in names) > 1
+        return {"color": colour if several_voided or colour == "black" else "grey", "ls": ":", "marker": "s", "mfc": "none"}
     fluid = name.startswith("fluid")
-    return {"color": f"C{sets.index(spheroid_set(name)) % 10}", "ls": "--" if fluid else "-", "marker": "^" if fluid else "o",
+    return {"color": colour, "ls": "--" if fluid else "-", "marker": "^" if fluid else "o",
             "mfc": "none" if "-passive-" in name else None}
 
 

@@ -44,9 +44,10 @@ SCANS = {"prestress (Fig. 3)": ("Fig. 3", pairs("solid", PRESTRESS)),
 
 class Paired:
     """G(gamma_m), |sigma(0)| (and signed, "sigma0"), chi_L, F_L and E_FB at gamma_m of several
-    conditions on their shared realisations (only those in `keep`, when given)."""
+    conditions on their shared realisations (only those in `keep`, when given), and each step
+    column at each strain of `strains` ((column, gamma) pairs, the quantity named by the pair)."""
 
-    def __init__(self, conditions, names, keep=None):
+    def __init__(self, conditions, names, keep=None, strains=()):
         names = list(dict.fromkeys(names))
         present = [conditions[n] for n in names if n in conditions and len(conditions[n])]
         self.missing = [n for n in names if n not in [c.name for c in present]]
@@ -57,8 +58,9 @@ class Paired:
             rows = [c.indices.index(i) for i in self.indices]
             self.values[c.name, "sigma0"] = c.sigma0()[rows]
             self.values[c.name, "sigma"] = np.abs(self.values[c.name, "sigma0"])
-            for q, column in (("G", "G"), ("chi", "chi_L"), ("F_L", "F_L"), ("E_FB", "E_FB")):
-                self.values[c.name, q] = c.at(column, GAMMA_M)[rows] if c.has_column(column) else np.full(len(rows), np.nan)
+            at_gamma_m = [(q, column, GAMMA_M) for q, column in (("G", "G"), ("chi", "chi_L"), ("F_L", "F_L"), ("E_FB", "E_FB"))]
+            for q, column, gamma in at_gamma_m + [(pair, *pair) for pair in strains]:
+                self.values[c.name, q] = c.at(column, gamma)[rows] if c.has_column(column) else np.full(len(rows), np.nan)
 
     @property
     def m(self):

@@ -15,6 +15,7 @@ import os
 
 import numpy as np
 
+import backbone_readings as backbone
 import finite_size
 import fits
 import laws
@@ -229,6 +230,23 @@ def large_strain_section(large):
     return lines + ["| condition | γ | M | ratio of means [95 % CI] |", "|---|---|---|---|"] + rows
 
 
+def backbone_section(large):
+    lines = [f"## Large strain: nonaffinity and energy partition (Fig. S13), γ = {backbone.EARLY:g} against {backbone.LATE:g}", "",
+             "The paper: the differences in nonaffinity and elastic energy among the spheroid-containing systems progressively "
+             "diminish, while the stretching energy grows much more strongly than the bending energy. Relative spread: the standard "
+             "deviation of the group's condition means over their mean; E_stretch / E_bend: each summed over the group. On the "
+             "realisations all of the group's conditions hold (one network each), bootstrap 95 % intervals with the realisations "
+             "resampled together.", ""]
+    groups = backbone.evaluate(large)
+    rows = [f"| {group} | {row['quantity']} | {row['M']} | {with_ci(row['early'], row['early_ci'], row['M'])} | "
+            f"{with_ci(row['late'], row['late_ci'], row['M'])} | {with_ci(row['ratio'], row['ratio_ci'], row['M'], 1.0)} | {row['verdict']} |"
+            for group, g in groups.items() for row in g["rows"]]
+    if not rows:
+        return lines + ["No group of spheroid-containing conditions run to γ = 0.5 on shared realisations is summarised yet."]
+    return lines + [f"| group | quantity | M | γ = {backbone.EARLY:g} | γ = {backbone.LATE:g} | ratio [95 % CI] | reading |",
+                    "|---|---|---|---|---|---|---|"] + rows
+
+
 def conditions_section(conditions):
     lines = ["## Every condition (σ at γ = 0; G, F_L, χ_L at γ_m = 0.01; mean ± SE)", "",
              "The last column names the realisations with a stage that did not end by the paper's criterion (a solver "
@@ -283,10 +301,10 @@ def generate(figures, command):
              f"`{figures}/realisations` (and `large-strain/realisations`), so it regenerates without the run files. "
              "Ensemble values are mean ± SE over realisations; the figures are in the same directory.", ""]
     for section in (runs_section(conditions, large, stores), laws_section(law_rows), comparison_section(conditions),
-                    large_strain_section(large), sensitivity_section(conditions), finite_size_section(conditions),
+                    large_strain_section(large), backbone_section(large), sensitivity_section(conditions), finite_size_section(conditions),
                     conditions_section(conditions), small_m_section(conditions, large)):
         lines += section + [""]
-    return "\n".join(lines), {"laws": law_rows, "conditions": ensemble_sizes(conditions, large)}
+    return "\n".join(lines), {"laws": law_rows, "backbone": backbone.evaluate(large), "conditions": ensemble_sizes(conditions, large)}
 
 
 def write_whole(path, text):
