@@ -29,6 +29,8 @@ class RunFile:
             self.box = float(net.attrs["L"])
             self.height = float(net.attrs["H"])
             self.cavities = net["cavities"][()].reshape(-1, 4) if "cavities" in net else np.zeros((0, 4))
+            # the plate-to-plate lines the program counted (lib/network/spanning_fibers.hpp)
+            self.ropes = {"stretched": int(net.attrs["N_plus"]), "shortened": int(net.attrs["N_minus"])} if "N_plus" in net.attrs else None
 
     def snapshot_steps(self):
         with h5py.File(self.path, "r") as f:

@@ -18,12 +18,17 @@ Fig. 4's R = 3, 3.78 and 4.77 conditions, rescaled to the reference box the same
 control's own G(gamma_m) per box says whether the medium itself changes with the box (then the
 rescaled values are not the periodic images' effect alone), and (G - G_pass)/G_void, paired per
 realisation with the voided control of the same network, is the excess in units of that box's
-own medium, compared between boxes as it is.
+own medium, compared between boxes as it is. The voided control's plate-to-plate ropes (N_+, the
+lines the shear must stretch) set a floor under its modulus (spanning_fibers.py); its G(gamma_m)
+over that floor says how much of the medium the ropes are.
 """
 import re
 
+import numpy as np
+
 import fits
 import laws
+import spanning_fibers
 from interval_text import bound, side, with_ci
 
 GEOMETRY = "1xR6"
@@ -185,6 +190,24 @@ def medium(conditions, tag):
     return out
 
 
+def ropes(voided):
+    """The voided control's plate-to-plate ropes, mean and SE of N_+, and its G(gamma_m) over their
+    floor N_+ G_1(gamma_m) (spanning_fibers.floor_modulus), the ratio of means on the same
+    realisations; None unless every realisation's summary counts them."""
+    held = [r for r in voided.realisations if r.get("ropes")]
+    if len(held) < 2 or len(held) < len(voided):
+        return None
+    k = int(np.argmin(np.abs(voided.gamma() - laws.GAMMA_M)))
+    n_plus = np.array([r.get("ropes")["stretched"] for r in held], dtype=float)
+    floor = np.array([spanning_fibers.floor_modulus(r.steps["gamma"], n, float(r.get("options").get("network_ks") or spanning_fibers.KS),
+                                                    r.height, r.v_norm)[k] for r, n in zip(held, n_plus)])
+    out = {"box": voided.first.box, "N_plus": [float(v) for v in fits.mean_se(n_plus)], "M": len(held)}
+    if floor.mean() > 0:
+        ratio, ci = laws.ratio_of_means(voided.at("G", laws.GAMMA_M), floor)
+        out.update(floor=float(floor.mean()), over_floor=float(ratio), over_floor_ci=[float(v) for v in ci])
+    return out
+
+
 def evaluate(conditions):
     """Per state: the reference box and each larger one (values, M, box, H, V_norm, phi), the
     trends against the reference and the small-R values; None where a box is not summarised."""
@@ -200,6 +223,7 @@ def evaluate(conditions):
             voided = voided_name(tag=tag)
             if voided in conditions and len(conditions[voided]):
                 row["G_void"] = [float(v) for v in fits.mean_se(conditions[voided].at("G", laws.GAMMA_M))]
+                row["ropes"] = ropes(conditions[voided])
             if not box.ok or not ref.ok:
                 missing = box.paired.missing or ref.paired.missing
                 row["status"] = f"not measured: no summary of {', '.join(missing)}" if missing else "not measured (fewer than two paired realisations)"

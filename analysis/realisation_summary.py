@@ -26,7 +26,7 @@ import numpy as np
 import fits
 from fiber_fields import FiberState, tension_profile, translation
 
-SCHEMA = 2  # 2: a pretreatment started from another run's file is not counted again
+SCHEMA = 3  # 2: a pretreatment started from another run's file is not counted again; 3: the ropes
 RUN_SPECIFIC = ("-output", "-realizations", "-skip_realizations", "-pretreated_from", "-snapshot_strains")
 # The step columns the figures use (G is derived from E_FB, so it is not stored).
 COLUMNS = ("gamma", "E_FB", "sigma", "F_L", "A_L", "N_new", "chi_L", "N_LS", "T_FB", "U_NA",
@@ -174,7 +174,7 @@ def summarise(path):
         "schema": SCHEMA, "condition": os.path.basename(os.path.dirname(os.path.abspath(path))),
         "realisation": r.index, "seed": seed, "options_hash": options_hash(options), "options": options,
         "builds": builds,
-        "box": r.box, "height": r.height, "v_norm": r.v_norm, "cavities": r.cavities.tolist(),
+        "box": r.box, "height": r.height, "v_norm": r.v_norm, "cavities": r.cavities.tolist(), **({"ropes": r.ropes} if r.ropes else {}),
         "pretreatment_seconds": pretreatment, "cpu_seconds": cpu if np.isfinite(cpu) else None,
         "steps": {k: exact(r.steps[k]) for k in COLUMNS if k in r.steps},
     }

@@ -151,6 +151,13 @@ def sensitivity_section(conditions):
     return lines
 
 
+def rope_cells(row):
+    """G_void(gamma_m), N_+ and G_void over the ropes' floor of a finite-size row's box."""
+    ropes = row.get("ropes") or {}
+    over = with_ci(ropes["over_floor"], ropes["over_floor_ci"], ropes["M"], 1.0) if "over_floor" in ropes else "–"
+    return " | ".join([fmt(*row["G_void"]) if "G_void" in row else "–", fmt(*ropes["N_plus"]) if ropes else "–", over])
+
+
 def finite_size_section(conditions):
     lines = ["## Finite size at R = 6 (issue 22, beyond the paper)", "",
              "One R = 6 spheroid in the paper's box (Fig. 4's conditions) and in larger ones (`jobs/finite-size-R6.sh`, "
@@ -161,22 +168,24 @@ def finite_size_section(conditions):
              "*Rescaled* values are referred to the reference box: |σ|/φ^(2/3) × (V_norm/V_norm,ref)(L_ref/L)² and "
              "(G − G_pass) × V_norm/V_norm,ref, which stay constant for an inclusion that does not feel its periodic images "
              "(the literal values fall with the box alone, as L²/V_norm and 1/V_norm). φ = 4πN_sR³/(3L³). Bootstrap 95 % intervals.", "",
-             f"| state | L | H | V_norm | M | φ | \|σ\|/φ^(2/3) | rescaled | G − G_pass | rescaled | G_void(0.01) | {finite_size.RELATIVE} |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             f"| state | L | H | V_norm | M | φ | \|σ\|/φ^(2/3) | rescaled | G − G_pass | rescaled | G_void(0.01) | N₊ | G_void / rope floor | {finite_size.RELATIVE} |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     study = finite_size.evaluate(conditions)
-    sentences, media = [], {}
+    sentences, media, floors = [], {}, {}
     for state, s in study.items():
         for r in s["rows"]:
-            g_void = fmt(*r["G_void"]) if "G_void" in r else "–"
+            medium = rope_cells(r)
+            if r.get("ropes") and "over_floor" in r["ropes"]:
+                floors[r["ropes"]["box"]] = r["ropes"]
             if r["status"] != "measured":
                 side = r["tag"][1:] if r["tag"].startswith("L") else r["tag"]
-                lines.append(f"| {state} | {side} | – | – | {r['M']} | – | {cell(r['status'])} | – | – | – | {g_void} | – |")
+                lines.append(f"| {state} | {side} | – | – | {r['M']} | – | {cell(r['status'])} | – | – | – | {medium} | – |")
                 continue
             v = r["values"]
             cells = [with_ci(v[q][k], v[q][k + "_ci"], r["M"]) for q in finite_size.QUANTITIES for k in ("literal", "rescaled")]
             relative = with_ci(r["relative"]["estimate"], r["relative"]["ci"], r["relative"]["M"]) if r["relative"] else "–"
             lines.append(f"| {state} | {r['box']:g} | {r['height']:g} | {r['v_norm']:g} | {r['M']} | {r['phi']:.3g} | " + " | ".join(cells)
-                         + f" | {g_void} | {relative} |")
+                         + f" | {medium} | {relative} |")
             sentences += [f"- {state}-like: {t['verdict']}." for t in r.get("trend", {}).values()]
             if r.get("relative_trend"):
                 sentences.append(f"- {state}-like: {r['relative_trend']['verdict']}.")
@@ -188,6 +197,9 @@ def finite_size_section(conditions):
                              + "; ".join(f"{finite_size.QUANTITIES[q]} {small[q][0]:.3g}–{small[q][1]:.3g}" for q in finite_size.QUANTITIES)
                              + (f"; {finite_size.RELATIVE} {small['relative'][0]:.3g}–{small['relative'][1]:.3g} (as it is)" if "relative" in small else "") + ".")
     sentences += [f"- L = {box:g}: {verdict}." for box, verdict in media.items()]
+    sentences += [f"- L = {box:g}: the voided network's G({laws.GAMMA_M:g}) is {with_ci(f['over_floor'], f['over_floor_ci'], f['M'], 1.0)} "
+                  f"of the floor its N₊ = {fmt(*f['N_plus'])} plate-to-plate ropes set (N₊ G₁, the uniformly stretched lines; "
+                  f"M = {f['M']})." for box, f in sorted(floors.items())]
     if not finite_size.box_tags(conditions):
         sentences.append("- No larger box is summarised yet (`jobs/finite-size-R6.sh`).")
     return lines + [""] + sentences
@@ -213,21 +225,47 @@ def comparison_section(conditions):
     return lines
 
 
+def paired_g_ratio(c, ref, gamma):
+    """G of c over G of ref at gamma, the ratio of means on the realisations both hold: (M, the
+    ratio, its 95 % interval), None below two shared realisations."""
+    shared = sorted(set(c.indices) & set(ref.indices)) if ref else []
+    if len(shared) < 2:
+        return None
+    pick = lambda cond: cond.at("G", gamma)[[cond.indices.index(i) for i in shared]]  # noqa: E731
+    return (len(shared), *laws.ratio_of_means(pick(c), pick(ref)))
+
+
 def large_strain_section(large):
     lines = ["## Large strain: G_spheroid / G_void at the last strain (paper: → 1, Figs. 2, S12)", ""]
     voided = {n: c for n, c in large.items() if n.startswith("voided") and len(c)}
     rows = []
     for name, c in large.items():
         ref = voided.get("voided-" + name.split("-")[-1]) if name.startswith(("solid-active", "fluid-active")) else None
-        shared = sorted(set(c.indices) & set(ref.indices)) if ref else []
-        if len(shared) < 2:
-            continue
-        pick = lambda cond: cond.at("G", cond.gamma()[-1])[[cond.indices.index(i) for i in shared]]  # noqa: E731
-        r, ci = laws.ratio_of_means(pick(c), pick(ref))
-        rows.append(f"| {name} | {c.gamma()[-1]:.3g} | {len(shared)} | {with_ci(r, ci, len(shared), 1.0)} |")
+        if (r := paired_g_ratio(c, ref, c.gamma()[-1] if len(c) else 0.0)):
+            rows.append(f"| {name} | {c.gamma()[-1]:.3g} | {r[0]} | {with_ci(r[1], r[2], r[0], 1.0)} |")
     if not rows:
         return lines + ["No paired large-strain runs are summarised yet (`jobs/reproduction-report.sh` runs them into `large-strain/`)."]
-    return lines + ["| condition | γ | M | ratio of means [95 % CI] |", "|---|---|---|---|"] + rows
+    slow = slow_large_strain(large)
+    return lines + ["| condition | γ | M | ratio of means [95 % CI] |", "|---|---|---|---|"] + rows + ([""] + slow if slow else [])
+
+
+def slow_large_strain(large):
+    """Fig. S14 (a) to the last strain: each slow protocol's G over the standard one's at gamma_m and
+    at the last strain (the paper: the differences diminish at larger strains)."""
+    rows = []
+    for name, c in large.items():
+        standard = large.get(name.rsplit("-", 1)[0]) if name in laws.SLOW_CONDITIONS and len(c) else None
+        cells = [paired_g_ratio(c, standard, g) for g in (laws.GAMMA_M, c.gamma()[-1])] if standard else [None]
+        if None in cells:
+            continue
+        rows.append(f"| {name} | {cells[1][0]} | " + " | ".join(with_ci(r[1], r[2], r[0], 1.0) for r in cells) + f" | {c.gamma()[-1]:.3g} |")
+    if not rows:
+        return []
+    return ["Fig. S14 (a) to the last strain: each slow contraction protocol's G over the standard protocol's on the same networks "
+            "(the paper: slower contraction lowers the solid-like modulus at small strain, and the differences diminish at larger "
+            "strains); ratios of paired means.", "",
+            f"| condition | M | G_slow / G_1× at γ = {laws.GAMMA_M:g} [95 % CI] | at the last strain [95 % CI] | last strain |",
+            "|---|---|---|---|---|"] + rows
 
 
 def backbone_section(large):

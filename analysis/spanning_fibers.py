@@ -20,6 +20,10 @@ import sys
 import h5py
 import numpy as np
 
+import fits
+
+KS = 10.0  # the program's -network_ks default
+
 
 def option(f, name, default):
     found = re.search(rf"-{name} (\S+)", f.attrs["options"].decode())
@@ -47,6 +51,11 @@ def plate_to_plate_lines(bonds, x0, fixed, box, height):
     return counts
 
 
+def floor_modulus(gamma, stretched, ks, height, v_norm):
+    """G(gamma) of the floor N_+ E_1(gamma), by the rule G is taken from E_FB with."""
+    return fits.apparent_modulus(gamma, stretched * stretched_line_energy(np.asarray(gamma, dtype=float), ks, height), v_norm)
+
+
 def stretched_line_energy(gamma, ks, height):
     rest, n = height * np.sqrt(2.0), height / 2.0
     extension = np.maximum(0.0, height * np.sqrt((1.0 + gamma) ** 2 + 1.0) - rest)
@@ -57,17 +66,14 @@ def report(path):
     with h5py.File(path, "r") as f:
         net = f["network"]
         box, height, v_norm = (float(net.attrs[k]) for k in ("L", "H", "V_norm"))
-        ks = option(f, "network_ks", 10.0)
+        ks = option(f, "network_ks", KS)
         counts = plate_to_plate_lines(net["bonds"][()], net["positions"][()],
                                       net["fixed"][()].astype(bool), box, height)
         gamma, energy = f["steps/gamma"][()], f["steps/E_FB"][()]
     floor = counts[1] * stretched_line_energy(gamma, ks, height)
     print(f"{path}: plate-to-plate lines (0,+1,1): {counts[1]} (stretched), (0,-1,1): {counts[-1]}")
     print(f"  {'gamma':>7s} {'E_FB':>12s} {'floor':>12s} {'G':>9s} {'G_floor':>9s}")
-    moduli = [np.full_like(gamma, np.nan)] * 2
-    if len(gamma) > 1:
-        with np.errstate(divide="ignore", invalid="ignore"):  # G is undefined (NaN) at gamma = 0
-            moduli = [np.where(gamma > 0, np.gradient(e, gamma) / (v_norm * gamma), np.nan) for e in (energy, floor)]
+    moduli = [fits.apparent_modulus(gamma, energy, v_norm), floor_modulus(gamma, counts[1], ks, height, v_norm)]
     for row in zip(gamma, energy, floor, *moduli):
         print("  {:7.4f} {:12.5e} {:12.5e} {:9.4f} {:9.4f}".format(*row))
     return counts

@@ -11,7 +11,8 @@
 #              one command that regenerates the committed report: jobs/reproduction-report.sh --redraw)
 # --gamma-max  cuts the small-strain jobs; the large-strain ones (Figs. 1, 2, S11, S12, S13) then run to
 #              their scenes' own gamma = 0.5 with --large-m M realisations (default: -m) into
-#              RUNS/large-strain, figures and summaries in OUT/large-strain.
+#              RUNS/large-strain, figures and summaries in OUT/large-strain. Fig. S14 runs both ways:
+#              its small-strain ratios and its panel (a) to gamma = 0.5.
 # --jobs restricts the run to some jobs (default: all twenty-two); the report shows what exists.
 # Jobs: the twenty figure and table jobs of the paper and issue 22's two studies,
 # sensitivity-fluid-protocol (the fluid-like low-l_aim condition with the paper's reconnection
@@ -26,6 +27,7 @@ all_jobs=(table1-prestress fig1-deformation fig2-large-strain fig3-single-sphero
   figS10-lability-number figS11-large-strain-forces figS12-voided-networks figS13-nonaffinity-energy
   figS14-linker-contraction sensitivity-fluid-protocol finite-size-R6)
 large_jobs=" fig1-deformation fig2-large-strain figS11-large-strain-forces figS12-voided-networks figS13-nonaffinity-energy "
+both_jobs=" figS14-linker-contraction "
 args=() report="" quick=0 redraw=0 runs="" out="" gamma_max="" m="" large_m="" jobs=("${all_jobs[@]}")
 while [ $# -gt 0 ]; do
   case $1 in
@@ -61,6 +63,9 @@ for job in "${jobs[@]}"; do
     bash "jobs/$job.sh" "${args[@]}" "${large[@]}" || failed+=("$job")
   else
     bash "jobs/$job.sh" "${args[@]}" "${small[@]}" || failed+=("$job")
+  fi
+  if [[ $both_jobs == *" $job "* && "${large[*]}" != "${small[*]}" ]]; then
+    bash "jobs/$job.sh" "${args[@]}" "${large[@]}" || failed+=("$job (large strain)")
   fi
 done
 /usr/bin/python3 analysis/report.py "$out" "$report" --command "jobs/reproduction-report.sh --redraw$([ "$quick" = 1 ] && echo " --quick --runs $runs")${out:+ --out $out}" || failed+=(report)

@@ -54,7 +54,7 @@ add_test(NAME analysis.ensemble_status COMMAND /usr/bin/python3 ${CMAKE_CURRENT_
 add_test(NAME analysis.realisation_plan COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_realisation_plan.py)
 add_test(NAME analysis.reproduction_pipeline COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_reproduction_pipeline.py)
 add_test(NAME analysis.kernel_recheck COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_kernel_recheck.py)
-add_test(NAME analysis.backbone_readings COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_backbone_readings.py)
+add_test(NAME analysis.large_strain_readings COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_large_strain_readings.py)
 set_tests_properties(analysis.fits analysis.fiber_fields analysis.spanning_fibers analysis.network_readings analysis.run_diff
                      analysis.ensemble_status analysis.realisation_plan analysis.reproduction_pipeline analysis.kernel_recheck
                      PROPERTIES LABELS unit)

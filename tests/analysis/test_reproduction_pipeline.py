@@ -38,13 +38,14 @@ def network_modulus(i):
     return 0.05 + 0.04 * i
 
 
-def write_run(path, i, g, sigma, chi, options="", box=BOX, reason=None, f_l=None, stalled=0.0):
+def write_run(path, i, g, sigma, chi, options="", box=BOX, reason=None, f_l=None, stalled=0.0, ropes=None):
     """A complete run file whose G(gamma) is g at every strain (E_FB = V g gamma^2 / 2: the
     gradient rule is exact for a quadratic inside, and at the ends up to gamma_1 / gamma_n), in a
     box of side `box` (H = box - 2, V_norm = H^3, as the program has it); reason: the stages' TAO
     reasons (default: every stage converged); f_l: the linker force at every strain (default: none);
     stalled: an energy every sheared stage ends above its minimum (a stalled relaxation: G at the
-    interior strains keeps g, since the central difference cancels it)."""
+    interior strains keeps g, since the central difference cancels it); ropes: the (N_plus,
+    N_minus) the program records for its network (default: none recorded)."""
     os.makedirs(os.path.dirname(path), exist_ok=True)
     height = box - 2.0
     v_norm = height**3
@@ -53,6 +54,8 @@ def write_run(path, i, g, sigma, chi, options="", box=BOX, reason=None, f_l=None
                         "options": f"-box_side {box:g} -network_ks 10.0 -shear_gamma_max 0.015 -output {path} -realizations {M} {options}"})
         net = f.create_group("network")
         net.attrs.update({"N_n": len(LATTICE), "L": box, "H": height, "V_norm": v_norm})
+        if ropes:
+            net.attrs.update({"N_plus": ropes[0], "N_minus": ropes[1]})
         net["positions"], net["bonds"], net["triplets"] = LATTICE, np.array([[0, 1], [2, 0], [3, 4]]), np.array([[2, 0, 1]])
         net["fixed"] = np.zeros(len(LATTICE), dtype=np.int64)
         net["cavities"] = np.array([[0.0, 0.0, 0.0, 1.0]])
@@ -116,6 +119,20 @@ def phi(radius, box):
     return 4 / 3 * np.pi * radius**3 / box**3
 
 
+def rope_count(i):
+    """The voided R = 6 networks' (N_plus, N_minus) of realisation i."""
+    return (i % 3 + 1, 2)
+
+
+def rope_floor(n_plus, box):
+    """N_plus G_1(0.01) by hand: the central difference of N_plus E_1 over gamma = 0.005, 0.015
+    (the rule G is taken from E_FB with), E_1 = K_S/(2n) (H sqrt((1 + gamma)^2 + 1) - H sqrt(2))^2
+    with n = H/2 bonds, K_S = 10, over V_norm gamma."""
+    height = box - 2.0
+    e_1 = [10.0 / height * (height * np.sqrt((1 + g) ** 2 + 1) - height * np.sqrt(2)) ** 2 for g in (0.005, 0.015)]
+    return n_plus * (e_1[1] - e_1[0]) / 0.01 / (height**3 * 0.01)
+
+
 def small_r_largest():
     """The largest small-R |sigma|/phi^(2/3) and G - G_pass (mean over realisations) of write_ensemble."""
     s_mean = np.mean([1e-3 * (1 + 0.3 * i) for i in range(M)])
@@ -157,7 +174,8 @@ def write_studies(runs):
                 write_run(f"{runs}/{state}-passive-1xR6{tag}/run-r{i:04d}.h5", i, g_pass, 1e-5, 0.0, box=box)
                 write_run(f"{runs}/{state}-active-1xR6{tag}/run-r{i:04d}.h5", i, g_pass + gain, sigma, 0.0, box=box)
         for i in range(M):
-            write_run(f"{runs}/voided-1xR6{tag}/run-r{i:04d}.h5", i, 0.9 * network_modulus(i) * (MEDIUM_BIG if tag else 1.0), 0.0, 0.0, box=box)
+            write_run(f"{runs}/voided-1xR6{tag}/run-r{i:04d}.h5", i, 0.9 * network_modulus(i) * (MEDIUM_BIG if tag else 1.0), 0.0, 0.0, box=box,
+                      ropes=rope_count(i))
     for i in range(M):  # the intact network: the passive controls' modulus
         write_run(f"{runs}/intact/run-r{i:04d}.h5", i, network_modulus(i), 0.0, 0.0)
     for i in range(M):
@@ -341,6 +359,14 @@ class Pipeline(unittest.TestCase):
             self.assertAlmostEqual(ref["relative"]["estimate"], AMPLIFIED * x_gain / g_void, places=9)
             self.assertAlmostEqual(big["relative"]["estimate"], fall * AMPLIFIED * x_gain / (v_ratio * MEDIUM_BIG * g_void), places=9)
             self.assertAlmostEqual(big["relative_trend"]["ratio"], fall / (v_ratio * MEDIUM_BIG), places=9)
+            # the voided networks' ropes: N_+ and G_void over their floor, a ratio of means
+            for row, box, medium in ((ref, BOX, 1.0), (big, BIG, MEDIUM_BIG)):
+                ropes = row["ropes"]
+                self.assertEqual((ropes["box"], ropes["M"]), (box, M))
+                self.assertAlmostEqual(ropes["N_plus"][0], np.mean([rope_count(i)[0] for i in range(M)]), places=12)
+                floor = np.mean([rope_floor(rope_count(i)[0], box) for i in range(M)])
+                self.assertAlmostEqual(ropes["floor"] / floor, 1.0, places=9)
+                self.assertAlmostEqual(ropes["over_floor"], medium * g_void / floor, places=9)
         # the literal |sigma|/phi^(2/3) falls with the box alone: L^2 / V_norm
         fluid = study["fluid"]["rows"]
         self.assertAlmostEqual(fluid[1]["values"]["sigma"]["literal"] / fluid[0]["values"]["sigma"]["literal"],
