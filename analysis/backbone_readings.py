@@ -4,7 +4,7 @@ spheroid-containing systems progressively diminish, while the stretching energy 
 strongly than the bending energy (the residual fiber backbone takes over).
 
 Read between the end of the small-strain protocol (gamma = 0.05) and the last strain (0.5), per
-group of spheroid-containing conditions (all, solid-like, fluid-like):
+group of the figure's spheroid-containing conditions (1, 2, 4, 8 x R3; all, solid-like, fluid-like):
 - the relative spread of U_NA and of E_FB among the group's conditions: the standard deviation of
   the conditions' means over their mean (relative, since the energies grow a thousandfold); the
   paper's "diminish" is a late/early ratio below 1;
@@ -19,8 +19,9 @@ import laws
 from interval_text import side
 
 EARLY, LATE = 0.05, 0.5
-GROUPS = {"all spheroid-containing": ("solid-active-", "fluid-active-"), "solid-like": ("solid-active-",),
-          "fluid-like": ("fluid-active-",)}
+# Fig. S13's spheroid-containing systems: 1, 2, 4 and 8 x R3 with the standard protocol
+GROUPS = {group: [f"{state}-active-{g}" for state in states for g in laws.NUMBERS]
+          for group, states in (("all spheroid-containing", ("solid", "fluid")), ("solid-like", ("solid",)), ("fluid-like", ("fluid",)))}
 SPREADS = {"U_NA": "relative spread of U_NA", "E_FB": "relative spread of E_FB"}
 PARTITION = "E_stretch / E_bend"
 COLUMNS = list(SPREADS) + ["E_stretch", "E_bend"]
@@ -63,8 +64,8 @@ def evaluate(large):
     """Per group with at least two summarised conditions at the last strain: its rows, or why
     there are none."""
     out = {}
-    for group, prefixes in GROUPS.items():
-        names = sorted(n for n, c in large.items() if n.startswith(prefixes) and len(c) and c.gamma()[-1] >= LATE)
+    for group, members in GROUPS.items():
+        names = sorted(n for n in members if n in large and len(large[n]) and large[n].gamma()[-1] >= LATE)
         if len(names) < 2:
             continue
         paired = laws.Paired(large, names, strains=[(column, g) for column in COLUMNS for g in (EARLY, LATE)])

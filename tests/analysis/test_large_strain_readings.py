@@ -73,6 +73,9 @@ class BackboneReadings(unittest.TestCase):
         # U_NA: 0.5 -> 0.1; E_FB: 0.5 -> 0.0909; E_stretch / E_bend: 3.3 -> 43: as the paper
         self.assertEqual([rows[n]["verdict"] for n in expected], ["falls (as the paper)"] * 2 + ["rises (as the paper)"])
         self.assertNotIn("fluid-like", backbone.evaluate(large))  # no fluid-like condition
+        # Fig. S14's slow protocols are not among the figure's systems
+        large["solid-active-8xR3-slow2x"] = condition("solid-active-8xR3-slow2x", {"U_NA": lambda g: 5.0 * g, "E_FB": lambda g: g**2})
+        self.assertEqual(backbone.evaluate(large)["solid-like"]["conditions"], sorted(PROFILES))
 
     def test_too_few_realisations_or_strain_is_not_read(self):
         few = {n: profiled(n, realisations=5) for n in PROFILES}
