@@ -51,10 +51,11 @@ def curve_style(name, names):
         return {"color": "C0" if floppy else "C1", "ls": "--" if floppy else "-", "marker": "^" if floppy else "o",
                 "mfc": "none" if name.endswith("-noncontractile") else None}
     sets = sorted({cavity_set(n) for n in names} - {None}, key=set_order)
-    colour = f"C{sets.index(cavity_set(name)) % 10}" if cavity_set(name) else "black"
+    colour = f"C{sets.index(cavity_set(name)) % 10}" if cavity_set(name) else None
     if spheroid_set(name) is None:
         several_voided = sum(n.startswith("voided-") for n in names) > 1
-        return {"color": colour if several_voided or colour == "black" else "grey", "ls": ":", "marker": "s", "mfc": "none"}
+        control = "black" if name.startswith("intact") else colour if colour and several_voided else "grey"
+        return {"color": control, "ls": ":", "marker": "s", "mfc": "none"}
     fluid = name.startswith("fluid")
     return {"color": colour, "ls": "--" if fluid else "-", "marker": "^" if fluid else "o",
             "mfc": "none" if "-passive-" in name else None}

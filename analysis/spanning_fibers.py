@@ -73,7 +73,7 @@ def report(path):
     floor = counts[1] * stretched_line_energy(gamma, ks, height)
     print(f"{path}: plate-to-plate lines (0,+1,1): {counts[1]} (stretched), (0,-1,1): {counts[-1]}")
     print(f"  {'gamma':>7s} {'E_FB':>12s} {'floor':>12s} {'G':>9s} {'G_floor':>9s}")
-    moduli = [fits.apparent_modulus(gamma, energy, v_norm), floor_modulus(gamma, counts[1], ks, height, v_norm)]
+    moduli = [fits.apparent_modulus(gamma, e, v_norm) for e in (energy, floor)]
     for row in zip(gamma, energy, floor, *moduli):
         print("  {:7.4f} {:12.5e} {:12.5e} {:9.4f} {:9.4f}".format(*row))
     return counts
