@@ -351,11 +351,42 @@ def sensitivity_study(conditions, out):
     return fig, {"G": curves, "variants": rows, "conditions": summaries(conditions)}
 
 
+def relative_panel(ax, study):
+    for state, marker in zip(finite_size.STATES, "o^"):
+        rows = [r for r in study[state]["rows"] if r["status"] == "measured" and r["relative"]]
+        if rows:
+            v = np.array([r["relative"]["estimate"] for r in rows])
+            ax.errorbar([r["box"] for r in rows], v, yerr=np.abs(np.array([r["relative"]["ci"] for r in rows]).T - v), fmt=marker + "-",
+                        capsize=2, label=f"{state} (M = {', '.join(str(r['relative']['M']) for r in rows)})")
+    ax.set_xlabel("box side $L$")
+    ax.set_ylabel(f"{finite_size.RELATIVE} (95 % CI)", fontsize=7)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=5)
+
+
+def medium_panel(ax, study):
+    boxes = {r["ropes"]["box"]: r for s in study.values() for r in s["rows"] if r.get("ropes") and "floor" in r["ropes"]}
+    if not boxes:
+        ax.text(0.5, 0.5, "no voided control counts its ropes", transform=ax.transAxes, ha="center", fontsize=7)
+        return
+    sides = sorted(boxes)
+    ax.errorbar(sides, [boxes[b]["G_void"][0] for b in sides], yerr=[boxes[b]["G_void"][1] for b in sides], fmt="s:", color="grey",
+                mfc="none", capsize=2, label="voided, mean ± SE (M = " + ", ".join(str(boxes[b]["ropes"]["M"]) for b in sides) + ")")
+    ax.plot(sides, [boxes[b]["ropes"]["floor"] for b in sides], "k_", ms=12, ls="none", label="rope floor $N_+ G_1$ (mean)")
+    ax.set_xlabel("box side $L$")
+    ax.set_ylabel(f"$G_{{void}}({laws.GAMMA_M:g})$", fontsize=7)
+    ax.legend(fontsize=5)
+
+
 def finite_size_study(conditions, out):
     """Issue 22: the rescaled |sigma|/phi^(2/3) and G - G_pass at R = 6 against the box side L,
-    per state with 95 % intervals, and the band of the small-R values (analysis/finite_size.py)."""
-    fig, axes = grid(2)
+    per state with 95 % intervals, and the band of the small-R values where Fig. 4's conditions are
+    summarised (analysis/finite_size.py); (c) (G - G_pass)/G_void per state as it is; (d) the
+    voided network's own G(gamma_m) per box beside the floor its plate-to-plate ropes set."""
+    fig, axes = grid(4)
     study = finite_size.evaluate({c.name: c for c in conditions})
+    relative_panel(axes[2], study)
+    medium_panel(axes[3], study)
     for ax, q in zip(axes, finite_size.QUANTITIES):
         for state, marker in zip(finite_size.STATES, "o^"):
             rows = [r for r in study[state]["rows"] if r["status"] == "measured"]
@@ -395,11 +426,13 @@ def main():
     parser.add_argument("--runs", help="run files to summarise into the store first")
     parser.add_argument("--out", required=True)
     parser.add_argument("--conditions", nargs="+", required=True)
+    parser.add_argument("--also", nargs="*", default=[], help="conditions of other jobs drawn too where the store holds them")
     a = parser.parse_args()
     os.makedirs(a.out, exist_ok=True)
     store = SummaryStore(a.store)
     try:
         conditions = [Condition.load(name, store, a.runs) for name in dict.fromkeys(a.conditions)]
+        also = [c for c in (Condition.load(name, store) for name in dict.fromkeys(a.also) if name not in a.conditions) if len(c)]
     except OptionsMismatch as e:
         print(f"{a.job}: {e}", file=sys.stderr)
         return 2
@@ -409,7 +442,7 @@ def main():
         return 1
     if empty:
         print(f"{a.job}: no complete realisation yet in {', '.join(empty)}; drawing the others", file=sys.stderr)
-    drawn = [c for c in conditions if len(c)]
+    drawn = [c for c in conditions if len(c)] + also
     fig, numbers = FIGURES[a.job](drawn, a.out)
     sizes = sorted({len(c) for c in drawn})
     m = f"{sizes[0]}" if len(sizes) == 1 else f"{sizes[0]}–{sizes[-1]}"

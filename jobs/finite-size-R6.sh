@@ -52,4 +52,8 @@ for k in "${!tags[@]}"; do
     spheroids "$state" active 1xR6 "${tags[$k]}" "${options[@]}" "${short[@]}"
   done
 done
+# the small-R values the R = 6 box trend is read against (Fig. 4's conditions)
+for geometry in 1xR3 1xR3.78 1xR4.77; do
+  drawn_with "voided-$geometry" {solid,fluid}-{passive,active}-"$geometry"
+done
 analyse

@@ -85,7 +85,7 @@ done
 [[ $RANKS =~ ^[1-9][0-9]*$ ]] || { echo "$JOB: -n needs a positive integer, got '$RANKS'" >&2; exit 2; }
 : "${OUT:=$RUNS/figures}"
 STORE=$OUT/realisations
-CONDITIONS=() FAILED=()
+CONDITIONS=() ALSO_DRAWN=() FAILED=()
 if [ "$REDRAW" = 1 ]; then
   echo "[$JOB] redrawing from the summaries in $STORE"
 else
@@ -262,11 +262,18 @@ toy() { # inclusion (floppy|rigid) linkers (noncontractile|active)
   condition "toy-$1-$2" -options_file "options/toy-$1-$2.opts" -options_file options/solver-fire-toy.opts "${SHRINK[@]}" "${quick[@]}"
 }
 
+# drawn_with NAME...: conditions another job runs that this figure also draws where the store
+# holds them (this job neither runs nor waits for them).
+drawn_with() {
+  ALSO_DRAWN+=("$@")
+}
+
 # analyse: draws the job's figure from its conditions, then reports failures (exit 1).
 analyse() {
   local runs=()
   [ "$REDRAW" = 1 ] || runs=(--runs "$RUNS")
-  /usr/bin/python3 analysis/figures.py "$JOB" --store "$STORE" "${runs[@]}" --out "$OUT" --conditions "${CONDITIONS[@]}" || FAILED+=("analysis")
+  /usr/bin/python3 analysis/figures.py "$JOB" --store "$STORE" "${runs[@]}" --out "$OUT" --conditions "${CONDITIONS[@]}" \
+    --also "${ALSO_DRAWN[@]}" || FAILED+=("analysis")
   if [ ${#FAILED[@]} -gt 0 ]; then
     echo "[$JOB] incomplete: ${FAILED[*]} (rerun the same command to resume)"
     exit 1

@@ -22,7 +22,7 @@ import laws  # noqa: E402
 import report  # noqa: E402
 import sensitivity  # noqa: E402
 from ensemble import Condition  # noqa: E402
-from realisation_summary import OptionsMismatch, SummaryStore, summarise  # noqa: E402
+from realisation_summary import OptionsMismatch, SummaryStore, finite, summarise  # noqa: E402
 
 M, BOX, V_NORM, GAMMA = 10, 32.0, 27000.0, np.array([0.0, 0.005, 0.01, 0.015])
 ALPHA, C_PRE, LAMBDA_F, BETA_SHORTFALL = 1.4, 50.0, 20.0, 0.1
@@ -416,6 +416,19 @@ class Pipeline(unittest.TestCase):
         write_run(path, 0, 0.1, 1e-3, 0.0, options="-network_p 0.80")
         with self.assertRaises(OptionsMismatch):
             self.store.put(summarise(path))
+
+    def test_the_finite_size_figure_draws_what_the_report_reads(self):
+        # the job's own conditions (R = 6) and, drawn with them, Fig. 4's small-R ones (--also)
+        own = [n for n in self.conditions if "xR6" in n]
+        small = [n for n in self.conditions if any(n.endswith("-" + g) for g in finite_size.SMALL)]
+        cmd = [sys.executable, os.path.join(top, "analysis", "figures.py"), "finite-size-R6", "--store", self.store.root,
+               "--out", self.out, "--conditions", *own, "--also", *small, "not-a-condition"]
+        subprocess.run(cmd, check=True, capture_output=True)
+        with open(os.path.join(self.out, "finite-size-R6.json")) as f:
+            drawn = json.load(f)["numbers"]["study"]
+        expected = json.loads(json.dumps(finite(finite_size.evaluate(self.conditions))))
+        self.assertEqual(drawn, expected)
+        self.assertIsNotNone(drawn["solid"]["small_r"])
 
     def test_the_report_and_figures_are_the_same_without_the_run_files(self):
         def redraw(runs):
