@@ -184,6 +184,7 @@ def medium(conditions, tag):
         return None
     out = box_ratio(*((e, lambda mean, n=n: mean(n, "G")) for e, n in zip(ensembles, voided)),
                     f"the voided network's own G({laws.GAMMA_M:g}) in this box", "the reference box's")
+    out["box"] = conditions[voided[0]].first.box
     if out["read"]:
         out["verdict"] += ": " + ("the medium itself changes with the box, so the rescaled values mix the periodic images "
                                   "with a different network" if side(out["ci"], 1.0) else "no resolved change of the medium")
@@ -224,6 +225,8 @@ def evaluate(conditions):
             if voided in conditions and len(conditions[voided]):
                 row["G_void"] = [float(v) for v in fits.mean_se(conditions[voided].at("G", laws.GAMMA_M))]
                 row["ropes"] = ropes(conditions[voided])
+            if tag and (changed := medium(conditions, tag)):  # the medium needs only the voided controls
+                row["medium"] = changed
             if not box.ok or not ref.ok:
                 missing = box.paired.missing or ref.paired.missing
                 row["status"] = f"not measured: no summary of {', '.join(missing)}" if missing else "not measured (fewer than two paired realisations)"
@@ -234,7 +237,6 @@ def evaluate(conditions):
             if tag:
                 row["trend"] = {q: trend(box, ref, q, reference) for q in QUANTITIES}
                 row["relative_trend"] = relative_trend(box, ref)
-                row["medium"] = medium(conditions, tag)
             rows.append(row)
         out[state] = {"rows": rows, "small_r": reference}
     return out

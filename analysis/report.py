@@ -177,6 +177,8 @@ def finite_size_section(conditions):
             medium = rope_cells(r)
             if r.get("ropes") and "over_floor" in r["ropes"]:
                 floors[r["ropes"]["box"]] = r["ropes"]
+            if r.get("medium"):
+                media[r["medium"]["box"]] = r["medium"]["verdict"]
             if r["status"] != "measured":
                 side = r["tag"][1:] if r["tag"].startswith("L") else r["tag"]
                 lines.append(f"| {state} | {side} | – | – | {r['M']} | – | {cell(r['status'])} | – | – | – | {medium} | – |")
@@ -189,8 +191,6 @@ def finite_size_section(conditions):
             sentences += [f"- {state}-like: {t['verdict']}." for t in r.get("trend", {}).values()]
             if r.get("relative_trend"):
                 sentences.append(f"- {state}-like: {r['relative_trend']['verdict']}.")
-            if r.get("medium"):
-                media[r["box"]] = r["medium"]["verdict"]
         small = s["small_r"]
         if small:
             sentences.append(f"- {state}-like small-R values (R = {', '.join(small['radii'])}, rescaled to the reference box, M ≥ {small['M']}): "

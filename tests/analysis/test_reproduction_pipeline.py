@@ -367,6 +367,11 @@ class Pipeline(unittest.TestCase):
                 floor = np.mean([rope_floor(rope_count(i)[0], box) for i in range(M)])
                 self.assertAlmostEqual(ropes["floor"] / floor, 1.0, places=9)
                 self.assertAlmostEqual(ropes["over_floor"], medium * g_void / floor, places=9)
+        # the medium needs only the voided controls: read while the box's composites are not summarised
+        voided_only = {n: c for n, c in self.conditions.items() if not n.endswith("xR6-L48") or n.startswith("voided")}
+        waiting = finite_size.evaluate(voided_only)["solid"]["rows"][1]
+        self.assertTrue(waiting["status"].startswith("not measured"), waiting["status"])
+        self.assertEqual((waiting["medium"]["box"], waiting["medium"]["ratio"]), (BIG, study["solid"]["rows"][1]["medium"]["ratio"]))
         # the literal |sigma|/phi^(2/3) falls with the box alone: L^2 / V_norm
         fluid = study["fluid"]["rows"]
         self.assertAlmostEqual(fluid[1]["values"]["sigma"]["literal"] / fluid[0]["values"]["sigma"]["literal"],
