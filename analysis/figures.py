@@ -351,15 +351,21 @@ def sensitivity_study(conditions, out):
     return fig, {"G": curves, "variants": rows, "conditions": summaries(conditions)}
 
 
-def relative_panel(ax, study):
+def box_panel(ax, study, value, ylabel, band=None):
+    """Per state, value(row) = (estimate, 95 % interval, M) of each measured box against L, or
+    None where a box has none; band the quantity whose small-R range is drawn behind them."""
     for state, marker in zip(finite_size.STATES, "o^"):
-        rows = [r for r in study[state]["rows"] if r["status"] == "measured" and r["relative"]]
-        if rows:
-            v = np.array([r["relative"]["estimate"] for r in rows])
-            ax.errorbar([r["box"] for r in rows], v, yerr=np.abs(np.array([r["relative"]["ci"] for r in rows]).T - v), fmt=marker + "-",
-                        capsize=2, label=f"{state} (M = {', '.join(str(r['relative']['M']) for r in rows)})")
+        points = [(r["box"], *value(r)) for r in study[state]["rows"] if r["status"] == "measured" and value(r)]
+        if points:
+            boxes, estimates, cis, ms = zip(*points)
+            v = np.array(estimates)
+            ax.errorbar(boxes, v, yerr=np.abs(np.array(cis).T - v), fmt=marker + "-", capsize=2,
+                        label=f"{state} (M = {', '.join(str(m) for m in ms)})")
+        small = study[state]["small_r"]
+        if band and small:
+            ax.axhspan(*small[band], alpha=0.15, color="C0" if state == "solid" else "C1", label=f"{state}, R = {small['radii'][0]}–{small['radii'][-1]}")
     ax.set_xlabel("box side $L$")
-    ax.set_ylabel(f"{finite_size.RELATIVE} (95 % CI)", fontsize=7)
+    ax.set_ylabel(ylabel, fontsize=7)
     if ax.get_legend_handles_labels()[0]:
         ax.legend(fontsize=5)
 
@@ -385,23 +391,12 @@ def finite_size_study(conditions, out):
     voided network's own G(gamma_m) per box beside the floor its plate-to-plate ropes set."""
     fig, axes = grid(4)
     study = finite_size.evaluate({c.name: c for c in conditions})
-    relative_panel(axes[2], study)
-    medium_panel(axes[3], study)
     for ax, q in zip(axes, finite_size.QUANTITIES):
-        for state, marker in zip(finite_size.STATES, "o^"):
-            rows = [r for r in study[state]["rows"] if r["status"] == "measured"]
-            if rows:
-                v = [r["values"][q] for r in rows]
-                ax.errorbar([r["box"] for r in rows], [x["rescaled"] for x in v],
-                            yerr=np.abs(np.array([x["rescaled_ci"] for x in v]).T - [x["rescaled"] for x in v]),
-                            fmt=marker + "-", capsize=2, label=f"{state} (M = {', '.join(str(r['M']) for r in rows)})")
-            small = study[state]["small_r"]
-            if small:
-                ax.axhspan(*small[q], alpha=0.15, color="C0" if state == "solid" else "C1", label=f"{state}, R = {small['radii'][0]}–{small['radii'][-1]}")
-        ax.set_xlabel("box side $L$")
-        ax.set_ylabel(f"{finite_size.QUANTITIES[q]}, rescaled to the reference box (95 % CI)", fontsize=7)
-        if ax.get_legend_handles_labels()[0]:
-            ax.legend(fontsize=5)
+        box_panel(ax, study, lambda r, q=q: (r["values"][q]["rescaled"], r["values"][q]["rescaled_ci"], r["M"]),
+                  f"{finite_size.QUANTITIES[q]}, rescaled to the reference box (95 % CI)", band=q)
+    box_panel(axes[2], study, lambda r: (r["relative"]["estimate"], r["relative"]["ci"], r["relative"]["M"]) if r["relative"] else None,
+              f"{finite_size.RELATIVE} (95 % CI)")
+    medium_panel(axes[3], study)
     return fig, {"study": study, "conditions": summaries(conditions)}
 
 
