@@ -11,6 +11,8 @@ the marked bonds, both bonds of such a triplet.
 import h5py
 import numpy as np
 
+from run_file_options import numeric_option
+
 BUCKLED_DEGREES = 150.0
 
 
@@ -18,16 +20,6 @@ def minimum_image(d, box):
     d = np.array(d, dtype=float)
     d[..., :2] -= box * np.round(d[..., :2] / box)
     return d
-
-
-def option_value(path, name, default):
-    """A numeric option of the run, from the file's `options` attribute."""
-    with h5py.File(path, "r") as f:
-        words = str(f.attrs.get("options", "")).split()
-    for k, w in enumerate(words[:-1]):
-        if w == name:
-            return float(words[k + 1])
-    return default
 
 
 class FiberState:
@@ -44,9 +36,9 @@ class FiberState:
             self.fixed = net["fixed"][()].astype(bool)
             group = f[f"snapshots/step_{step:04d}"]
             self.all_positions = group["positions"][()]
+            self.k_s = numeric_option(f, "network_ks")
         self.positions = self.all_positions[: self.n_fiber]
         self.box = realisation.box
-        self.k_s = option_value(realisation.path, "-network_ks", 10.0)
         self.cavities = realisation.cavities
 
     def bond_vectors(self, x):

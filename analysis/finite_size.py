@@ -30,6 +30,7 @@ import fits
 import laws
 import spanning_fibers
 from interval_text import bound, side, with_ci
+from run_file_options import DEFAULTS
 
 GEOMETRY = "1xR6"
 SMALL = [g for g in laws.RADII if g != GEOMETRY]
@@ -200,7 +201,7 @@ def ropes(voided):
         return None
     k = int(np.argmin(np.abs(voided.gamma() - laws.GAMMA_M)))
     n_plus = np.array([r.get("ropes")["stretched"] for r in held], dtype=float)
-    floor = np.array([spanning_fibers.floor_modulus(r.steps["gamma"], n, float(r.get("options").get("network_ks") or spanning_fibers.KS),
+    floor = np.array([spanning_fibers.floor_modulus(r.steps["gamma"], n, float(r.get("options").get("network_ks") or DEFAULTS["network_ks"]),
                                                     r.height, r.v_norm)[k] for r, n in zip(held, n_plus)])
     out = {"box": voided.first.box, "N_plus": [float(v) for v in fits.mean_se(n_plus)], "M": len(held)}
     if floor.mean() > 0:

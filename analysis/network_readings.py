@@ -30,7 +30,7 @@ import numpy as np
 
 from fits import apparent_modulus, mean_se
 from prestress_budget import budget
-from spanning_fibers import option
+from run_file_options import numeric_option
 
 READINGS = {"literal": "literal (p = 0.91)", "paper_modulus": "p = 0.80", "loop_cut": "loop cut (p = 0.91)"}
 PAPER = {  # Wang, Schwarz & Zhang, Table I and Methods
@@ -59,7 +59,7 @@ def summarise_run(path):
         # G needs at least two strains (a gamma = 0 run has none).
         g = apparent_modulus(gamma, steps["E_FB"][()], float(net["V_norm"])) if len(gamma) > 1 else None
         row = {"seed": int(f.attrs["seed"]), "sigma0": float(steps["sigma"][0]), "G01": value_at(gamma, g, 0.01) if g is not None else None,
-               "z": float(net["z"]), "N_b": int(net["N_b"]), "p": option(f, "network_p", 0.91)}
+               "z": float(net["z"]), "N_b": int(net["N_b"]), "p": numeric_option(f, "network_p")}
         for name in ("N_plus", "N_minus", "loops_cut", "retained_fraction"):
             if name in net:
                 row[name] = float(net[name])

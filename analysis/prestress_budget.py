@@ -22,18 +22,14 @@ network that ended in neither walls nor periodic bonds would carry sum_b T l = D
 (sigma V_norm / D_L = -1, whatever its elasticity); what the ratio adds to that is the load the
 fixed layers and the periodic bonds take up: how strongly the matrix amplifies the linkers' load.
 """
-import re
 import sys
 
 import h5py
 import numpy as np
 
+from run_file_options import numeric_option
+
 LINKER_REACH = 2.0  # fiber nodes this far outside a cavity surface hold the linkers
-
-
-def option(f, name, default):
-    found = re.search(rf"-{name} (\S+)", f.attrs["options"].decode())
-    return float(found.group(1)) if found else default
 
 
 class State:
@@ -44,7 +40,7 @@ class State:
         with h5py.File(path, "r") as f:
             net = f["network"]
             self.box, self.v_norm = float(net.attrs["L"]), float(net.attrs["V_norm"])
-            ks, kb = option(f, "network_ks", 10.0), option(f, "network_kb", 0.001)
+            ks, kb = numeric_option(f, "network_ks"), numeric_option(f, "network_kb")
             self.bonds, x0 = net["bonds"][()], net["positions"][()]
             triplets, self.fixed = net["triplets"][()], net["fixed"][()].astype(bool)
             self.cavities = net["cavities"][()] if "cavities" in net else np.zeros((0, 4))

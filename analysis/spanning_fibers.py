@@ -14,20 +14,13 @@ adds nothing to the floor. E_FB(gamma) >= N_+ E_1(gamma) is a bound independent 
 relaxation; the script prints it next to the recorded E_FB and the moduli that follow from both
 (numpy.gradient, as analysis/modulus.py and the paper).
 """
-import re
 import sys
 
 import h5py
 import numpy as np
 
 import fits
-
-KS = 10.0  # the program's -network_ks default
-
-
-def option(f, name, default):
-    found = re.search(rf"-{name} (\S+)", f.attrs["options"].decode())
-    return float(found.group(1)) if found else default
+from run_file_options import numeric_option
 
 
 def plate_to_plate_lines(bonds, x0, fixed, box, height):
@@ -66,7 +59,7 @@ def report(path):
     with h5py.File(path, "r") as f:
         net = f["network"]
         box, height, v_norm = (float(net.attrs[k]) for k in ("L", "H", "V_norm"))
-        ks = option(f, "network_ks", KS)
+        ks = numeric_option(f, "network_ks")
         counts = plate_to_plate_lines(net["bonds"][()], net["positions"][()],
                                       net["fixed"][()].astype(bool), box, height)
         gamma, energy = f["steps/gamma"][()], f["steps/E_FB"][()]
