@@ -410,6 +410,16 @@ class Pipeline(unittest.TestCase):
                  "fluid-active-8xR3-slow4x", f"{sensitivity.OURS}-fire2", "intact"]
         self.assertEqual([report.target_m(n) for n in names], [30, 16, 8, 8, 8, 8, None])
 
+    def test_a_larger_box_with_any_summary_expects_all_five_conditions(self):
+        present = ["voided-1xR6-L64", "solid-passive-1xR6-L64"] + \
+            [finite_size.voided_name(tag="L48")] + [n for s in finite_size.STATES for n in finite_size.names(s, tag="L48")]
+        head = "Not summarised at all: "
+        line = next(line for line in report.small_m_section({n: [0] * 8 for n in present}, {}) if line.startswith(head))
+        missing = line[len(head):].rstrip(".").split(", ")
+        for name in ("solid-active-1xR6-L64", "fluid-active-1xR6-L64", "fluid-passive-1xR6-L64"):
+            self.assertIn(name, missing)
+        self.assertFalse(set(present) & set(missing))
+
     def test_an_interval_end_never_prints_as_the_alternative_it_excludes(self):
         self.assertEqual([interval_text.bound(v, 1.0) for v in (1.0004, 0.99996, 1.4, 1.0)], ["1.0004", "0.99996", "1.4", "1"])
         self.assertEqual(interval_text.with_ci(1.16, [1.0031, 1.42], 8, 1.0), "1.16 [1.003, 1.42]")
