@@ -49,6 +49,11 @@ def voided_name(geometry=GEOMETRY, tag=""):
     return f"voided-{geometry}" + (f"-{tag}" if tag else "")
 
 
+def box_conditions(tag):
+    """The five conditions of one box: the voided control and each state's active and passive runs."""
+    return [voided_name(tag=tag)] + [n for state in STATES for n in names(state, tag=tag)]
+
+
 def box_tags(conditions):
     """The larger boxes' tags present among the conditions ('L48', ...), by box side."""
     tags = {m.group(1) for n in conditions for m in [re.fullmatch(rf"(?:voided|solid-\w+|fluid-\w+)-{re.escape(GEOMETRY)}-(L\d+)", n)] if m}

@@ -307,8 +307,7 @@ def small_m_section(conditions, large):
     expected += [f"{s}-active-{g}" for s in ("solid", "fluid") for g in laws.PRESTRESS[1:]]
     expected += [f"voided-{g}" for g in dict.fromkeys(laws.RADII + laws.NUMBERS)] + sensitivity.CONDITIONS + laws.TOY_CONDITIONS
     # a larger box of the finite-size study, once any of its conditions is summarised, expects all five
-    expected += [n for tag in finite_size.box_tags(conditions)
-                 for n in [finite_size.voided_name(tag=tag)] + [c for s in finite_size.STATES for c in finite_size.names(s, tag=tag)]]
+    expected += [n for tag in finite_size.box_tags(conditions) for n in finite_size.box_conditions(tag)]
     missing = [n for n in dict.fromkeys(expected) if n not in conditions]
     lines = ["## Where M is too small", ""]
     if not short and not missing:

@@ -411,8 +411,7 @@ class Pipeline(unittest.TestCase):
         self.assertEqual([report.target_m(n) for n in names], [30, 16, 8, 8, 8, 8, None])
 
     def test_a_larger_box_with_any_summary_expects_all_five_conditions(self):
-        present = ["voided-1xR6-L64", "solid-passive-1xR6-L64"] + \
-            [finite_size.voided_name(tag="L48")] + [n for s in finite_size.STATES for n in finite_size.names(s, tag="L48")]
+        present = ["voided-1xR6-L64", "solid-passive-1xR6-L64"] + finite_size.box_conditions("L48")
         head = "Not summarised at all: "
         line = next(line for line in report.small_m_section({n: [0] * 8 for n in present}, {}) if line.startswith(head))
         missing = line[len(head):].rstrip(".").split(", ")
