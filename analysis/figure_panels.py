@@ -4,6 +4,7 @@ hold exactly what the figures show. Ensemble curves are mean +- SE over realisat
 paper's values, where it gives numbers, are drawn as red open markers (paper_values.py)."""
 import re
 
+import matplotlib.colors
 import matplotlib.patches
 import numpy as np
 
@@ -12,7 +13,21 @@ import laws
 import paper_values as paper
 
 GAMMA_M = 0.01
-PAPER_STYLE = {"marker": "s", "mfc": "none", "mec": "red", "ls": "none", "ms": 6}
+PAPER_COLOR = "red"
+PAPER_STYLE = {"marker": "s", "mfc": "none", "mec": PAPER_COLOR, "ls": "none", "ms": 6}
+
+
+def shows_paper_values(fig):
+    """Whether any panel carries one of the paper's values (a marker or outline in PAPER_COLOR),
+    so that a figure's title names them only where they are drawn."""
+    red = matplotlib.colors.to_rgba(PAPER_COLOR)
+    for ax in [a for top in fig.get_axes() for a in (top, *top.child_axes)]:  # insets are child axes
+        for line in ax.get_lines():
+            if matplotlib.colors.to_rgba(line.get_markeredgecolor()) == red and np.isfinite(np.asarray(line.get_ydata(), dtype=float)).any():
+                return True
+        if any(matplotlib.colors.to_rgba(patch.get_edgecolor()) == red for patch in ax.patches):
+            return True
+    return False
 
 
 def label(name):
@@ -215,7 +230,7 @@ def buckling_snapshot(ax, condition, step=0):
         if len(radii) and condition.name.startswith(("solid", "fluid")):
             ax.add_patch(matplotlib.patches.Circle((cav[1], cav[2]), r_b, fill=False, color="k"))
         if condition.name in paper.R_B and paper.R_B[condition.name] > 0:
-            ax.add_patch(matplotlib.patches.Circle((cav[1], cav[2]), paper.R_B[condition.name], fill=False, ls="--", color="red"))
+            ax.add_patch(matplotlib.patches.Circle((cav[1], cav[2]), paper.R_B[condition.name], fill=False, ls="--", color=PAPER_COLOR))
     ax.set_xlim(-half, half)
     ax.set_ylim(-half, half)
     ax.set_aspect("equal")

@@ -441,7 +441,8 @@ def main():
     fig, numbers = FIGURES[a.job](drawn, a.out)
     sizes = sorted({len(c) for c in drawn})
     m = f"{sizes[0]}" if len(sizes) == 1 else f"{sizes[0]}–{sizes[-1]}"
-    title = f"{a.job}: M = {m} realisation(s) per condition drawn (mean ± SE; paper's values red)"
+    paper_note = "; paper's values red" if fp.shows_paper_values(fig) else ""
+    title = f"{a.job}: M = {m} realisation(s) per condition drawn (mean ± SE{paper_note})"
     fig.suptitle("\n".join(textwrap.wrap(title, int(15 * fig.get_figwidth()))), fontsize=8)  # a one-panel figure takes two lines
     fig.tight_layout()
     for ext in ("png", "pdf"):  # no creation date: a redraw of the same summaries gives the same bytes

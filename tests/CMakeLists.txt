@@ -56,6 +56,7 @@ add_test(NAME analysis.reproduction_pipeline COMMAND /usr/bin/python3 ${CMAKE_CU
 add_test(NAME analysis.kernel_recheck COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_kernel_recheck.py)
 add_test(NAME analysis.large_strain_readings COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_large_strain_readings.py)
 add_test(NAME analysis.run_file_options COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_run_file_options.py)
+add_test(NAME analysis.figure_panels COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_figure_panels.py)
 set_tests_properties(analysis.fits analysis.fiber_fields analysis.spanning_fibers analysis.network_readings analysis.run_diff
                      analysis.ensemble_status analysis.realisation_plan analysis.reproduction_pipeline analysis.kernel_recheck
-                     analysis.large_strain_readings analysis.run_file_options PROPERTIES LABELS unit)
+                     analysis.large_strain_readings analysis.run_file_options analysis.figure_panels PROPERTIES LABELS unit)
